@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Installs the Debian 12 packages kestrel needs. Idempotent: silent and quick when everything is
+# present; a clear message when something is missing and we are not root.
+#   tools/deps.sh host    compilers, CppUTest, Eigen, Python plotting
+#   tools/deps.sh cross   the Raspberry Pi cross toolchains, qemu-user, CppUTest for armhf/arm64
+set -euo pipefail
+what=${1:-host}
+
+host_pkgs=(g++ make cpputest libcpputest-dev libeigen3-dev python3 python3-matplotlib
+           clang libclang-rt-14-dev file binutils)
+cross_pkgs=(crossbuild-essential-armhf crossbuild-essential-arm64 qemu-user
+            libcpputest-dev:armhf libcpputest-dev:arm64)
+foreign_archs=()
+
+case "$what" in
+  host) pkgs=("${host_pkgs[@]}") ;;
+  cross) pkgs=("${cross_pkgs[@]}"); foreign_archs=(armhf arm64) ;;
+  *) echo "deps: unknown set '$what' (host or cross)" >&2; exit 2 ;;
+esac
+
+missing=()
+for p in "${pkgs[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+if [[ $(id -u) -ne 0 ]]; then
+  echo "deps: missing Debian packages: ${missing[*]}" >&2
+  echo "deps: run this as root (make deps / make deps-cross), or install them yourself" >&2
+  exit 1
+fi
+
+echo "deps: installing ${missing[*]}"
+for a in "${foreign_archs[@]}"; do
+  dpkg --print-foreign-architectures | grep -qx "$a" || dpkg --add-architecture "$a"
+done
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "deps: done"
