@@ -2,6 +2,7 @@
 #include "hal/linux/TermiosSerial.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -145,6 +146,11 @@ Status TermiosSerial::failIo(const char* what, int err) noexcept {
     return Status::kIoError;
 }
 
+bool TermiosSerial::hungUp() const noexcept {
+    pollfd p{m_fd, POLLIN, 0};
+    return ::poll(&p, 1, 0) > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0;
+}
+
 Status TermiosSerial::read(common::ByteSpan dst, size_t& n) noexcept {
     n = 0;
     if (m_fd < 0) return Status::kNotOpen;
@@ -156,8 +162,10 @@ Status TermiosSerial::read(common::ByteSpan dst, size_t& n) noexcept {
             m_counters.bytes_in += n;
             return Status::kOk;
         }
-        // 0 is "nothing yet" with VMIN=0; EIO is how a hung-up line or a closed pty peer reads.
-        if (got == 0 || errno == EAGAIN || errno == EWOULDBLOCK) return Status::kWouldBlock;
+        // With VMIN=0 a read of 0 means "nothing yet", but a hung-up tty (USB adapter pulled, pty
+        // master closed) also reads 0 for ever; only poll() tells the two apart.
+        if (got == 0) return hungUp() ? failIo("read", EIO) : Status::kWouldBlock;
+        if (errno == EAGAIN || errno == EWOULDBLOCK) return Status::kWouldBlock;
         if (errno != EINTR) return failIo("read", errno);
     }
     return Status::kWouldBlock;

@@ -47,6 +47,7 @@ public:
 private:
     common::Status configure(uint32_t baud) noexcept;
     common::Status failIo(const char* what, int err) noexcept;
+    bool hungUp() const noexcept;
 
     int m_fd = -1;
     uint32_t m_baud = 0;
