@@ -45,6 +45,7 @@ public:
     common::Status receive(common::ByteSpan dst, size_t& n) noexcept override;
 
     bool isOpen() const noexcept { return m_fd >= 0; }
+    int nativeHandle() const noexcept { return m_fd; }
     bool hasPeer() const noexcept { return m_hasPeer; }
     uint16_t localPort() const noexcept;
     uint16_t peerPort() const noexcept { return m_hasPeer ? ntohs(m_peer.sin_port) : uint16_t{0}; }
