@@ -1,7 +1,15 @@
 # firmware/: the cyclic executive, the App that owns every component, the composition roots.
-CORE_SRCS += firmware/Executive.cpp firmware/Log.cpp
+CORE_SRCS += firmware/Executive.cpp firmware/Log.cpp firmware/App.cpp \
+  firmware/tasks/SerialRxTask.cpp firmware/tasks/CameraTask.cpp firmware/tasks/FrameScanJob.cpp
 
 TEST_SUITES += executive_tests
 executive_tests_SRCS := test/TestMain.cpp firmware/test/ExecutiveTest.cpp \
-  firmware/test/JobSlicerTest.cpp firmware/test/JitterHistogramTest.cpp
+  firmware/test/JobSlicerTest.cpp firmware/test/JitterHistogramTest.cpp \
+  firmware/test/OptionsTest.cpp firmware/main/Options.cpp
 executive_tests_PORTABLE := 1
+
+CORE_SRCS += firmware/TimingReport.cpp
+
+# The composition root is an edge: it opens POSIX devices and may allocate before App::init().
+PROGRAMS += kestrel
+kestrel_SRCS := firmware/main/main.cpp firmware/main/Options.cpp firmware/main/LogFile.cpp

@@ -37,3 +37,20 @@ run-portable-tests:
 
 clean:
 	rm -rf build
+
+# Core = common/, firmware/ (less its composition roots in main/), vision/, guidance/,
+# mavlink_gen/ and the hal interfaces; tests, fuzzers, benches and tools are edges.
+CORE_DIRS := common firmware vision guidance mavlink_gen
+CORE_HEADERS = $(filter-out %/test/% %/fuzz/% %/bench/% firmware/main/%, \
+  $(shell find $(CORE_DIRS) -name '*.hpp' 2>/dev/null)) $(wildcard hal/*.hpp) \
+  $(shell find $(BUILD)/gen -name '*.hpp' 2>/dev/null)
+
+check: deps
+	@$(MAKE) --no-print-directory $(BUILD)/test/no_heap_tests $(CORE_LIB)
+	@pass=0; fail=0; \
+	step() { local what=$$1; shift; echo "== $$what"; if "$$@"; then pass=$$((pass+1)); else fail=$$((fail+1)); echo "   ^ FAILED: $$what"; fi; }; \
+	step "no heap after init" bash test/run_tests.sh "" $(BUILD)/test/no_heap_tests; \
+	step "banned constructs in the core" /usr/bin/python3 test/checks/banned_constructs.py $(CORE_SRCS) $(CORE_HEADERS); \
+	step "link check of the core archive" bash test/checks/link_check.sh $(NM) $(CORE_LIB); \
+	step "the checkers fail on violations" bash test/checks/self_test.sh $(CXX) $(NM) $(BUILD)/checks; \
+	echo "check: $$pass passed, $$fail failed"; [ $$fail -eq 0 ]

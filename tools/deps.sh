@@ -20,9 +20,15 @@ case "$what" in
 esac
 
 missing=()
+native=$(dpkg --print-architecture)
+installed() {  # a plain name means the native (or arch-all) package; name:arch means that arch
+  local name=${1%%:*} want=${1#*:}
+  [[ $1 == *:* ]] || want=$native
+  dpkg-query -W -f='${Status} ${Architecture}\n' "$name" 2>/dev/null |
+    grep -qE "^install ok installed ($want|all)$"
+}
 for p in "${pkgs[@]}"; do
-  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
-  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+  installed "$p" || missing+=("$p")
 done
 [[ ${#missing[@]} -eq 0 ]] && exit 0
 

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+namespace fw::cfg {
+
+// Largest camera frame the App accepts: 640x480 YUYV (the Pi Camera V2 default mode here).
+constexpr uint32_t kMaxFrameWidthPx = 640;
+constexpr uint32_t kMaxFrameHeightPx = 480;
+constexpr size_t kFrameBufferBytes = size_t{kMaxFrameWidthPx} * kMaxFrameHeightPx * 2;
+
+// MAVLink RX: bytes read from the autopilot port per minor frame, and the ring they wait in.
+// 921600 baud is ~920 bytes per 10 ms frame; read up to 2 KiB so a late frame catches up.
+constexpr size_t kSerialReadChunkBytes = 2048;
+constexpr size_t kRxRingBytes = 4096;
+
+// Detection job slice and its unit (rows per tile of the frame scan).
+constexpr uint32_t kDetectSliceUs = 4000;
+constexpr uint32_t kDetectTileRows = 16;
+
+}  // namespace fw::cfg

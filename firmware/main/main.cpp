@@ -1,0 +1,159 @@
+// SPDX-License-Identifier: MIT
+// Composition root of the onboard program (Pi and host): picks the backends the command line
+// names, builds the App on them, and runs the executive until told to stop. Everything here may
+// allocate (option handling, opening devices); App::init() is the line after which nothing does.
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <atomic>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+
+#include "firmware/App.hpp"
+#include "firmware/DatagramStream.hpp"
+#include "firmware/Log.hpp"
+#include "firmware/TimingReport.hpp"
+#include "firmware/main/LogFile.hpp"
+#include "firmware/main/Options.hpp"
+#include "hal/fake/BytePipe.hpp"
+#include "hal/fake/PatternCamera.hpp"
+#include "hal/linux/MonotonicClock.hpp"
+#include "hal/linux/TermiosSerial.hpp"
+#include "hal/linux/UdpLink.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+
+enum Exit : int { kExitOk = 0, kExitUsage = 2, kExitDevice = 3, kExitInit = 4 };
+
+// Backends live here as statics, as in any composition root; only the ones named are opened.
+hal::linux::MonotonicClock g_clock;
+hal::linux::TermiosSerial g_serial;
+hal::linux::UdpLink g_udp;
+fw::DatagramStream g_udpStream{g_udp};
+hal::fake::BytePipe<4096> g_fakeLink;
+hal::fake::PatternCamera g_fakeCamera{g_clock, 640, 480, 33333};
+
+void printLine(const char* line, void* context) { std::fprintf(static_cast<FILE*>(context), "%s\n", line); }
+
+hal::SerialPort* openLink(const fw::LinkSpec& spec) {
+    common::Status s = common::Status::kOk;
+    switch (spec.kind) {
+        case fw::LinkKind::kFake: return &g_fakeLink.endA();
+        case fw::LinkKind::kSerial:
+            s = g_serial.open(spec.path_or_host, spec.baud);
+            if (s == common::Status::kOk) return &g_serial;
+            std::fprintf(stderr, "kestrel: cannot open serial %s at %u baud: %s\n", spec.path_or_host,
+                         static_cast<unsigned>(spec.baud), g_serial.lastError());
+            return nullptr;
+        case fw::LinkKind::kUdpClient:
+            s = g_udp.openClient(spec.path_or_host, spec.port);
+            break;
+        case fw::LinkKind::kUdpServer:
+            s = g_udp.openBound(spec.port);
+            break;
+    }
+    if (s == common::Status::kOk) return &g_udpStream;
+    std::fprintf(stderr, "kestrel: cannot open UDP link: %s\n", g_udp.lastError());
+    return nullptr;
+}
+
+hal::Camera* openCamera(const fw::Options& o) {
+    switch (o.camera) {
+        case fw::CameraKind::kFake: return &g_fakeCamera;
+        case fw::CameraKind::kV4l2:
+        case fw::CameraKind::kVideo:
+        case fw::CameraKind::kSim: break;
+    }
+    std::fprintf(stderr, "kestrel: camera backend '%s' is not part of this build yet (use --camera fake)\n",
+                 o.camera == fw::CameraKind::kSim ? "sim" : (o.camera == fw::CameraKind::kVideo ? "video" : "v4l2"));
+    return nullptr;
+}
+
+void enterRealtime() {
+    sched_param sp{};
+    sp.sched_priority = 50;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
+        std::fprintf(stderr, "kestrel: SCHED_FIFO not permitted (%s); running with normal priority\n",
+                     std::strerror(errno));
+    }
+    if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+        std::fprintf(stderr, "kestrel: mlockall not permitted (%s); memory may be paged\n", std::strerror(errno));
+    }
+}
+
+bool writeReport(const fw::Executive& e, const char* path, double seconds) {
+    FILE* md = std::fopen(path, "w");
+    if (md == nullptr) {
+        std::fprintf(stderr, "kestrel: cannot write %s: %s\n", path, std::strerror(errno));
+        return false;
+    }
+    char label[128];
+    std::snprintf(label, sizeof label, "kestrel on fake HAL for %.1f s of the monotonic clock", seconds);
+    fw::writeTimingMarkdown(e, label, printLine, md);
+    std::fclose(md);
+    char csv_path[512];
+    std::snprintf(csv_path, sizeof csv_path, "%s.jitter.csv", path);
+    FILE* csv = std::fopen(csv_path, "w");
+    if (csv == nullptr) return false;
+    fw::writeJitterCsv(e, printLine, csv);
+    std::fclose(csv);
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    fw::Options opt;
+    const fw::ParseResult parsed = fw::parseOptions(argc, argv, opt);
+    if (!parsed.ok) {
+        std::fprintf(stderr, "kestrel: %s\n%s", parsed.error, fw::kUsage);
+        return kExitUsage;
+    }
+    if (opt.help) {
+        std::fputs(fw::kUsage, stdout);
+        return kExitOk;
+    }
+    if (!kestrel_main::openLog(opt.log_dir)) return kExitDevice;
+    fw::setLogSink(kestrel_main::logToStderrAndFile, nullptr);
+
+    hal::SerialPort* link = openLink(opt.mavlink);
+    hal::Camera* camera = openCamera(opt);
+    if (link == nullptr || camera == nullptr) return kExitDevice;
+    if (opt.accel == fw::AccelKind::kNcs2) {
+        fw::logLine(fw::Severity::kWarning, "accel: no NCS2 backend in this build; using the int8 CPU path");
+    }
+    if (opt.params_file != nullptr) {
+        fw::logLine(fw::Severity::kWarning, "params: %s not loaded: the parameter server is not in this build yet",
+                    opt.params_file);
+    }
+
+    static fw::App app(fw::AppHal{g_clock, *link, *camera});
+    if (app.init() != common::Status::kOk) return kExitInit;
+    if (opt.realtime_priority) enterRealtime();
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+
+    const uint64_t start_us = g_clock.nowUs();
+    const uint64_t run_us = static_cast<uint64_t>(opt.duration_s * 1e6);
+    while (!g_stop && (run_us == 0 || g_clock.nowUs() - start_us < run_us)) app.runFrame();
+
+    const double seconds = static_cast<double>(g_clock.nowUs() - start_us) / 1e6;
+    if (opt.print_timing) fw::writeTimingTable(app.executive(), printLine, stdout);
+    if (opt.print_budget) {
+        fw::PoolReport pools[fw::App::kPoolCount];
+        const size_t n = app.pools(pools);
+        std::printf("%-16s %10s %10s %8s\n", "pool", "capacity", "high_water", "refused");
+        for (size_t i = 0; i < n; ++i) {
+            std::printf("%-16s %10zu %10zu %8llu\n", pools[i].name, pools[i].capacity, pools[i].high_water,
+                        static_cast<unsigned long long>(pools[i].refused));
+        }
+    }
+    if (opt.timing_report != nullptr && !writeReport(app.executive(), opt.timing_report, seconds)) return kExitDevice;
+    kestrel_main::closeLog();
+    return kExitOk;
+}
