@@ -54,3 +54,26 @@ check: deps
 	step "link check of the core archive" bash test/checks/link_check.sh $(NM) $(CORE_LIB); \
 	step "the checkers fail on violations" bash test/checks/self_test.sh $(CXX) $(NM) $(BUILD)/checks; \
 	echo "check: $$pass passed, $$fail failed"; [ $$fail -eq 0 ]
+
+TIMING_SECONDS ?= 30
+timing-report: deps
+	@$(MAKE) --no-print-directory $(BUILD)/kestrel
+	@mkdir -p docs/timing
+	$(BUILD)/kestrel --mavlink fake --camera fake --duration-s $(TIMING_SECONDS) \
+	  --timing-report docs/timing/report.md --timing 2>/dev/null
+	/usr/bin/python3 tools/timing/plot_jitter.py docs/timing/report.md.jitter.csv docs/timing/jitter.png
+	@rm -f docs/timing/report.md.jitter.csv
+	@echo "timing-report: docs/timing/report.md and docs/timing/jitter.png"
+
+budget: deps deps-cross
+	@$(MAKE) --no-print-directory TARGET=host build/host/kestrel
+	@$(MAKE) --no-print-directory TARGET=armhf build/armhf/kestrel
+	@echo "== sections of the onboard binary (bytes)"
+	@printf '%-8s %10s %10s %10s\n' target .text .data .bss
+	@for t in host armhf; do \
+	  tool=size; [ $$t = armhf ] && tool=arm-linux-gnueabihf-size; \
+	  $$tool -A build/$$t/kestrel | awk -v t=$$t '$$1==".text"{x=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} \
+	    END{printf "%-8s %10d %10d %10d\n", t, x, d, b}'; \
+	done
+	@echo "== static pools after a 5 s run on fake HAL"
+	@build/host/kestrel --mavlink fake --camera fake --duration-s 5 --budget 2>/dev/null

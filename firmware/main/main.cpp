@@ -3,6 +3,7 @@
 // names, builds the App on them, and runs the executive until told to stop. Everything here may
 // allocate (option handling, opening devices); App::init() is the line after which nothing does.
 #include <sched.h>
+#include <sys/prctl.h>
 #include <sys/mman.h>
 
 #include <atomic>
@@ -134,6 +135,8 @@ int main(int argc, char** argv) {
 
     static fw::App app(fw::AppHal{g_clock, *link, *camera});
     if (app.init() != common::Status::kOk) return kExitInit;
+    // Linux's default 50 us timer slack would show up as start jitter on every frame.
+    prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
     if (opt.realtime_priority) enterRealtime();
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
