@@ -12,3 +12,7 @@ TEST_SUITES += hal_v4l2_tests
 hal_v4l2_tests_SRCS := test/TestMain.cpp hal/linux/test/FakeV4l2Device.cpp \
   hal/linux/test/V4l2FormatTest.cpp hal/linux/test/V4l2CameraTest.cpp
 hal_v4l2_tests_PORTABLE := 1
+
+# Bench bring-up tool: checks a camera or a serial port with these backends on the Pi.
+PROGRAMS += kestrel-hal-probe
+kestrel-hal-probe_SRCS := hal/linux/probe/HalProbeMain.cpp

@@ -28,12 +28,12 @@ TEST_GROUP(UdpLink) {
     uint8_t buf[64] = {};
     size_t n = 0;
 
-    void openServerAndClient(UdpLink & client) {
+    void openServerAndClient(UdpLink& client) {
         CHECK(server.openBound(0, "127.0.0.1") == Status::kOk);
         CHECK(server.localPort() != 0);
         CHECK(client.openClient("127.0.0.1", server.localPort()) == Status::kOk);
     }
-    Status receiveOn(UdpLink & link) {
+    Status receiveOn(UdpLink& link) {
         CHECK(waitReadable(link));
         return link.receive(common::ByteSpan(buf), n);
     }

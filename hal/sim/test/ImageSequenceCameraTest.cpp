@@ -20,7 +20,7 @@ TEST_GROUP(ImageSequenceCamera) {
         fb.capacity = sizeof out;
     }
     Image gray(int i) { return Image{px[i], 4, 2, 4, hal::PixelFormat::kGray8}; }
-    void addAll(ImageSequenceCamera & cam) {
+    void addAll(ImageSequenceCamera& cam) {
         for (int i = 0; i < 3; ++i) CHECK(cam.add(gray(i)) == Status::kOk);
     }
 };
