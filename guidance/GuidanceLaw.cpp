@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: MIT
+#include "guidance/GuidanceLaw.hpp"
+
+#include <cmath>
+
+namespace guidance {
+namespace {
+
+constexpr float kHeadOnMiss_m = 0.05f;  // below this the escape side is chosen, not measured
+
+float clampf(float v, float lo, float hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
+
+// Escape direction: away from the predicted closest-approach point, across the line of sight.
+Vec3f escapeDirection(const Vec3f& r_ca, const Vec3f& u_los, float heading_rad) noexcept {
+    Vec3f d = -(r_ca - u_los * r_ca.dot(u_los));
+    if (d.norm() >= kHeadOnMiss_m) return d.normalized();
+    // Dead head-on: no side is better, so break right (the rule of the air), across the LOS.
+    Vec3f right(-u_los.y(), u_los.x(), 0.0f);
+    if (right.norm() < 1e-3f) right = Vec3f(-std::sin(heading_rad), std::cos(heading_rad), 0.0f);
+    return right.normalized();
+}
+
+}  // namespace
+
+LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
+                   const LawParams& p) noexcept {
+    LawOutput out;
+    if (!m.valid || !m.range_valid) return out;
+    const PaperXyz d = paperXyzOf(m);
+    // Line 6: body-frame coordinates (x_b, y_b, z_b) = (z_D, x_D, y_D).
+    const float x_b = d.z_d;
+    const float y_b = d.x_d;
+    const float z_b = d.y_d;
+    const float phi = heading_deg * kPi / 180.0f;
+    const float s_x_min = -p.s_x;
+    const float s_x_max = p.s_x;
+    const float s_y_min = -p.s_y;
+    const float s_y_max = p.s_y;
+    const float x_i = m.centre_x;
+    const float y_i = m.centre_y;
+    float n = 0.0f;  // line 8: set_velocity_ned(0, 0, 0)
+    float e = 0.0f;
+    float dd = 0.0f;
+    if (!has_net) {
+        n = p.k1 * std::sin(phi) * x_b;
+        e = -p.k1 * std::cos(phi) * y_b;
+        dd = p.k2 * z_b;
+        out.paper_branches |= kBranchNoNet;
+    }
+    if (has_net && (x_i < s_x_min || x_i > s_x_max) && (y_i < s_y_min || y_i > s_y_max)) {
+        n = -p.k1 * std::sin(phi) * x_b;
+        e = p.k1 * std::cos(phi) * y_b;
+        dd = p.k_net * z_b;
+        out.paper_branches |= kBranchNetOutside;
+    }
+    if (has_net && (x_i > s_x_min || x_i < s_x_max)) {
+        n = 0.0f;
+        e = 0.0f;
+        dd = p.k_net * z_b;
+        out.paper_branches |= kBranchNetX;
+    }
+    if (has_net && (y_i > s_y_min || y_i < s_y_max)) {
+        n = -p.k1 * std::sin(phi) * x_b;
+        e = p.k1 * std::cos(phi) * y_b;
+        dd = 0.0f;
+        out.paper_branches |= kBranchNetY;
+    }
+    out.valid = true;
+    out.mode = has_net ? LawMode::kTrack : LawMode::kAvoid;
+    out.sp.v_ned_mps = Vec3f(n, e, dd);
+    out.sp.yaw_rad = phi;  // the paper commands velocity only; the heading is held
+    return out;
+}
+
+LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
+                   const LawParams& p) noexcept {
+    LawOutput out;
+    if (!t.valid || !(t.range_m > 1e-3f)) return out;
+    out.valid = true;
+    out.mode = LawMode::kAvoid;
+    out.sp.yaw_rad = azimuthOf(t.r_ned_m);  // keep the threat in the camera
+    const Vec3f u = t.r_ned_m / t.range_m;
+    const bool closing = t.r_ned_m.dot(t.v_rel_ned_mps) < 0.0f;
+    if (!closing) {
+        // Opening: hold the forward speed, stop any sideways or vertical drift.
+        const Vec3f fwd(std::cos(heading_rad), std::sin(heading_rad), 0.0f);
+        out.sp.v_ned_mps = fwd * v_own_ned_mps.dot(fwd);
+        return out;
+    }
+    // Closing: hold the current velocity (the escape so far is part of it), cap the speed
+    // toward the threat, and add what the miss distance still lacks.
+    Vec3f v = v_own_ned_mps;
+    const float toward = v.dot(u);
+    out.threat = t.tca_s <= p.avoid_horizon_s && t.miss_m < p.avoid_radius_m;
+    if (!out.threat) {
+        out.sp.v_ned_mps = v;
+        return out;
+    }
+    if (toward > p.avoid_closing_max_mps) v -= u * (toward - p.avoid_closing_max_mps);
+    const Vec3f r_ca = t.r_ned_m + t.v_rel_ned_mps * t.tca_s;
+    const Vec3f dir = escapeDirection(r_ca, u, heading_rad);
+    const float t_go = t.tca_s > p.min_time_to_go_s ? t.tca_s : p.min_time_to_go_s;
+    // Velocity change across the LOS that opens the miss to avoid_radius by t_go; k1 and k2
+    // scale its horizontal and vertical parts (urgency grows as t_go shrinks).
+    const float dv = (p.avoid_radius_m - t.miss_m) / t_go;
+    v += Vec3f(p.k1 * dv * dir.x(), p.k1 * dv * dir.y(), p.k2 * dv * dir.z());
+    out.sp.v_ned_mps = v;
+    return out;
+}
+
+LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) noexcept {
+    LawOutput out;
+    if (!t.valid || !(t.range_m > 1e-3f)) return out;
+    out.valid = true;
+    out.mode = LawMode::kTrack;
+    out.sp.yaw_rad = azimuthOf(t.r_ned_m);  // keep the target centred in the camera
+    const Vec3f u = t.r_ned_m / t.range_m;
+    // Parallel navigation (PN's ideal): match the target's velocity, which holds the LOS
+    // still, and close along the LOS at a speed scheduled on range down to the net distance.
+    const float v_app = clampf(p.k_net * (t.range_m - p.net_distance_m), p.approach_min_mps,
+                               p.approach_max_mps);
+    Vec3f corr = u * v_app;
+    const CameraMeasurement& m = t.last_meas;
+    if (m.valid) {
+        // Dead zone: a centred target needs no sideways or vertical correction (paper
+        // requirement 3); each axis of the image box releases its own correction.
+        const Mat3f r_bn = rotationBodyToNedByHeading(heading_rad).transpose();
+        Vec3f body = r_bn * corr;
+        const bool in_x = std::fabs(m.centre_x) <= p.s_x;
+        const bool in_y = std::fabs(m.centre_y) <= p.s_y;
+        if (in_x) body.y() = 0.0f;
+        if (in_y) body.z() = 0.0f;
+        out.dead_zone = in_x && in_y;
+        corr = r_bn.transpose() * body;
+    }
+    out.sp.v_ned_mps = t.v_target_ned_mps + corr;
+    return out;
+}
+
+LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
+                       bool has_net, const LawParams& p) noexcept {
+    return has_net ? trackLaw(t, heading_rad, p) : avoidLaw(t, v_own_ned_mps, heading_rad, p);
+}
+
+}  // namespace guidance

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+
+#include "guidance/Frames.hpp"
+#include "guidance/Params.hpp"
+#include "guidance/Tracker.hpp"
+
+namespace guidance {
+
+// A velocity setpoint in local NED with an absolute heading (SET_POSITION_TARGET_LOCAL_NED,
+// frame 1, type_mask 0x09C7).
+struct Setpoint {
+    Vec3f v_ned_mps = Vec3f::Zero();
+    float yaw_rad = 0.0f;
+};
+
+// Which lines of Algorithm 2 ran (bits), in the order the paper executes them.
+enum PaperBranch : uint8_t {
+    kBranchNoNet = 1u << 0,        // line 10: avoid
+    kBranchNetOutside = 1u << 1,   // line 13: target outside the box on both axes
+    kBranchNetX = 1u << 2,         // line 16: "(x_I > S_min OR x_I < S_max)", always true
+    kBranchNetY = 1u << 3,         // line 19: "(y_I > S_min OR y_I < S_max)", always true
+};
+
+enum class LawMode : uint8_t { kNone = 0, kAvoid, kTrack };
+
+struct LawOutput {
+    bool valid = false;
+    LawMode mode = LawMode::kNone;
+    Setpoint sp;
+    uint8_t paper_branches = 0;
+    bool threat = false;      // avoid: on a collision course inside the horizon
+    bool dead_zone = false;   // track: target centred, lateral/vertical corrections suppressed
+};
+
+// Algorithm 2 exactly as printed, on the raw detection (x_D, y_D, z_D) and the heading in
+// degrees; x_I, y_I are centre_modified. Branches overwrite each other in line order.
+LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
+                   const LawParams& p) noexcept;
+
+// Avoid: escape velocity out of the collision cone, away from the predicted closest-approach
+// point, scaled by urgency; forward speed held, closing speed capped.
+LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
+                   const LawParams& p) noexcept;
+
+// Track: parallel navigation toward the target with an approach speed scheduled on range down
+// to the net distance; the central S_x x S_y box suppresses lateral/vertical corrections.
+LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) noexcept;
+
+// The corrected profile's dispatcher: has_net -> track, no net -> avoid.
+LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
+                       bool has_net, const LawParams& p) noexcept;
+
+}  // namespace guidance

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+// The per-state logic of ModeManager (transitions, timers and requests live here; the stream,
+// the acks and the bookkeeping in ModeManager.cpp).
+#include "guidance/ModeManager.hpp"
+
+namespace guidance {
+namespace {
+
+uint64_t secondsToUs(float s) noexcept { return static_cast<uint64_t>(s * 1e6f + 0.5f); }
+
+bool engageableMode(const AutopilotState& ap) noexcept {
+    // kestrel only takes over from the autopilot's own automatic flight, never from a pilot
+    // or from RTL/LAND: whoever chose those has more authority than a detection.
+    return ap.main_mode == px4::kMainAuto &&
+           (ap.sub_mode == px4::kSubMission || ap.sub_mode == px4::kSubLoiter);
+}
+
+}  // namespace
+
+ModeOutput ModeManager::step(const ModeInput& in) noexcept {
+    ModeOutput out;
+    const bool unsafe = !in.ap.link_ok || !in.ap.armed || in.ap.landed;
+    if (unsafe) {
+        enter(GncState::kFailsafe, in, out);  // stop commanding: nothing streamed, nothing asked
+        return out;
+    }
+    if (m_state == GncState::kFailsafe) enter(GncState::kMission, in, out);
+    if (in.target_fresh) m_lastFreshUs = in.time_us;
+    if (!in.target_confirmed) m_lockout = false;  // lost: finding it again may engage
+    handleResult(in, out);
+    switch (m_state) {
+        case GncState::kMission: stepMission(in, out); break;
+        case GncState::kPreroll: stepPreroll(in, out); break;
+        case GncState::kAvoid:
+        case GncState::kTrack: stepCommanding(in, out); break;
+        case GncState::kReturn: stepReturn(in, out); break;
+        case GncState::kFailsafe: break;
+    }
+    return out;
+}
+
+void ModeManager::stepMission(const ModeInput& in, ModeOutput& out) noexcept {
+    // Engage on a fresh detection of a confirmed target, not on a track that only coasts.
+    if (in.target_confirmed && in.target_fresh && !m_lockout && engageableMode(in.ap)) {
+        enter(GncState::kPreroll, in, out);
+        stepPreroll(in, out);
+    }
+}
+
+void ModeManager::stepPreroll(const ModeInput& in, ModeOutput& out) noexcept {
+    if (!in.target_confirmed) {
+        enter(GncState::kMission, in, out);  // never got OFFBOARD: just stop streaming
+        return;
+    }
+    stream(in, holdSetpoint(in), out);
+    // PX4 needs the proof-of-life stream before it accepts OFFBOARD.
+    const uint32_t needed = static_cast<uint32_t>(m_p.preroll_s * m_p.stream_rate_hz + 0.5f);
+    const bool long_enough = in.time_us - m_enteredUs >= secondsToUs(m_p.preroll_s);
+    if (m_pending == ModeRequest::kNone && long_enough && m_sentInState >= needed &&
+        in.time_us >= m_retryAtUs) {
+        request(ModeRequest::kOffboard, out);
+    }
+}
+
+void ModeManager::stepCommanding(const ModeInput& in, ModeOutput& out) noexcept {
+    if (externalChange(in)) {
+        // A pilot or the GCS took the vehicle: stop at once, and stay out of this encounter.
+        emit(out, EventKind::kExternalModeChange, Severity::kWarning, in.ap.main_mode);
+        m_lockout = true;
+        enter(GncState::kMission, in, out);
+        return;
+    }
+    if (in.ap.main_mode == px4::kMainOffboard) m_seenOffboard = true;
+    if (m_netReleased && m_state == GncState::kTrack) {
+        emit(out, EventKind::kNetReleased, Severity::kNotice, 0);
+        enter(GncState::kAvoid, in, out);  // drops the held tracking manoeuvre too
+    } else if (m_state != lawState()) {
+        enter(lawState(), in, out);
+    }
+    m_netReleased = false;
+    if (!in.target_confirmed || in.time_us - m_lastFreshUs >= secondsToUs(m_tR_s)) {
+        enter(GncState::kReturn, in, out);
+        stepReturn(in, out);
+        return;
+    }
+    const LawMode expected = m_state == GncState::kTrack ? LawMode::kTrack : LawMode::kAvoid;
+    const bool law_ok = in.law.valid && in.law.mode == expected;
+    // T_D: a manoeuvre is held this long before a new law output may replace it.
+    if (law_ok && (!m_haveLatch || in.time_us - m_latchUs >= secondsToUs(m_p.t_d_s))) {
+        m_latched = in.law.sp;
+        m_latchUs = in.time_us;
+        m_haveLatch = true;
+    }
+    stream(in, m_haveLatch ? m_latched : holdSetpoint(in), out);
+}
+
+void ModeManager::stepReturn(const ModeInput& in, ModeOutput& out) noexcept {
+    if (in.ap.main_mode != px4::kMainOffboard && m_seenOffboard) {
+        const Px4Mode wanted = px4ModeOf(m_wanted);
+        const bool ours = in.ap.main_mode == wanted.main_mode && in.ap.sub_mode == wanted.sub_mode;
+        if (!ours) {
+            emit(out, EventKind::kExternalModeChange, Severity::kWarning, in.ap.main_mode);
+            m_lockout = true;
+        }
+        m_pending = ModeRequest::kNone;  // the ack, if it still comes, changes nothing
+        enter(GncState::kMission, in, out);
+        return;
+    }
+    if (in.ap.main_mode == px4::kMainOffboard) m_seenOffboard = true;
+    if (in.target_confirmed && in.target_fresh && m_pending == ModeRequest::kNone) {
+        enter(lawState(), in, out);  // still in OFFBOARD: back to work without a new preroll
+        stream(in, holdSetpoint(in), out);
+        return;
+    }
+    Setpoint hover;
+    hover.yaw_rad = in.ap.heading_rad;
+    stream(in, hover, out);  // keep the proof of life until PX4 has switched
+    if (m_pending == ModeRequest::kNone && in.time_us >= m_retryAtUs) request(m_wanted, out);
+}
+
+}  // namespace guidance

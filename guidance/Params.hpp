@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+namespace guidance {
+
+// Which implementation of the paper's algorithms runs. `paper` follows the text exactly (for
+// side-by-side comparison); `corrected` fixes the errors listed in docs/architecture.md.
+enum class Profile : uint8_t { kPaper = 0, kCorrected = 1 };
+
+constexpr size_t kClassCount = 3;  // rows of the class size table (small, medium, large UAV)
+constexpr size_t kTrackCapacity = 4;
+constexpr size_t kMaxMeasurementsPerScan = 8;
+
+// Pi Camera V2 geometry (62.2 deg x 48.8 deg full FOV) at the resolution boxes are measured in.
+struct CameraParams {
+    float width_px = 640.0f;
+    float height_px = 480.0f;
+    float hfov_deg = 62.2f;
+    float vfov_deg = 48.8f;
+    float cx_px = 320.0f;  // principal point (from calibration; the frame centre by default)
+    float cy_px = 240.0f;
+    float k1 = 0.0f;  // radial distortion, Brown model: r_d = r (1 + k1 r^2 + k2 r^4)
+    float k2 = 0.0f;
+    float mount_pitch_deg = 0.0f;  // camera tilt above the body x axis (positive up)
+    float mount_x_m = 0.0f;        // camera position in the body FRD frame
+    float mount_y_m = 0.0f;
+    float mount_z_m = 0.0f;
+};
+
+// Physical size of each detector class, the stadiametric "look-up table" of the paper.
+struct ClassSize {
+    float width_m;
+    float height_m;
+};
+
+struct PositioningParams {
+    float confidence_min = 0.7f;  // the paper's 70 % boundary
+    ClassSize class_size[kClassCount] = {{0.25f, 0.25f}, {0.35f, 0.35f}, {0.6f, 0.6f}};
+    float class_size_rel_sigma = 0.1f;  // spread of real airframes about the table value
+    float pixel_sigma_px = 1.5f;        // box edge noise of the detector
+    float clip_margin_px = 2.0f;        // a box edge this close to the frame edge is clipped
+    float paper_sigma_m = 1.0f;         // the paper gives no uncertainty; a nominal one for the filter
+};
+
+struct TrackerParams {
+    float accel_psd_m2ps3 = 4.0f;  // white-acceleration spectral density of the CV model
+    float gate_chi2 = 11.34f;      // chi-square(3) 99 % Mahalanobis gate
+    float init_speed_sigma_mps = 8.0f;
+    uint8_t confirm_m = 3;  // M hits ...
+    uint8_t confirm_n = 5;  // ... in the last N scans confirm a track
+};
+
+struct LawParams {
+    float k1 = 1.5f;     // lateral escape gain (avoid) / paper k1
+    float k2 = 1.5f;     // vertical escape gain (avoid) / paper k2
+    float k_net = 1.0f;  // approach-speed gain on range, 1/s (track) / paper k_net
+    float s_x = 0.4f;    // dead-zone half-width in centre_modified units (40 % of the frame)
+    float s_y = 0.4f;
+    float avoid_radius_m = 5.0f;       // miss distance the escape aims for
+    float avoid_horizon_s = 6.0f;      // threats further in the future than this are ignored
+    float avoid_closing_max_mps = 2.0f;  // own speed toward the threat is reduced to this
+    float min_time_to_go_s = 0.2f;     // urgency saturates here
+    float net_distance_m = 1.0f;       // net capture distance
+    float approach_min_mps = 0.8f;
+    float approach_max_mps = 4.0f;
+};
+
+struct LimitParams {
+    float speed_max_mps = 5.0f;
+    float accel_max_mps2 = 5.0f;
+    float alt_floor_m = 2.0f;  // altitude above the local origin (-down)
+    float alt_ceiling_m = 60.0f;
+    float fence_north_min_m = -200.0f;
+    float fence_north_max_m = 200.0f;
+    float fence_east_min_m = -200.0f;
+    float fence_east_max_m = 200.0f;
+    float lookahead_s = 1.0f;  // a setpoint may not reach a boundary sooner than this
+};
+
+struct ModeParams {
+    float stream_rate_hz = 20.0f;
+    float preroll_s = 0.3f;
+    float t_d_s = 0.2f;  // paper T_D: a manoeuvre is held this long before a new one replaces it
+    float retry_initial_s = 0.5f;
+    float retry_max_s = 4.0f;
+    float mode_confirm_s = 1.5f;  // heartbeat may lag an accepted mode change this long
+};
+
+struct Params {
+    Profile profile = Profile::kCorrected;
+    bool has_net = false;
+    // Paper t_R, one value for both users: the tracker coasts a track this long without an
+    // update before deleting it, and the mode manager returns to the mission after this long
+    // without a fresh detection of a confirmed target.
+    float t_r_s = 2.0f;
+    CameraParams camera;
+    PositioningParams positioning;
+    TrackerParams tracker;
+    LawParams law;
+    LimitParams limits;
+    ModeParams mode;
+};
+
+// Result of validate(): ok, or the name of the first value out of range (the parameter
+// server refuses the set and reports the name).
+struct ParamCheck {
+    bool ok;
+    const char* bad_name;
+};
+
+[[nodiscard]] ParamCheck validate(const Params& p) noexcept;
+
+}  // namespace guidance

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: MIT
+#include "guidance/SafetyLimits.hpp"
+
+#include <cmath>
+
+namespace guidance {
+namespace {
+
+// Velocity bound on one axis so that position x stays within [lo, hi] for tau seconds.
+float axisLimit(float v, float x, float lo, float hi, float tau, bool& hit_lo, bool& hit_hi) noexcept {
+    const float v_min = (lo - x) / tau;
+    const float v_max = (hi - x) / tau;
+    if (v < v_min) {
+        hit_lo = true;
+        return v_min;
+    }
+    if (v > v_max) {
+        hit_hi = true;
+        return v_max;
+    }
+    return v;
+}
+
+}  // namespace
+
+void SafetyLimits::reset(const Vec3f& v_start_ned_mps) noexcept {
+    m_last = v_start_ned_mps.allFinite() ? v_start_ned_mps : Vec3f::Zero();
+    const float speed = m_last.norm();
+    if (speed > m_p.speed_max_mps) m_last *= m_p.speed_max_mps / speed;
+}
+
+Vec3f SafetyLimits::boxLimit(const Vec3f& v, const Vec3f& p_ned_m, uint8_t& flags) const noexcept {
+    const float tau = m_p.lookahead_s;
+    Vec3f out = v;
+    bool lo = false;
+    bool hi = false;
+    out.x() = axisLimit(v.x(), p_ned_m.x(), m_p.fence_north_min_m, m_p.fence_north_max_m, tau, lo, hi);
+    out.y() = axisLimit(v.y(), p_ned_m.y(), m_p.fence_east_min_m, m_p.fence_east_max_m, tau, lo, hi);
+    if (lo || hi) flags |= kLimitFence;
+    // Down axis: the band in "down" is [-ceiling, -floor].
+    bool up_hit = false;
+    bool down_hit = false;
+    out.z() = axisLimit(v.z(), p_ned_m.z(), -m_p.alt_ceiling_m, -m_p.alt_floor_m, tau, up_hit,
+                        down_hit);
+    if (up_hit) flags |= kLimitCeiling;
+    if (down_hit) flags |= kLimitFloor;
+    return out;
+}
+
+Setpoint SafetyLimits::apply(const Setpoint& in, const Vec3f& p_ned_m, float dt_s,
+                             uint8_t& flags) noexcept {
+    flags = 0;
+    Setpoint out = in;
+    if (!in.v_ned_mps.allFinite() || !std::isfinite(in.yaw_rad) || !p_ned_m.allFinite()) {
+        // Nothing trustworthy to fly: brake toward a hover, within the rate limit below.
+        flags |= kLimitNonFinite;
+        out.v_ned_mps = Vec3f::Zero();
+        if (!std::isfinite(in.yaw_rad)) out.yaw_rad = 0.0f;
+    } else {
+        out.v_ned_mps = boxLimit(in.v_ned_mps, p_ned_m, flags);
+    }
+    const float speed = out.v_ned_mps.norm();
+    if (speed > m_p.speed_max_mps) {
+        out.v_ned_mps *= m_p.speed_max_mps / speed;
+        flags |= kLimitSpeed;
+    }
+    const float dt = (std::isfinite(dt_s) && dt_s > 0.0f) ? dt_s : 0.0f;
+    const float step_max = m_p.accel_max_mps2 * dt;
+    const Vec3f step = out.v_ned_mps - m_last;
+    const float step_len = step.norm();
+    if (step_len > step_max) {
+        out.v_ned_mps = m_last + step * (step_max / step_len);
+        flags |= kLimitAccel;
+    }
+    m_last = out.v_ned_mps;
+    for (size_t i = 0; i < kLimitFlagCount; ++i) {
+        if ((flags >> i) & 1u) ++m_counts[i];
+    }
+    return out;
+}
+
+}  // namespace guidance

@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+#include "guidance/TargetPositioning.hpp"
+
+#include <cmath>
+
+namespace guidance {
+namespace {
+
+// Algorithm 1 lines 6-8, shared by both profiles (the dead-zone box uses centre_modified).
+void fillCentre(const BoxDetection& box, float w_i, float h_i, CameraMeasurement& m) noexcept {
+    const float x_min = box.x_min * w_i;
+    const float x_max = box.x_max * w_i;
+    const float y_min = box.y_min * h_i;
+    const float y_max = box.y_max * h_i;
+    const float centre_x = x_min + (x_max - x_min) / 2.0f;
+    const float centre_y = y_min + (y_max - y_min) / 2.0f;
+    m.centre_x = 2.0f / w_i * (centre_x - w_i / 2.0f);
+    m.centre_y = 2.0f / h_i * (h_i / 2.0f - centre_y);
+    m.size = (x_max - x_min) * (y_max - y_min) / (w_i * h_i);
+    m.class_id = box.class_id;
+}
+
+bool boxUsable(const BoxDetection& box, float confidence_min) noexcept {
+    return std::isfinite(box.x_min) && std::isfinite(box.x_max) && std::isfinite(box.y_min) &&
+           std::isfinite(box.y_max) && box.x_max > box.x_min && box.y_max > box.y_min &&
+           box.confidence > confidence_min;
+}
+
+}  // namespace
+
+float paperDepthLaw(float size) noexcept {
+    // Lines 10-18 as printed, including the overlap of the last piece with "size < 0.5".
+    float z_d = 0.0f;
+    if (size <= 0.04f) z_d = -120.0f * size + 7.2f;
+    if (0.04f < size && size <= 0.4f) z_d = -3.42f * size + 2.2f;
+    if (size > 0.4f) z_d = -3.25f * size + 0.5f;
+    return z_d;
+}
+
+CameraMeasurement positionPaper(const BoxDetection& box, const CameraParams& cam,
+                                const PositioningParams& p) noexcept {
+    CameraMeasurement m;
+    if (!boxUsable(box, p.confidence_min)) return m;
+    fillCentre(box, cam.width_px, cam.height_px, m);
+    if (!(m.size < 0.5f)) return m;  // the paper computes no position for large boxes
+    const float z_d = paperDepthLaw(m.size);
+    const float x_d = std::tan(m.centre_x * 31.1f * kPi / 180.0f) * z_d;
+    const float y_d = std::tan(m.centre_y * 24.4f * kPi / 180.0f) * z_d;
+    m.valid = true;
+    m.range_valid = true;
+    m.p_cam_m = Vec3f(x_d, -y_d, z_d);
+    m.range_m = m.p_cam_m.norm();
+    m.sigma_range_m = p.paper_sigma_m;
+    m.cov_cam_m2 = Mat3f::Identity() * (p.paper_sigma_m * p.paper_sigma_m);
+    m.azimuth_rad = std::atan2(x_d, z_d);
+    m.elevation_rad = std::atan2(y_d, z_d);
+    return m;
+}
+
+CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& cam,
+                                    const PositioningParams& p) noexcept {
+    CameraMeasurement m;
+    if (!boxUsable(box, p.confidence_min) || box.class_id >= kClassCount) return m;
+    fillCentre(box, cam.width(), cam.height(), m);
+    const float u0 = box.x_min * cam.width();
+    const float u1 = box.x_max * cam.width();
+    const float v0 = box.y_min * cam.height();
+    const float v1 = box.y_max * cam.height();
+    const float uc = 0.5f * (u0 + u1);
+    const float vc = 0.5f * (v0 + v1);
+    // Undistort the edge midpoints: a distorted box's edges bow, its midpoints do not move
+    // along the edge, so they carry the angular width and height.
+    const float a0 = cam.normalise(u0, vc).x();
+    const float a1 = cam.normalise(u1, vc).x();
+    const float b0 = cam.normalise(uc, v0).y();
+    const float b1 = cam.normalise(uc, v1).y();
+    const Vec2f c = cam.normalise(uc, vc);
+    const Vec3f ray(c.x(), c.y(), 1.0f);
+    m.azimuth_rad = std::atan(c.x());
+    m.elevation_rad = std::atan(-c.y() / std::sqrt(1.0f + c.x() * c.x()));
+    const float margin = p.clip_margin_px;
+    m.clipped = u0 <= margin || v0 <= margin || u1 >= cam.width() - margin ||
+                v1 >= cam.height() - margin;
+    m.valid = true;
+    if (m.clipped) {
+        m.p_cam_m = ray.normalized();
+        return m;
+    }
+    const ClassSize& cls = p.class_size[box.class_id];
+    const float w_n = a1 - a0;
+    const float h_n = b1 - b0;
+    // Fronto-parallel target of width W at depth z subtends W / z in normalised units; the
+    // area form uses both sides: z = sqrt(W H / (w h)), i.e. range ~ 1 / sqrt(area).
+    const float z = std::sqrt(cls.width_m * cls.height_m / (w_n * h_n));
+    m.p_cam_m = ray * z;
+    m.range_valid = true;
+    m.range_m = m.p_cam_m.norm();
+    // dz/z = -(dw/w + dh/h)/2 plus the class-size spread; edge noise is sigma_px per edge, so
+    // sqrt(2) sigma_px on each side length. It grows with range twice: z and 1/w both grow.
+    const float sw = 1.41421356f * p.pixel_sigma_px / (w_n * cam.fx());
+    const float sh = 1.41421356f * p.pixel_sigma_px / (h_n * cam.fy());
+    const float rel = std::sqrt(p.class_size_rel_sigma * p.class_size_rel_sigma +
+                                0.25f * (sw * sw + sh * sh));
+    const float sigma_z = rel * z;
+    const float sigma_ang = p.pixel_sigma_px / (0.5f * (cam.fx() + cam.fy()));
+    // p = z (a, b, 1): range error acts along the ray, centre noise across it.
+    m.cov_cam_m2 = ray * ray.transpose() * (sigma_z * sigma_z);
+    m.cov_cam_m2(0, 0) += z * z * sigma_ang * sigma_ang;
+    m.cov_cam_m2(1, 1) += z * z * sigma_ang * sigma_ang;
+    m.sigma_range_m = sigma_z * ray.norm();
+    return m;
+}
+
+}  // namespace guidance

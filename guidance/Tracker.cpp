@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: MIT
+#include "guidance/Tracker.hpp"
+
+#include <cmath>
+
+namespace guidance {
+namespace {
+
+constexpr float kUsToS = 1e-6f;
+constexpr float kBearingOnlyRangeFrac = 0.5f;  // range spread of a clipped-box pseudo-measurement
+
+uint8_t popcount16(uint16_t v) noexcept {
+    uint8_t n = 0;
+    for (; v != 0; v = static_cast<uint16_t>(v & (v - 1u))) ++n;
+    return n;
+}
+
+}  // namespace
+
+void closestApproach(const Vec3f& r_m, const Vec3f& v_mps, float& tca_s, float& miss_m) noexcept {
+    const float vv = v_mps.squaredNorm();
+    float t = 0.0f;
+    if (vv > 1e-6f) t = -r_m.dot(v_mps) / vv;
+    if (t < 0.0f) t = 0.0f;  // opening: the closest point is now
+    tca_s = t;
+    miss_m = (r_m + v_mps * t).norm();
+}
+
+Tracker::Tracker(const TrackerParams& p, const CameraParams& cam, float t_r_s) noexcept
+    : m_p(p),
+      m_rCamToBody(rotationCameraToBody(degToRad(cam.mount_pitch_deg))),
+      m_camOffsetBody(cam.mount_x_m, cam.mount_y_m, cam.mount_z_m),
+      m_tR_us(t_r_s * 1e6f) {}
+
+void Tracker::reset() noexcept {
+    for (Track& t : m_tracks) t = Track{};
+}
+
+void Tracker::measurementToNed(const CameraMeasurement& m, const VehicleState& veh, Vec3f& z_ned,
+                               Mat3f& r_ned) const noexcept {
+    const Mat3f r_nb = veh.q_body_to_ned.toRotationMatrix();
+    const Mat3f r_nc = r_nb * m_rCamToBody;
+    z_ned = veh.p_ned_m + r_nb * (m_rCamToBody * m.p_cam_m + m_camOffsetBody);
+    r_ned = r_nc * m.cov_cam_m2 * r_nc.transpose();
+}
+
+bool Tracker::bearingOnlyToNed(const Track& t, const CameraMeasurement& m, const VehicleState& veh,
+                               Vec3f& z_ned, Mat3f& r_ned) const noexcept {
+    // A clipped box keeps its bearing: place it at the track's predicted range along the ray,
+    // with a wide spread along the ray so only the bearing really informs the filter.
+    const Mat3f r_nb = veh.q_body_to_ned.toRotationMatrix();
+    const Mat3f r_nc = r_nb * m_rCamToBody;
+    const Vec3f cam_ned = veh.p_ned_m + r_nb * m_camOffsetBody;
+    const float range = (t.x.head<3>() - cam_ned).norm();
+    if (!(range > 0.1f)) return false;
+    const Vec3f u = (r_nc * m.p_cam_m).normalized();
+    z_ned = cam_ned + u * range;
+    const float s_along = kBearingOnlyRangeFrac * range;
+    const float s_across = 0.02f * range;  // about a degree: the box centre is still there
+    r_ned = Mat3f::Identity() * (s_across * s_across) +
+            u * u.transpose() * (s_along * s_along - s_across * s_across);
+    return true;
+}
+
+void Tracker::predict(Track& t, uint64_t time_us) const noexcept {
+    if (time_us <= t.time_us) return;
+    const float dt = static_cast<float>(time_us - t.time_us) * kUsToS;
+    Mat6f f = Mat6f::Identity();
+    f.block<3, 3>(0, 3) = Mat3f::Identity() * dt;
+    const float q = m_p.accel_psd_m2ps3;
+    Mat6f qm = Mat6f::Zero();
+    qm.block<3, 3>(0, 0) = Mat3f::Identity() * (q * dt * dt * dt / 3.0f);
+    qm.block<3, 3>(0, 3) = Mat3f::Identity() * (q * dt * dt / 2.0f);
+    qm.block<3, 3>(3, 0) = Mat3f::Identity() * (q * dt * dt / 2.0f);
+    qm.block<3, 3>(3, 3) = Mat3f::Identity() * (q * dt);
+    t.x = f * t.x;
+    t.p = f * t.p * f.transpose() + qm;
+    t.time_us = time_us;
+}
+
+bool Tracker::mahalanobis(const Track& t, const Vec3f& z, const Mat3f& r, float& d2) const noexcept {
+    const Mat3f s = t.p.block<3, 3>(0, 0) + r;
+    const Eigen::LLT<Mat3f> llt(s);
+    if (llt.info() != Eigen::Success) return false;
+    const Vec3f y = z - t.x.head<3>();
+    d2 = y.dot(llt.solve(y));
+    return std::isfinite(d2);
+}
+
+void Tracker::update(Track& t, const Vec3f& z, const Mat3f& r) const noexcept {
+    const Mat3f s = t.p.block<3, 3>(0, 0) + r;
+    const Eigen::Matrix<float, 6, 3> pht = t.p.block<6, 3>(0, 0);
+    const Eigen::Matrix<float, 6, 3> k = pht * s.inverse();
+    t.x += k * (z - t.x.head<3>());
+    // Joseph form keeps P symmetric positive definite in float.
+    Eigen::Matrix<float, 3, 6> h = Eigen::Matrix<float, 3, 6>::Zero();
+    h.block<3, 3>(0, 0) = Mat3f::Identity();
+    const Mat6f ikh = Mat6f::Identity() - k * h;
+    t.p = ikh * t.p * ikh.transpose() + k * r * k.transpose();
+}
+
+void Tracker::associate(const VehicleState& veh, common::Span<const CameraMeasurement> meas,
+                        bool (&used)[kMaxMeasurementsPerScan]) noexcept {
+    Vec3f z[kMaxMeasurementsPerScan];
+    Mat3f r[kMaxMeasurementsPerScan];
+    bool track_done[kTrackCapacity] = {};
+    const size_t n = meas.size() < kMaxMeasurementsPerScan ? meas.size() : kMaxMeasurementsPerScan;
+    // Greedy global nearest neighbour: the closest gated pair first, until none is left.
+    for (size_t round = 0; round < kTrackCapacity; ++round) {
+        float best = m_p.gate_chi2;
+        size_t bi = kTrackCapacity;
+        size_t bj = 0;
+        for (size_t i = 0; i < kTrackCapacity; ++i) {
+            if (track_done[i] || m_tracks[i].status == TrackStatus::kFree) continue;
+            for (size_t j = 0; j < n; ++j) {
+                if (used[j] || !meas[j].valid) continue;
+                Vec3f zj;
+                Mat3f rj;
+                if (meas[j].range_valid) {
+                    measurementToNed(meas[j], veh, zj, rj);
+                } else if (!bearingOnlyToNed(m_tracks[i], meas[j], veh, zj, rj)) {
+                    continue;
+                }
+                float d2 = 0.0f;
+                if (mahalanobis(m_tracks[i], zj, rj, d2) && d2 <= best) {
+                    best = d2;
+                    bi = i;
+                    bj = j;
+                    z[j] = zj;
+                    r[j] = rj;
+                }
+            }
+        }
+        if (bi == kTrackCapacity) break;
+        Track& t = m_tracks[bi];
+        update(t, z[bj], r[bj]);
+        t.last_update_us = veh.time_us;
+        t.updated_last_scan = true;
+        t.history = static_cast<uint16_t>(t.history | 1u);
+        t.last_meas = meas[bj];
+        track_done[bi] = true;
+        used[bj] = true;
+    }
+}
+
+void Tracker::spawn(const VehicleState& veh, const CameraMeasurement& m) noexcept {
+    for (Track& t : m_tracks) {
+        if (t.status != TrackStatus::kFree) continue;
+        Vec3f z;
+        Mat3f r;
+        measurementToNed(m, veh, z, r);
+        t = Track{};
+        t.status = TrackStatus::kTentative;
+        t.id = m_nextId++;
+        t.x.head<3>() = z;
+        t.p.block<3, 3>(0, 0) = r;
+        t.p.block<3, 3>(3, 3) =
+            Mat3f::Identity() * (m_p.init_speed_sigma_mps * m_p.init_speed_sigma_mps);
+        t.time_us = veh.time_us;
+        t.last_update_us = veh.time_us;
+        t.history = 1u;
+        t.scans = 1;
+        t.updated_last_scan = true;
+        t.last_meas = m;
+        return;
+    }
+    ++m_rejectedFull;
+}
+
+void Tracker::manage(uint64_t time_us) noexcept {
+    const uint16_t window = static_cast<uint16_t>((1u << m_p.confirm_n) - 1u);
+    for (Track& t : m_tracks) {
+        if (t.status == TrackStatus::kFree) continue;
+        const uint8_t hits = popcount16(static_cast<uint16_t>(t.history & window));
+        const uint8_t seen = t.scans < m_p.confirm_n ? t.scans : m_p.confirm_n;
+        if (t.status == TrackStatus::kTentative) {
+            if (hits >= m_p.confirm_m) {
+                t.status = TrackStatus::kConfirmed;
+            } else if (hits + (m_p.confirm_n - seen) < m_p.confirm_m) {
+                t = Track{};  // can no longer reach M of N
+                ++m_deleted;
+                continue;
+            }
+        }
+        if (static_cast<float>(time_us - t.last_update_us) > m_tR_us) {
+            t = Track{};  // coasted for t_R without an update
+            ++m_deleted;
+        }
+    }
+}
+
+void Tracker::step(const VehicleState& veh, common::Span<const CameraMeasurement> meas) noexcept {
+    for (Track& t : m_tracks) {
+        if (t.status == TrackStatus::kFree) continue;
+        predict(t, veh.time_us);
+        t.history = static_cast<uint16_t>(t.history << 1u);
+        if (t.scans < 255) ++t.scans;
+        t.updated_last_scan = false;
+    }
+    bool used[kMaxMeasurementsPerScan] = {};
+    associate(veh, meas, used);
+    const size_t n = meas.size() < kMaxMeasurementsPerScan ? meas.size() : kMaxMeasurementsPerScan;
+    for (size_t j = 0; j < n; ++j) {
+        if (used[j] || !meas[j].valid) continue;
+        if (!meas[j].range_valid) continue;  // a bearing alone cannot start a track
+        bool gated = false;
+        for (const Track& t : m_tracks) gated = gated || t.status != TrackStatus::kFree;
+        if (gated) ++m_gatedOut;
+        spawn(veh, meas[j]);
+    }
+    manage(veh.time_us);
+}
+
+size_t Tracker::confirmedCount() const noexcept {
+    size_t n = 0;
+    for (const Track& t : m_tracks) n += t.status == TrackStatus::kConfirmed ? 1u : 0u;
+    return n;
+}
+
+TargetState Tracker::stateOf(const Track& t, const VehicleState& veh) const noexcept {
+    TargetState s;
+    if (t.status == TrackStatus::kFree) return s;
+    Track pred = t;
+    predict(pred, veh.time_us);
+    s.valid = true;
+    s.id = t.id;
+    s.fresh = t.updated_last_scan;
+    s.r_ned_m = pred.x.head<3>() - veh.p_ned_m;
+    s.v_target_ned_mps = pred.x.tail<3>();
+    s.v_rel_ned_mps = s.v_target_ned_mps - veh.v_ned_mps;
+    s.range_m = s.r_ned_m.norm();
+    closestApproach(s.r_ned_m, s.v_rel_ned_mps, s.tca_s, s.miss_m);
+    s.last_meas = t.last_meas;
+    return s;
+}
+
+TargetState Tracker::primary(const VehicleState& veh) const noexcept {
+    TargetState best;
+    for (const Track& t : m_tracks) {
+        if (t.status != TrackStatus::kConfirmed) continue;
+        const TargetState s = stateOf(t, veh);
+        if (!best.valid || s.range_m < best.range_m) best = s;
+    }
+    return best;
+}
+
+}  // namespace guidance

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+
+#include "common/Span.hpp"
+#include "guidance/Frames.hpp"
+#include "guidance/Params.hpp"
+#include "guidance/TargetPositioning.hpp"
+
+namespace guidance {
+
+using Vec6f = Eigen::Matrix<float, 6, 1>;
+using Mat6f = Eigen::Matrix<float, 6, 6>;
+
+// What the tracker needs of the vehicle at the time of a frame (from PX4 telemetry).
+struct VehicleState {
+    uint64_t time_us = 0;
+    Vec3f p_ned_m = Vec3f::Zero();
+    Vec3f v_ned_mps = Vec3f::Zero();
+    Quatf q_body_to_ned = Quatf::Identity();
+};
+
+enum class TrackStatus : uint8_t { kFree = 0, kTentative, kConfirmed };
+
+// One target: constant-velocity Kalman filter on its absolute NED position and velocity.
+struct Track {
+    TrackStatus status = TrackStatus::kFree;
+    uint16_t id = 0;
+    Vec6f x = Vec6f::Zero();  // p_ned_m (0..2), v_ned_mps (3..5)
+    Mat6f p = Mat6f::Identity();
+    uint64_t time_us = 0;         // time x refers to
+    uint64_t last_update_us = 0;  // last measurement that updated it
+    uint16_t history = 0;         // hit bits of the last scans, newest in bit 0
+    uint8_t scans = 0;            // scans seen since birth (saturating)
+    bool updated_last_scan = false;
+    CameraMeasurement last_meas;  // for the image-plane parts of the laws
+};
+
+// Relative state of a track seen from the vehicle, and its closest approach.
+struct TargetState {
+    bool valid = false;
+    uint16_t id = 0;
+    bool fresh = false;  // updated by the latest scan
+    Vec3f r_ned_m = Vec3f::Zero();     // target - vehicle
+    Vec3f v_rel_ned_mps = Vec3f::Zero();  // target - vehicle
+    Vec3f v_target_ned_mps = Vec3f::Zero();
+    float range_m = 0.0f;
+    float tca_s = 0.0f;   // time to closest approach, 0 when opening
+    float miss_m = 0.0f;  // predicted miss distance
+    CameraMeasurement last_meas;
+};
+
+// Closest approach of a relative position and velocity: t* = -r.v / |v|^2 (not before now).
+void closestApproach(const Vec3f& r_m, const Vec3f& v_mps, float& tca_s, float& miss_m) noexcept;
+
+// Fixed-capacity multi-target tracker: Mahalanobis gating, nearest-neighbour association,
+// M-of-N confirmation, coasting up to t_R, then deletion.
+class Tracker {
+public:
+    Tracker(const TrackerParams& p, const CameraParams& cam, float t_r_s) noexcept;
+
+    void reset() noexcept;
+    // One detection scan (a processed frame, with or without detections) at veh.time_us.
+    void step(const VehicleState& veh, common::Span<const CameraMeasurement> meas) noexcept;
+
+    // Nearest confirmed track, predicted to the vehicle's time; invalid when none.
+    TargetState primary(const VehicleState& veh) const noexcept;
+    TargetState stateOf(const Track& t, const VehicleState& veh) const noexcept;
+
+    const Track& track(size_t i) const noexcept { return m_tracks[i]; }
+    size_t confirmedCount() const noexcept;
+    uint32_t gatedOut() const noexcept { return m_gatedOut; }
+    uint32_t rejectedFull() const noexcept { return m_rejectedFull; }
+    uint32_t deleted() const noexcept { return m_deleted; }
+
+    // Camera measurement -> NED position and covariance through attitude, mount and offset.
+    void measurementToNed(const CameraMeasurement& m, const VehicleState& veh, Vec3f& z_ned,
+                          Mat3f& r_ned) const noexcept;
+
+private:
+    void predict(Track& t, uint64_t time_us) const noexcept;
+    void update(Track& t, const Vec3f& z, const Mat3f& r) const noexcept;
+    bool mahalanobis(const Track& t, const Vec3f& z, const Mat3f& r, float& d2) const noexcept;
+    void associate(const VehicleState& veh, common::Span<const CameraMeasurement> meas,
+                   bool (&used)[kMaxMeasurementsPerScan]) noexcept;
+    void spawn(const VehicleState& veh, const CameraMeasurement& m) noexcept;
+    void manage(uint64_t time_us) noexcept;
+    bool bearingOnlyToNed(const Track& t, const CameraMeasurement& m, const VehicleState& veh,
+                          Vec3f& z_ned, Mat3f& r_ned) const noexcept;
+
+    TrackerParams m_p;
+    Mat3f m_rCamToBody;
+    Vec3f m_camOffsetBody;
+    float m_tR_us;
+    Track m_tracks[kTrackCapacity];
+    uint16_t m_nextId = 1;
+    uint32_t m_gatedOut = 0;
+    uint32_t m_rejectedFull = 0;
+    uint32_t m_deleted = 0;
+};
+
+}  // namespace guidance

@@ -1,0 +1,349 @@
+// SPDX-License-Identifier: MIT
+#include <cstdint>
+#include <cstring>
+
+#include "guidance/ModeManager.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+using namespace guidance;
+
+namespace {
+
+constexpr uint64_t kStepUs = 10000;  // the manager runs at 100 Hz here; it streams at 20 Hz
+
+// A flying vehicle on its mission, a target and an avoidance law output.
+struct Harness {
+    Params params;
+    ModeManager mm;
+    ModeInput in;
+    uint32_t streamed = 0;
+    uint32_t requests = 0;
+    ModeOutput last;
+
+    explicit Harness(bool has_net = false) : params(makeParams(has_net)), mm(params) {
+        in.ap.link_ok = true;
+        in.ap.armed = true;
+        in.ap.landed = false;
+        setMode(px4::kMainAuto, px4::kSubMission);
+        in.ap.p_ned_m = Vec3f(0.0f, 0.0f, -20.0f);
+        in.law.valid = true;
+        in.law.mode = has_net ? LawMode::kTrack : LawMode::kAvoid;
+        in.law.sp.v_ned_mps = Vec3f(0.0f, 2.0f, 0.0f);
+    }
+    static Params makeParams(bool has_net) {
+        Params p;
+        p.has_net = has_net;
+        return p;
+    }
+    void setMode(uint8_t main_mode, uint8_t sub_mode) {
+        in.ap.main_mode = main_mode;
+        in.ap.sub_mode = sub_mode;
+    }
+    // One step; cmd_result is delivered with it and then cleared.
+    ModeOutput step(CommandResult r = CommandResult::kNone) {
+        in.cmd_result = r;
+        last = mm.step(in);
+        in.cmd_result = CommandResult::kNone;
+        in.time_us += kStepUs;
+        if (last.stream) ++streamed;
+        if (last.request != ModeRequest::kNone) ++requests;
+        return last;
+    }
+    // Run until the manager asks for a mode (or give up after max_steps).
+    bool runUntilRequest(int max_steps) {
+        for (int i = 0; i < max_steps; ++i) {
+            if (step().request != ModeRequest::kNone) return true;
+        }
+        return false;
+    }
+    void see(bool fresh = true) {
+        in.target_confirmed = true;
+        in.target_fresh = fresh;
+    }
+    void lose() {
+        in.target_confirmed = false;
+        in.target_fresh = false;
+    }
+    // Confirmed target -> PREROLL -> OFFBOARD accepted -> commanding.
+    void engage() {
+        see();
+        step();
+        CHECK(runUntilRequest(100));
+        step(CommandResult::kAccepted);
+        setMode(px4::kMainOffboard, 0);
+    }
+    bool hasEvent(EventKind k) const {
+        for (size_t i = 0; i < last.event_count; ++i) {
+            if (last.events[i].kind == k) return true;
+        }
+        return false;
+    }
+};
+
+}  // namespace
+
+TEST_GROUP(ModeManager){};
+
+TEST(ModeManager, StartsOutOfCommandUntilArmedAndFlying) {
+    Harness h;
+    h.in.ap.armed = false;
+    h.step();
+    CHECK(h.mm.state() == GncState::kFailsafe);
+    h.in.ap.armed = true;
+    h.step();
+    CHECK(h.mm.state() == GncState::kMission);
+    CHECK_FALSE(h.last.stream);
+}
+
+TEST(ModeManager, PrerollStreamsAt20HzForAtLeast300msBeforeAskingForOffboard) {
+    // GIVEN a vehicle on its mission and a confirmed target
+    Harness h;
+    h.step();
+    h.see();
+    const uint64_t t0 = h.in.time_us;
+    // WHEN the manager runs until it asks for a mode
+    CHECK(h.runUntilRequest(100));
+    const uint64_t t_req = h.in.time_us - kStepUs;
+    // THEN it asked for OFFBOARD (main 6) only after >= 0.3 s and >= 6 streamed setpoints
+    CHECK(h.last.request == ModeRequest::kOffboard);
+    LONGS_EQUAL(px4::kMainOffboard, h.last.request_mode.main_mode);
+    CHECK(t_req - t0 >= 300000);
+    CHECK(h.streamed >= 6);
+    CHECK(h.mm.state() == GncState::kPreroll);
+    // AND the stream runs at 20 Hz (100 Hz steps, one second: 20 setpoints)
+    const uint32_t before = h.streamed;
+    for (int i = 0; i < 100; ++i) h.step();
+    LONGS_EQUAL(20, h.streamed - before);
+    LONGS_EQUAL(1, h.requests);  // and no second request while the first is outstanding
+}
+
+TEST(ModeManager, PaperPrerollStreamsZeroCorrectedHoldsVelocity) {
+    Harness corrected;
+    corrected.in.ap.v_ned_mps = Vec3f(4.0f, 0.0f, 0.0f);
+    corrected.step();
+    corrected.see();
+    corrected.step();
+    DOUBLES_EQUAL(4.0, corrected.last.sp.v_ned_mps.x(), 1e-4);
+    Harness paper;
+    paper.params.profile = Profile::kPaper;
+    ModeManager mm(paper.params);
+    paper.in.ap.v_ned_mps = Vec3f(4.0f, 0.0f, 0.0f);
+    paper.in.target_confirmed = true;
+    paper.in.target_fresh = true;
+    (void)mm.step(paper.in);
+    paper.in.time_us += 50000;
+    const ModeOutput out = mm.step(paper.in);
+    // set_velocity_ned(0, 0, 0), reached from 4 m/s within the acceleration limit
+    CHECK(out.stream);
+    CHECK(out.sp.v_ned_mps.x() < 4.0f);
+}
+
+namespace {
+// Law output that is new every step; returns how often the streamed setpoint changed in 2 s
+// and the shortest time between two changes.
+void changingLaw(float t_d_s, int& changes, uint64_t& shortest_us) {
+    Harness h;
+    h.params.mode.t_d_s = t_d_s;
+    h.params.limits.accel_max_mps2 = 20.0f;  // let the stream show the latch, not the ramp
+    h.mm = ModeManager(h.params);
+    h.step();
+    h.engage();
+    changes = 0;
+    shortest_us = UINT64_MAX;
+    bool have_prev = false;
+    bool have_change = false;
+    float prev = 0.0f;
+    uint64_t last_change_us = 0;
+    for (int i = 0; i < 200; ++i) {
+        h.in.law.sp.v_ned_mps = Vec3f(0.0f, 0.01f * static_cast<float>(i), 0.0f);
+        const uint64_t t = h.in.time_us;
+        h.step();
+        if (!h.last.stream) continue;
+        const float y = h.last.sp.v_ned_mps.y();
+        if (have_prev && y != prev && i >= 50) {  // after the engagement transient
+            ++changes;
+            if (have_change && t - last_change_us < shortest_us) shortest_us = t - last_change_us;
+            last_change_us = t;
+            have_change = true;
+        }
+        prev = y;
+        have_prev = true;
+    }
+}
+}  // namespace
+
+TEST(ModeManager, AcceptedOffboardStreamsTheLawAndHoldsEachManoeuvreForTd) {
+    // GIVEN kestrel avoiding and a law whose output changes every step
+    int changes = 0;
+    uint64_t shortest = 0;
+    // WHEN T_D = 0.2 s
+    changingLaw(0.2f, changes, shortest);
+    // THEN each streamed manoeuvre is held for T_D before the next replaces it
+    CHECK(changes >= 5);
+    CHECK(changes <= 8);  // 1.5 s / 0.2 s
+    CHECK(shortest >= 200000);
+    // AND with T_D = 0 every 20 Hz setpoint follows the law
+    changingLaw(0.0f, changes, shortest);
+    CHECK(changes >= 25);  // every 50 ms setpoint
+}
+
+TEST(ModeManager, RefusedOffboardRetriesWithBackoffAndStatustext) {
+    // GIVEN a preroll whose OFFBOARD requests PX4 refuses
+    Harness h;
+    h.step();
+    h.see();
+    CHECK(h.runUntilRequest(100));
+    uint64_t last_req = h.in.time_us - kStepUs;
+    const uint64_t expected_gap_ms[] = {500, 1000, 2000, 4000, 4000};
+    for (uint64_t gap_ms : expected_gap_ms) {
+        // WHEN refused (alternately TEMPORARILY_REJECTED and DENIED)
+        h.step(gap_ms % 2000 == 0 ? CommandResult::kDenied : CommandResult::kTemporarilyRejected);
+        CHECK(h.hasEvent(EventKind::kOffboardRefused));
+        CHECK(h.last.events[0].severity == Severity::kWarning);
+        LONGS_EQUAL(gap_ms, h.last.events[0].value);
+        // THEN the next request comes only after the backoff, never in a tight loop
+        CHECK(h.runUntilRequest(1000));
+        const uint64_t t_req = h.in.time_us - kStepUs;
+        CHECK(t_req - last_req >= gap_ms * 1000);
+        CHECK(t_req - last_req <= gap_ms * 1000 + 2 * kStepUs);
+        last_req = t_req;
+    }
+    CHECK(h.mm.state() == GncState::kPreroll);
+    CHECK(h.last.stream || h.streamed > 100);  // the proof of life never stopped
+}
+
+TEST(ModeManager, ExternalModeChangeStopsAtOnceAndStaysOutUntilLostAndFound) {
+    // GIVEN kestrel commanding OFFBOARD
+    Harness h;
+    h.step();
+    h.engage();
+    h.step();
+    // WHEN a pilot switches to POSCTL
+    h.setMode(3, 0);
+    const ModeOutput out = h.step();
+    // THEN the stream stops in that same step and the manager stands off
+    CHECK_FALSE(out.stream);
+    CHECK(h.hasEvent(EventKind::kExternalModeChange));
+    CHECK(h.mm.state() == GncState::kMission);
+    CHECK(h.mm.lockedOut());
+    // AND back on the mission with the same target in view it does not re-engage
+    h.setMode(px4::kMainAuto, px4::kSubMission);
+    for (int i = 0; i < 100; ++i) CHECK_FALSE(h.step().stream);
+    // AND once the target is lost and found again it may
+    h.lose();
+    h.step();
+    h.see();
+    h.step();
+    CHECK(h.mm.state() == GncState::kPreroll);
+}
+
+TEST(ModeManager, NoDetectionForTrReturnsToMission) {
+    // GIVEN kestrel avoiding, then detections stop (the track still coasts)
+    Harness h;
+    h.step();
+    h.engage();
+    h.see(false);
+    const uint64_t t_last = h.in.time_us - kStepUs;
+    // WHEN t_R (2 s) passes
+    CHECK(h.runUntilRequest(300));
+    // THEN it asks for AUTO.MISSION (4/4) after t_R, not before
+    CHECK(h.last.request == ModeRequest::kMission);
+    LONGS_EQUAL(px4::kMainAuto, h.last.request_mode.main_mode);
+    LONGS_EQUAL(px4::kSubMission, h.last.request_mode.sub_mode);
+    CHECK(h.in.time_us - kStepUs - t_last >= 2000000);
+    CHECK(h.mm.state() == GncState::kReturn);
+    // AND the stream goes on until PX4 accepts, then stops
+    CHECK(h.step().stream || h.streamed > 0);
+    h.step(CommandResult::kAccepted);
+    h.setMode(px4::kMainAuto, px4::kSubMission);
+    CHECK(h.mm.state() == GncState::kMission);
+    // (a coasting track that is not seen again does not re-engage)
+    for (int i = 0; i < 20; ++i) CHECK_FALSE(h.step().stream);
+    LONGS_EQUAL(1, h.mm.transitions(GncState::kReturn, GncState::kMission));
+}
+
+TEST(ModeManager, RefusedReturnFallsBackToHold) {
+    // GIVEN a return whose mission request is denied (no mission uploaded)
+    Harness h;
+    h.step();
+    h.engage();
+    h.lose();
+    CHECK(h.runUntilRequest(300));
+    CHECK(h.last.request == ModeRequest::kMission);
+    // WHEN PX4 denies it
+    h.step(CommandResult::kDenied);
+    CHECK(h.hasEvent(EventKind::kMissionRefused));
+    // THEN it asks for HOLD (AUTO.LOITER 4/3) in the same step, still streaming
+    CHECK(h.last.request == ModeRequest::kHold);
+    CHECK(h.mm.state() == GncState::kReturn);
+    LONGS_EQUAL(px4::kSubLoiter, h.last.request_mode.sub_mode);
+    h.step(CommandResult::kAccepted);
+    CHECK(h.mm.state() == GncState::kMission);
+}
+
+TEST(ModeManager, FailsafeStopsCommanding) {
+    const int kinds = 3;
+    for (int k = 0; k < kinds; ++k) {
+        // GIVEN kestrel commanding OFFBOARD
+        Harness h;
+        h.step();
+        h.engage();
+        h.step();
+        CHECK(h.last.stream || h.streamed > 0);
+        // WHEN the link is lost / the vehicle is disarmed / it has landed
+        if (k == 0) h.in.ap.link_ok = false;
+        if (k == 1) h.in.ap.armed = false;
+        if (k == 2) h.in.ap.landed = true;
+        // THEN nothing is streamed or asked for
+        for (int i = 0; i < 50; ++i) {
+            const ModeOutput out = h.step();
+            CHECK_FALSE(out.stream);
+            CHECK(out.request == ModeRequest::kNone);
+        }
+        CHECK(h.mm.state() == GncState::kFailsafe);
+    }
+}
+
+TEST(ModeManager, NetReleaseSwitchesTrackToAvoidAtOnce) {
+    // GIVEN kestrel tracking with a net
+    Harness h(true);
+    h.step();
+    h.engage();
+    h.step();
+    CHECK(h.mm.state() == GncState::kTrack);
+    // WHEN the net is released (MAVLink command) and the law follows the new state
+    h.mm.setNet(false);
+    h.in.law.mode = LawMode::kAvoid;
+    h.step();
+    // THEN the very next step avoids, and says so
+    CHECK(h.mm.state() == GncState::kAvoid);
+    CHECK(h.hasEvent(EventKind::kNetReleased));
+    LONGS_EQUAL(1, h.mm.transitions(GncState::kTrack, GncState::kAvoid));
+}
+
+TEST(ModeManager, EveryTransitionIsReportedAndCounted) {
+    Harness h;
+    h.step();
+    h.engage();
+    h.lose();
+    CHECK(h.runUntilRequest(300));
+    h.step(CommandResult::kAccepted);
+    // FAILSAFE->MISSION, MISSION->PREROLL, PREROLL->AVOID, AVOID->RETURN, RETURN->MISSION
+    LONGS_EQUAL(5, h.mm.transitionTotal());
+    LONGS_EQUAL(1, h.mm.transitions(GncState::kPreroll, GncState::kAvoid));
+    Event e;
+    e.kind = EventKind::kTransition;
+    e.from = GncState::kPreroll;
+    e.to = GncState::kAvoid;
+    char text[50];
+    const size_t n = formatEvent(e, text, sizeof text);
+    STRCMP_EQUAL("kestrel: PREROLL -> AVOID", text);
+    LONGS_EQUAL(std::strlen(text), n);
+    // every message fits a STATUSTEXT
+    for (int k = 0; k <= static_cast<int>(EventKind::kNetReleased); ++k) {
+        e.kind = static_cast<EventKind>(k);
+        e.value = 4000;
+        CHECK(formatEvent(e, text, sizeof text) < 50);
+    }
+}

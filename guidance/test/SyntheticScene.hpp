@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+// Test helpers: pinhole-rendered boxes of a target and a seeded Gaussian source, so every
+// test that needs "what the detector would report" builds it the same way.
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include "guidance/CameraModel.hpp"
+#include "guidance/Frames.hpp"
+#include "guidance/TargetPositioning.hpp"
+#include "guidance/Tracker.hpp"
+
+namespace guidance {
+namespace test {
+
+// Box of a fronto-parallel width x height rectangle centred at p_cam_m, through the lens
+// (edge midpoints, the extremes of a barrel-distorted outline). Optional edge noise in px.
+inline BoxDetection renderBox(const CameraModel& cam, const Vec3f& p_cam_m, float width_m,
+                              float height_m, uint8_t class_id = 1, float noise_px = 0.0f,
+                              std::mt19937* rng = nullptr) {
+    const float hw = 0.5f * width_m;
+    const float hh = 0.5f * height_m;
+    const float u0 = cam.project(p_cam_m + Vec3f(-hw, 0.0f, 0.0f)).x();
+    const float u1 = cam.project(p_cam_m + Vec3f(hw, 0.0f, 0.0f)).x();
+    const float v0 = cam.project(p_cam_m + Vec3f(0.0f, -hh, 0.0f)).y();
+    const float v1 = cam.project(p_cam_m + Vec3f(0.0f, hh, 0.0f)).y();
+    float e[4] = {u0, u1, v0, v1};
+    if (rng != nullptr && noise_px > 0.0f) {
+        std::normal_distribution<float> n(0.0f, noise_px);
+        for (float& x : e) x += n(*rng);
+    }
+    BoxDetection b;
+    b.class_id = class_id;
+    b.confidence = 0.9f;
+    b.x_min = e[0] / cam.width();
+    b.x_max = e[1] / cam.width();
+    b.y_min = e[2] / cam.height();
+    b.y_max = e[3] / cam.height();
+    return b;
+}
+
+// Camera-frame position of a NED point seen from a vehicle (inverse of the tracker's chain).
+inline Vec3f nedToCamera(const Vec3f& p_target_ned, const VehicleState& veh,
+                         const CameraParams& cam) {
+    const Mat3f r_cb = rotationCameraToBody(degToRad(cam.mount_pitch_deg));
+    const Mat3f r_nb = veh.q_body_to_ned.toRotationMatrix();
+    const Vec3f offset(cam.mount_x_m, cam.mount_y_m, cam.mount_z_m);
+    return r_cb.transpose() * (r_nb.transpose() * (p_target_ned - veh.p_ned_m) - offset);
+}
+
+inline Quatf yawQuat(float yaw_rad) { return Quatf(Eigen::AngleAxisf(yaw_rad, Vec3f::UnitZ())); }
+
+}  // namespace test
+}  // namespace guidance

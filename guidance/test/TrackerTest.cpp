@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: MIT
+#include <cmath>
+#include <random>
+
+#include "guidance/Tracker.hpp"
+#include "guidance/test/SyntheticScene.hpp"
+
+#include "CppUTest/TestHarness.h"
+
+using namespace guidance;
+
+namespace {
+
+constexpr uint64_t kScanUs = 100000;  // 10 Hz detection
+
+CameraMeasurement measure(const CameraModel& cam, const CameraParams& cp, const Vec3f& p_target_ned,
+                          const VehicleState& veh, float noise_px, std::mt19937* rng) {
+    const Vec3f p_cam = test::nedToCamera(p_target_ned, veh, cp);
+    const BoxDetection b = test::renderBox(cam, p_cam, 0.35f, 0.35f, 1, noise_px, rng);
+    return positionCorrected(b, cam, PositioningParams{});
+}
+
+VehicleState vehicleAt(uint64_t t_us) {
+    VehicleState v;
+    v.time_us = t_us;
+    v.p_ned_m = Vec3f(0.0f, 0.0f, -20.0f);
+    return v;
+}
+
+void scan(Tracker& trk, const VehicleState& veh, const CameraMeasurement* m, size_t n) {
+    trk.step(veh, common::Span<const CameraMeasurement>(m, n));
+}
+
+}  // namespace
+
+TEST_GROUP(Tracker){};
+
+TEST(Tracker, ConvergesOnConstantVelocityTargetAndBeatsSingleFrameNoise) {
+    // GIVEN a moving, yawed vehicle with a tilted, offset camera and a constant-velocity target
+    CameraParams cp;
+    cp.mount_pitch_deg = 5.0f;
+    cp.mount_x_m = 0.1f;
+    cp.mount_z_m = 0.05f;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    std::mt19937 rng(1234);
+    const Vec3f p0(13.1f, 9.2f, -21.0f);
+    const Vec3f vt(-1.0f, -0.5f, 0.1f);
+    double sq_raw = 0.0;
+    double sq_filt = 0.0;
+    int n = 0;
+    Vec3f v_err = Vec3f::Zero();
+    double sq_v = 0.0;
+    for (int k = 0; k < 60; ++k) {
+        const float t = 0.1f * static_cast<float>(k);
+        VehicleState veh;
+        veh.time_us = static_cast<uint64_t>(k) * kScanUs;
+        veh.v_ned_mps = Vec3f(0.5f, 0.3f, 0.0f);
+        veh.p_ned_m = Vec3f(0.0f, 0.0f, -20.0f) + veh.v_ned_mps * t;
+        veh.q_body_to_ned = test::yawQuat(degToRad(35.0f));
+        const Vec3f pt = p0 + vt * t;
+        // WHEN noisy boxes (1.5 px per edge) are filtered for 6 s
+        const CameraMeasurement m = measure(cam, cp, pt, veh, 1.5f, &rng);
+        CHECK(m.range_valid);
+        scan(trk, veh, &m, 1);
+        const TargetState s = trk.primary(veh);
+        if (k >= 30) {
+            CHECK(s.valid);
+            const float true_range = (pt - veh.p_ned_m).norm();
+            Vec3f z_ned;
+            Mat3f r_ned;
+            trk.measurementToNed(m, veh, z_ned, r_ned);
+            const float raw_range = (z_ned - veh.p_ned_m).norm();
+            sq_raw += static_cast<double>((raw_range - true_range) * (raw_range - true_range));
+            sq_filt += static_cast<double>((s.range_m - true_range) * (s.range_m - true_range));
+            v_err = s.v_target_ned_mps - vt;
+            sq_v += static_cast<double>(v_err.squaredNorm());
+            ++n;
+        }
+    }
+    // THEN the filtered range error is well below the single-frame one and velocity converged
+    const double rms_raw = std::sqrt(sq_raw / n);
+    const double rms_filt = std::sqrt(sq_filt / n);
+    CHECK(rms_raw > 0.1);
+    CHECK(rms_filt < 0.7 * rms_raw);
+    const double rms_v = std::sqrt(sq_v / n);
+    printf("\nrms_raw %.3f rms_filt %.3f rms_v %.3f\n", rms_raw, rms_filt, rms_v);
+    CHECK(rms_v < 0.6);
+    LONGS_EQUAL(1, trk.confirmedCount());
+}
+
+TEST(Tracker, MeasurementChainRotatesThroughAttitudeAndMount) {
+    // GIVEN a vehicle heading east, rolled, with a tilted and offset camera
+    CameraParams cp;
+    cp.mount_pitch_deg = -10.0f;
+    cp.mount_y_m = 0.2f;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    VehicleState veh = vehicleAt(0);
+    veh.q_body_to_ned = Quatf(rotationBodyToNed(0.1f, -0.05f, degToRad(90.0f)));
+    const Vec3f pt(1.0f, 12.0f, -19.0f);
+    // WHEN a noise-free box is turned into NED
+    const CameraMeasurement m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+    Vec3f z;
+    Mat3f r;
+    trk.measurementToNed(m, veh, z, r);
+    // THEN it lands on the target (range error well under 1 %)
+    CHECK((z - pt).norm() < 0.1f);
+}
+
+TEST(Tracker, GatingRejectsAnOutlier) {
+    // GIVEN a confirmed stationary track at 10 m
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f pt(10.0f, 0.0f, -20.0f);
+    for (int k = 0; k < 10; ++k) {
+        const VehicleState veh = vehicleAt(static_cast<uint64_t>(k) * kScanUs);
+        const CameraMeasurement m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+        scan(trk, veh, &m, 1);
+    }
+    const VehicleState veh = vehicleAt(10 * kScanUs);
+    const TargetState before = trk.primary(veh);
+    // WHEN one measurement arrives 4 m to the side
+    const CameraMeasurement outlier = measure(cam, cp, pt + Vec3f(0.0f, 4.0f, 0.0f), veh, 0.0f, nullptr);
+    scan(trk, veh, &outlier, 1);
+    const TargetState after = trk.primary(veh);
+    // THEN the track ignores it (not updated, position unchanged) and the gate counts it
+    CHECK(after.valid);
+    LONGS_EQUAL(before.id, after.id);
+    CHECK_FALSE(after.fresh);
+    CHECK((after.r_ned_m - before.r_ned_m).norm() < 0.05f);
+    LONGS_EQUAL(1, trk.gatedOut());
+    LONGS_EQUAL(1, trk.confirmedCount());  // the outlier only started a tentative track
+}
+
+TEST(Tracker, MOfNConfirmsAndFailedCandidatesDie) {
+    // GIVEN M = 3 of N = 5
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f pt(8.0f, 1.0f, -20.0f);
+    const CameraMeasurement none[1] = {};
+    // WHEN hit, miss, hit
+    VehicleState veh = vehicleAt(0);
+    CameraMeasurement m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+    scan(trk, veh, &m, 1);
+    veh = vehicleAt(kScanUs);
+    scan(trk, veh, none, 0);
+    veh = vehicleAt(2 * kScanUs);
+    m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+    scan(trk, veh, &m, 1);
+    // THEN still tentative after 2 hits
+    LONGS_EQUAL(0, trk.confirmedCount());
+    CHECK_FALSE(trk.primary(veh).valid);
+    // AND the third hit in five scans confirms
+    veh = vehicleAt(3 * kScanUs);
+    m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+    scan(trk, veh, &m, 1);
+    LONGS_EQUAL(1, trk.confirmedCount());
+
+    // GIVEN a fresh candidate that is then missed three times
+    Tracker trk2(TrackerParams{}, cp, 2.0f);
+    veh = vehicleAt(0);
+    m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+    scan(trk2, veh, &m, 1);
+    for (int k = 1; k <= 3; ++k) scan(trk2, vehicleAt(static_cast<uint64_t>(k) * kScanUs), none, 0);
+    // THEN it cannot reach 3 of 5 any more and is deleted
+    LONGS_EQUAL(1, trk2.deleted());
+    CHECK(trk2.track(0).status == TrackStatus::kFree);
+}
+
+TEST(Tracker, CoastsUpToTrAndThenDeletes) {
+    // GIVEN a confirmed track and t_R = 2 s
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f pt(12.0f, 0.0f, -20.0f);
+    for (int k = 0; k < 5; ++k) {
+        const VehicleState veh = vehicleAt(static_cast<uint64_t>(k) * kScanUs);
+        const CameraMeasurement m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+        scan(trk, veh, &m, 1);
+    }
+    LONGS_EQUAL(1, trk.confirmedCount());
+    // WHEN no detection comes for a while
+    const CameraMeasurement none[1] = {};
+    const uint64_t last_us = 4 * kScanUs;
+    for (uint64_t t = last_us + kScanUs; t <= last_us + 2000000; t += kScanUs) {
+        scan(trk, vehicleAt(t), none, 0);
+    }
+    // THEN it coasts through t_R ...
+    LONGS_EQUAL(1, trk.confirmedCount());
+    // ... and is deleted just after
+    scan(trk, vehicleAt(last_us + 2000000 + kScanUs), none, 0);
+    LONGS_EQUAL(0, trk.confirmedCount());
+}
+
+TEST(Tracker, ClosestApproachHeadOn) {
+    // GIVEN a threat 20 m ahead closing at 12 m/s, head-on and with a 2 m lateral offset
+    float tca = 0.0f;
+    float miss = 0.0f;
+    closestApproach(Vec3f(20.0f, 0.0f, 0.0f), Vec3f(-12.0f, 0.0f, 0.0f), tca, miss);
+    // THEN closest approach is in 20/12 s with zero miss
+    DOUBLES_EQUAL(20.0 / 12.0, tca, 1e-5);
+    DOUBLES_EQUAL(0.0, miss, 1e-5);
+    closestApproach(Vec3f(20.0f, 2.0f, 0.0f), Vec3f(-12.0f, 0.0f, 0.0f), tca, miss);
+    DOUBLES_EQUAL(20.0 / 12.0, tca, 1e-5);
+    DOUBLES_EQUAL(2.0, miss, 1e-5);
+    // AND an opening target's closest approach is now
+    closestApproach(Vec3f(20.0f, 2.0f, 0.0f), Vec3f(3.0f, 0.0f, 0.0f), tca, miss);
+    DOUBLES_EQUAL(0.0, tca, 1e-6);
+    DOUBLES_EQUAL(std::sqrt(404.0), miss, 1e-4);
+}
+
+TEST(Tracker, CapacityIsFixedAndCounted) {
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    CameraMeasurement m[6];
+    const VehicleState veh = vehicleAt(0);
+    for (int i = 0; i < 6; ++i) {
+        m[i] = measure(cam, cp, Vec3f(10.0f, -3.0f + 1.2f * static_cast<float>(i), -20.0f), veh, 0.0f, nullptr);
+    }
+    scan(trk, veh, m, 6);
+    LONGS_EQUAL(2, trk.rejectedFull());
+}
