@@ -3,6 +3,8 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -51,6 +53,23 @@ Status openErrorStatus(int err) noexcept {
         case ENOTTY: return Status::kInvalid;
         default: return Status::kIoError;
     }
+}
+
+// Unix98 pty slaves (majors 136..143) and the multiplexer /dev/ptmx (5:2): no line, no rate.
+bool isPty(int fd) noexcept {
+    struct stat st {};
+    if (fstat(fd, &st) != 0 || !S_ISCHR(st.st_mode)) return false;
+    const unsigned int maj = major(st.st_rdev);
+    return (maj >= 136 && maj <= 143) || (maj == 5 && minor(st.st_rdev) == 2);
+}
+
+// tcsetattr() succeeds if any one change took, and a UART driver that cannot make a rate may
+// store the nearest one it can, so the rate is read back. A pty keeps whatever it is told, but
+// emulators (qemu-user) may not carry the high rates through, so ptys are not checked.
+bool speedTook(int fd, speed_t code) noexcept {
+    if (isPty(fd)) return true;
+    termios now{};
+    return tcgetattr(fd, &now) == 0 && cfgetospeed(&now) == code && cfgetispeed(&now) == code;
 }
 
 }  // namespace
@@ -126,6 +145,13 @@ Status TermiosSerial::configure(uint32_t baud) noexcept {
         formatError(m_error, "tcsetattr", m_path, err);
         close();
         return Status::kIoError;
+    }
+    if (!speedTook(m_fd, code)) {
+        char reason[64];
+        std::snprintf(reason, sizeof reason, "driver did not take %lu baud", static_cast<unsigned long>(baud));
+        formatMessage(m_error, "tcsetattr", m_path, reason);
+        close();
+        return Status::kUnsupported;
     }
     // Bytes that arrived before we owned the port belong to nobody; start from a clean line.
     (void)tcflush(m_fd, TCIOFLUSH);

@@ -24,7 +24,8 @@ public:
     TermiosSerial& operator=(const TermiosSerial&) = delete;
 
     // kOk; kInvalid for a baud not in the table or a path that is not a tty; kNotOpen when the
-    // device does not exist; kIoError for other failures (permission, busy). lastError() says why.
+    // device does not exist; kUnsupported when the UART driver did not take the rate; kIoError
+    // for other failures (permission, busy). lastError() says why.
     [[nodiscard]] common::Status open(const char* path, uint32_t baud) noexcept;
     // Takes ownership of an already open descriptor (a pty master) and configures it the same way.
     // On failure the descriptor is closed.
