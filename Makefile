@@ -21,6 +21,7 @@ include mk/flags.mk
 # Lists the module.mk fragments append to.
 CORE_SRCS :=
 BACKEND_SRCS :=
+SIM_SRCS :=
 TEST_SUITES :=
 PROGRAMS :=
 GENERATED :=

@@ -30,24 +30,42 @@ $(BACKEND_LIB): $(BACKEND_OBJS)
 
 LINK_LIBS := $(BACKEND_LIB) $(CORE_LIB)
 
+# The simulator (host only) is an edge with OpenCV and yaml-cpp; it has its own archive so the
+# onboard binary never links them. Suites and programs that set name_SIM := 1 link it.
+SIM_OBJS := $(call obj,$(SIM_SRCS))
+SIM_LIB := $(BUILD)/libkestrel_sim.a
+SIM_CFLAGS := -I/usr/include/opencv4
+SIM_LDLIBS := -lopencv_imgcodecs -lopencv_imgproc -lopencv_videoio -lopencv_core -lyaml-cpp
+$(SIM_OBJS): FLAGS = $(BACKEND_FLAGS) $(SIM_CFLAGS)
+
+$(SIM_LIB): $(SIM_OBJS)
+	@mkdir -p $(@D)
+	@echo "  AR      $@"
+	@rm -f $@ && $(AR) rcs $@ $^
+
+sim_libs = $(if $($(1)_SIM),$(SIM_LIB))
+sim_ldlibs = $(if $($(1)_SIM),$(SIM_LDLIBS))
+
 # $(1): suite name. The suite's module.mk sets $(1)_SRCS, optionally $(1)_LDFLAGS and
 # $(1)_PORTABLE := 1 when it needs nothing of the host (runs under qemu for cross-test).
 define SUITE_template
 $(1)_OBJS := $$(call obj,$$($(1)_SRCS))
-$(BUILD)/test/$(1): $$($(1)_OBJS) $$(LINK_LIBS)
+$$(if $$($(1)_SIM),$$($(1)_OBJS)): FLAGS = $$(TEST_FLAGS) $$(SIM_CFLAGS)
+$(BUILD)/test/$(1): $$($(1)_OBJS) $$(call sim_libs,$(1)) $$(LINK_LIBS)
 	@mkdir -p $$(@D)
 	@echo "  LD      $$@"
-	@$$(CXX) $$(LDFLAGS_ALL) -o $$@ $$($(1)_OBJS) $$($(1)_LDFLAGS) $$(LINK_LIBS) $$(CPPUTEST_LIBS) $$(LDLIBS_ALL)
+	@$$(CXX) $$(LDFLAGS_ALL) -o $$@ $$($(1)_OBJS) $$($(1)_LDFLAGS) $$(call sim_libs,$(1)) $$(LINK_LIBS) $$(CPPUTEST_LIBS) $$(call sim_ldlibs,$(1)) $$(LDLIBS_ALL)
 endef
 $(foreach s,$(TEST_SUITES),$(eval $(call SUITE_template,$(s))))
 
 # $(1): program name; $(1)_SRCS its own sources (main and edges), $(1)_LDLIBS extra libraries.
 define PROGRAM_template
 $(1)_OBJS := $$(call obj,$$($(1)_SRCS))
-$(BUILD)/$(1): $$($(1)_OBJS) $$(LINK_LIBS)
+$$(if $$($(1)_SIM),$$($(1)_OBJS)): FLAGS = $$(BACKEND_FLAGS) $$(SIM_CFLAGS)
+$(BUILD)/$(1): $$($(1)_OBJS) $$(call sim_libs,$(1)) $$(LINK_LIBS)
 	@mkdir -p $$(@D)
 	@echo "  LD      $$@"
-	@$$(CXX) $$(LDFLAGS_ALL) -o $$@ $$($(1)_OBJS) $$(LINK_LIBS) $$($(1)_LDLIBS) $$(LDLIBS_ALL)
+	@$$(CXX) $$(LDFLAGS_ALL) -o $$@ $$($(1)_OBJS) $$(call sim_libs,$(1)) $$(LINK_LIBS) $$($(1)_LDLIBS) $$(call sim_ldlibs,$(1)) $$(LDLIBS_ALL)
 endef
 $(foreach p,$(PROGRAMS),$(eval $(call PROGRAM_template,$(p))))
 
