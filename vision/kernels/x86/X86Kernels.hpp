@@ -6,7 +6,12 @@ namespace vision::kernels {
 
 // Built with -mavx2 -mfma; call only where the CPU has AVX2 (see Dispatch.cpp).
 const KernelSet& avx2Kernels() noexcept;
-// Built with -mavx512f -mavx512bw -mavx512vnni; call only where the CPU has them.
+void convAvx2(const ConvArgs& args, uint32_t rowBegin, uint32_t rowEnd) noexcept;
+void depthwiseAvx2(const ConvArgs& args, uint32_t rowBegin, uint32_t rowEnd) noexcept;
+void addAvx2(const AddArgs& args, size_t begin, size_t end) noexcept;
+
+// Built with -mavx512f -mavx512bw -mavx512vnni; call only where the CPU has them. Its
+// depthwise and add are the AVX2 ones (memory-bound; VNNI adds nothing there).
 const KernelSet& vnniKernels() noexcept;
 
 }  // namespace vision::kernels

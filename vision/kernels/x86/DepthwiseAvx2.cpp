@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+// AVX2 depthwise convolution (16 channels per step, int16 products are exact: |q - zp| <= 255,
+// |w| <= 128) and add (8 elements per step), with the lane-wise requantisation of
+// RequantAvx2.hpp; channel and element tails fall back to the scalar formulas.
+#include "vision/QuantMath.hpp"
+#include "vision/kernels/Reference.hpp"
+#include "vision/kernels/x86/RequantAvx2.hpp"
+#include "vision/kernels/x86/X86Kernels.hpp"
+
+namespace vision::kernels {
+namespace {
+
+__m256i load16x16(const int8_t* p) noexcept {
+    return _mm256_cvtepi8_epi16(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+}
+__m256i load8x32(const int8_t* p) noexcept {
+    return _mm256_cvtepi8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(p)));
+}
+__m256i load32(const int32_t* p) noexcept {
+    return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+}
+
+int32_t scalarDepthwise(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch) noexcept {
+    const int32_t k = a.kernel, c = a.inShape.c;
+    int32_t acc = a.bias[ch];
+    for (int32_t ky = 0; ky < k; ++ky) {
+        const int32_t y = y0 + ky;
+        if (y < 0 || y >= a.inShape.h) continue;
+        for (int32_t kx = 0; kx < k; ++kx) {
+            const int32_t x = x0 + kx;
+            if (x < 0 || x >= a.inShape.w) continue;
+            const int32_t q = a.input[static_cast<size_t>((y * a.inShape.w + x) * c) + ch];
+            acc += (q - a.inZeroPoint) * a.weights[static_cast<size_t>((ky * k + kx) * c) + ch];
+        }
+    }
+    return acc;
+}
+
+// One output pixel, channels [ch, ch + 16).
+void depthwise16(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch, int8_t* out) noexcept {
+    const int32_t k = a.kernel, c = a.inShape.c;
+    const __m256i zp = _mm256_set1_epi16(static_cast<int16_t>(a.inZeroPoint));
+    __m256i lo = load32(a.bias + ch), hi = load32(a.bias + ch + 8);
+    for (int32_t ky = 0; ky < k; ++ky) {
+        const int32_t y = y0 + ky;
+        if (y < 0 || y >= a.inShape.h) continue;
+        for (int32_t kx = 0; kx < k; ++kx) {
+            const int32_t x = x0 + kx;
+            if (x < 0 || x >= a.inShape.w) continue;
+            const __m256i q = _mm256_sub_epi16(
+                load16x16(a.input + static_cast<size_t>((y * a.inShape.w + x) * c) + ch), zp);
+            const __m256i w = load16x16(a.weights + static_cast<size_t>((ky * k + kx) * c) + ch);
+            const __m256i prod = _mm256_mullo_epi16(q, w);
+            lo = _mm256_add_epi32(lo, _mm256_cvtepi16_epi32(_mm256_castsi256_si128(prod)));
+            hi = _mm256_add_epi32(hi, _mm256_cvtepi16_epi32(_mm256_extracti128_si256(prod, 1)));
+        }
+    }
+    const avx2::Requant q0 = avx2::makeRequant(load32(a.multiplier + ch), load32(a.shift + ch),
+                                               a.outZeroPoint, a.actMin, a.actMax);
+    const avx2::Requant q1 = avx2::makeRequant(load32(a.multiplier + ch + 8),
+                                               load32(a.shift + ch + 8), a.outZeroPoint, a.actMin,
+                                               a.actMax);
+    const __m256i r0 = avx2::requantize(lo, q0), r1 = avx2::requantize(hi, q1);
+    const __m256i words = _mm256_permute4x64_epi64(_mm256_packs_epi32(r0, r1), 0xD8);
+    const __m128i bytes = _mm_packs_epi16(_mm256_castsi256_si128(words),
+                                          _mm256_extracti128_si256(words, 1));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), bytes);
+}
+
+}  // namespace
+
+void depthwiseAvx2(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
+    const uint32_t outW = a.outShape.w, c = a.outShape.c;
+    for (uint32_t oy = rowBegin; oy < rowEnd; ++oy) {
+        for (uint32_t ox = 0; ox < outW; ++ox) {
+            const int32_t y0 = static_cast<int32_t>(oy) * a.stride - a.padTop;
+            const int32_t x0 = static_cast<int32_t>(ox) * a.stride - a.padLeft;
+            int8_t* out = a.output + (static_cast<size_t>(oy) * outW + ox) * c;
+            uint32_t ch = 0;
+            for (; ch + 16 <= c; ch += 16) depthwise16(a, y0, x0, ch, out + ch);
+            for (; ch < c; ++ch)
+                out[ch] = requantize(scalarDepthwise(a, y0, x0, ch), a.multiplier[ch], a.shift[ch],
+                                     a.outZeroPoint, a.actMin, a.actMax);
+        }
+    }
+}
+
+void addAvx2(const AddArgs& a, size_t begin, size_t end) noexcept {
+    const __m256i zp1 = _mm256_set1_epi32(a.input1ZeroPoint);
+    const __m256i zp2 = _mm256_set1_epi32(a.input2ZeroPoint);
+    const __m128i left = _mm_cvtsi32_si128(a.leftShift);
+    const avx2::Requant q1 = avx2::makeRequant(_mm256_set1_epi32(a.multiplier1),
+                                               _mm256_set1_epi32(a.shift1), 0, INT32_MIN, INT32_MAX);
+    const avx2::Requant q2 = avx2::makeRequant(_mm256_set1_epi32(a.multiplier2),
+                                               _mm256_set1_epi32(a.shift2), 0, INT32_MIN, INT32_MAX);
+    const avx2::Requant qo = avx2::makeRequant(_mm256_set1_epi32(a.outMultiplier),
+                                               _mm256_set1_epi32(a.outShift), a.outZeroPoint,
+                                               a.actMin, a.actMax);
+    size_t i = begin;
+    for (; i + 8 <= end; i += 8) {
+        const __m256i v1 = _mm256_sll_epi32(_mm256_sub_epi32(load8x32(a.input1 + i), zp1), left);
+        const __m256i v2 = _mm256_sll_epi32(_mm256_sub_epi32(load8x32(a.input2 + i), zp2), left);
+        const __m256i sum = _mm256_add_epi32(avx2::requantize(v1, q1), avx2::requantize(v2, q2));
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(a.output + i),
+                         avx2::packToInt8(avx2::requantize(sum, qo)));
+    }
+    if (i < end) addReference(a, i, end);
+}
+
+const KernelSet& avx2Kernels() noexcept {
+    static constexpr KernelSet kSet{"avx2", convAvx2, depthwiseAvx2, addAvx2};
+    return kSet;
+}
+
+}  // namespace vision::kernels

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// The embedded default model: it loads, meets the MAC and memory targets, and every optimised
+// kernel set reproduces the reference bits over the whole network.
+#include <cstring>
+
+#include "CppUTest/TestHarness.h"
+#include "vision/DefaultModel.hpp"
+#include "vision/Engine.hpp"
+#include "vision/ModelLoader.hpp"
+#include "vision/kernels/Reference.hpp"
+
+using namespace vision;
+
+namespace {
+Model g_model;
+constexpr size_t kArenaBytes = 4u << 20;
+alignas(16) uint8_t g_arenaRef[kArenaBytes];
+alignas(16) uint8_t g_arenaOpt[kArenaBytes];
+Engine g_ref;
+Engine g_opt;
+
+void loadDefault() {
+    ErrorText e;
+    const common::Status s = loadModel(defaultModelBlob(), g_model, e);
+    STRCMP_EQUAL("", e.text());
+    CHECK(s == common::Status::kOk);
+}
+
+void fill(Engine& e, uint32_t seed) {
+    for (int8_t& q : e.input()) {
+        seed = seed * 1664525u + 1013904223u;
+        q = static_cast<int8_t>(static_cast<int32_t>(seed >> 24) - 128);
+    }
+}
+}  // namespace
+
+TEST_GROUP(DefaultModel){void setup() override { loadDefault(); }};
+
+TEST(DefaultModel, IsAnSsdOfTheRealInputShapeWithinTheMacBudget) {
+    const Shape in = g_model.tensors[g_model.inputTensor].shape;
+    LONGS_EQUAL(240, in.h);
+    LONGS_EQUAL(320, in.w);
+    LONGS_EQUAL(3, in.c);
+    CHECK(g_model.macs <= 300000000u);
+    CHECK(g_model.macs >= 100000000u);  // a real backbone, not a toy
+    LONGS_EQUAL(3, g_model.numClasses);
+    STRCMP_EQUAL("drone", g_model.classes[1].name);
+    CHECK(g_model.classes[1].width_m > 0.0f);
+}
+
+TEST(DefaultModel, ArenaAndWeightsFitTheMemoryTarget) {
+    ErrorText e;
+    CHECK(g_ref.init(g_model, common::ByteSpan(g_arenaRef, kArenaBytes),
+                     kernels::referenceKernels(), e) == common::Status::kOk);
+    // 8 MB covers arena + frame ring + weights; leave the ring (2 x 640x480 RGB) 2 MB.
+    CHECK(g_ref.arenaBytesNeeded() + defaultModelBlob().size() <= 6u << 20);
+}
+
+TEST(DefaultModel, EveryOptimisedSetMatchesTheReferenceBitForBit) {
+    ErrorText e;
+    CHECK(g_ref.init(g_model, common::ByteSpan(g_arenaRef, kArenaBytes),
+                     kernels::referenceKernels(), e) == common::Status::kOk);
+    fill(g_ref, 42);
+    g_ref.runToEnd();
+    const kernels::KernelSet* sets[4];
+    const size_t n = kernels::availableKernels(sets, 4);
+    for (size_t i = 1; i < n; ++i) {
+        CHECK(g_opt.init(g_model, common::ByteSpan(g_arenaOpt, kArenaBytes), *sets[i], e) ==
+              common::Status::kOk);
+        fill(g_opt, 42);
+        g_opt.runToEnd();
+        for (uint16_t t : {g_model.boxTensor, g_model.scoreTensor}) {
+            const size_t bytes = g_model.tensors[t].shape.elements();
+            CHECK_TEXT(std::memcmp(g_ref.tensorData(t), g_opt.tensorData(t), bytes) == 0,
+                       sets[i]->name);
+        }
+    }
+}
