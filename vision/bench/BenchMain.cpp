@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+// kestrel-bench: latency of the int8 engine on the default model, per kernel set this machine
+// runs. Median and p90 over --runs timed inferences after --warmup untimed ones; MACs per frame
+// and the GMAC/s they imply. Compared with OpenCV DNN only once the ONNX export exists.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include "vision/DefaultModel.hpp"
+#include "vision/Engine.hpp"
+#include "vision/ModelLoader.hpp"
+#include "vision/kernels/Reference.hpp"
+
+namespace {
+
+constexpr size_t kArenaBytes = 4u << 20;
+alignas(16) uint8_t g_arena[kArenaBytes];
+vision::Model g_model;
+vision::Engine g_engine;
+
+double runOnceMs() {
+    const auto t0 = std::chrono::steady_clock::now();
+    g_engine.runToEnd();
+    const auto t1 = std::chrono::steady_clock::now();
+    return std::chrono::duration<double, std::milli>(t1 - t0).count();
+}
+
+int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup) {
+    vision::ErrorText error;
+    if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes), set, error) !=
+        common::Status::kOk) {
+        std::fprintf(stderr, "kestrel-bench: %s\n", error.text());
+        return 1;
+    }
+    uint32_t seed = 1;
+    for (int8_t& q : g_engine.input()) {
+        seed = seed * 1664525u + 1013904223u;
+        q = static_cast<int8_t>(static_cast<int32_t>(seed >> 24) - 128);
+    }
+    for (int i = 0; i < warmup; ++i) runOnceMs();
+    std::vector<double> ms;
+    for (int i = 0; i < runs; ++i) ms.push_back(runOnceMs());
+    std::sort(ms.begin(), ms.end());
+    const double median = ms[ms.size() / 2];
+    const double p90 = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
+    const double gmacs = static_cast<double>(g_model.macs) / (median * 1e6);
+    std::printf("%-12s median %8.2f ms   p90 %8.2f ms   %6.2f GMAC/s   (%d runs)\n", set.name,
+                median, p90, gmacs, runs);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int runs = 200, warmup = 10;
+    const char* only = nullptr;
+    for (int i = 1; i < argc; ++i) {
+        if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+        else if (!std::strcmp(argv[i], "--warmup") && i + 1 < argc) warmup = std::atoi(argv[++i]);
+        else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) only = argv[++i];
+        else {
+            std::fprintf(stderr, "usage: kestrel-bench [--runs N] [--warmup N] [--set NAME]\n");
+            return 2;
+        }
+    }
+    vision::ErrorText error;
+    if (vision::loadModel(vision::defaultModelBlob(), g_model, error) != common::Status::kOk) {
+        std::fprintf(stderr, "kestrel-bench: default model: %s\n", error.text());
+        return 1;
+    }
+    if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes),
+                      vision::kernels::referenceKernels(), error) != common::Status::kOk) {
+        std::fprintf(stderr, "kestrel-bench: %s\n", error.text());
+        return 1;
+    }
+    std::printf("model: default (random weights), %u layers, %u anchors, %.1f MMAC/frame\n",
+                g_model.numLayers, g_model.numAnchors, static_cast<double>(g_model.macs) / 1e6);
+    std::printf("memory: arena %u B + weights blob %zu B; best set here: %s\n",
+                g_engine.arenaBytesNeeded(), vision::defaultModelBlob().size(),
+                vision::kernels::bestKernels().name);
+    std::printf("timing: one thread, whole inference (runToEnd), std::chrono::steady_clock\n");
+    const vision::kernels::KernelSet* sets[4];
+    const size_t n = vision::kernels::availableKernels(sets, 4);
+    int rc = 0;
+    for (size_t i = 0; i < n; ++i)
+        if (only == nullptr || !std::strcmp(only, sets[i]->name)) rc |= benchSet(*sets[i], runs, warmup);
+    std::printf("OpenCV DNN comparison: not measured (needs the ONNX export of the model)\n");
+    return rc;
+}
