@@ -20,3 +20,34 @@ mavlink_tests_SRCS := test/TestMain.cpp mavlink_gen/test/CrcTest.cpp mavlink_gen
   mavlink_gen/test/RoundTripTest.cpp mavlink_gen/test/ParserTest.cpp mavlink_gen/test/Sha256Test.cpp \
   mavlink_gen/test/SigningTest.cpp
 mavlink_tests_PORTABLE := 1
+
+# libFuzzer over the parser and every unpack (clang++ 14, ASan + UBSan). Not a test suite: CI runs
+# `make fuzz-mavlink [FUZZ_SECONDS=60]`; a crash or an invariant failure exits non-zero and leaves
+# its input in build/fuzz/. The working corpus persists between runs; seeds are regenerated.
+FUZZ_SECONDS ?= 60
+FUZZ_CXX ?= clang++-14
+MAVLINK_FUZZ_DIR := build/fuzz
+MAVLINK_FUZZ_BIN := $(MAVLINK_FUZZ_DIR)/mavlink_parser_fuzz
+MAVLINK_FUZZ_SEEDGEN := $(MAVLINK_FUZZ_DIR)/mavlink_make_seeds
+MAVLINK_FUZZ_FLAGS := -std=c++17 -O1 -g -I. -I$(BUILD)/gen -Wall -Wextra -fno-sanitize-recover=undefined
+MAVLINK_FUZZ_DEPS := $(MAVLINK_CODEC_SRCS) $(wildcard mavlink_gen/*.hpp) $(MAVLINK_GEN_HDRS)
+
+$(MAVLINK_FUZZ_BIN): mavlink_gen/fuzz/FuzzParser.cpp $(MAVLINK_FUZZ_DEPS)
+	@mkdir -p $(@D)
+	@echo "  FUZZCXX $@"
+	@$(FUZZ_CXX) $(MAVLINK_FUZZ_FLAGS) -fsanitize=fuzzer,address,undefined -o $@ mavlink_gen/fuzz/FuzzParser.cpp \
+	  $(MAVLINK_CODEC_SRCS)
+
+$(MAVLINK_FUZZ_SEEDGEN): mavlink_gen/fuzz/MakeSeeds.cpp $(MAVLINK_FUZZ_DEPS)
+	@mkdir -p $(@D)
+	@echo "  FUZZCXX $@"
+	@$(FUZZ_CXX) $(MAVLINK_FUZZ_FLAGS) -fsanitize=address,undefined -o $@ mavlink_gen/fuzz/MakeSeeds.cpp \
+	  $(MAVLINK_CODEC_SRCS)
+
+.PHONY: fuzz-mavlink
+fuzz-mavlink: $(MAVLINK_FUZZ_BIN) $(MAVLINK_FUZZ_SEEDGEN)
+	@rm -rf $(MAVLINK_FUZZ_DIR)/mavlink_seeds
+	@mkdir -p $(MAVLINK_FUZZ_DIR)/mavlink_seeds $(MAVLINK_FUZZ_DIR)/mavlink_corpus
+	@$(MAVLINK_FUZZ_SEEDGEN) $(MAVLINK_FUZZ_DIR)/mavlink_seeds
+	$(MAVLINK_FUZZ_BIN) -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -max_len=2048 \
+	  -artifact_prefix=$(MAVLINK_FUZZ_DIR)/mavlink- $(MAVLINK_FUZZ_DIR)/mavlink_corpus $(MAVLINK_FUZZ_DIR)/mavlink_seeds

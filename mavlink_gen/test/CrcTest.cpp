@@ -2,6 +2,7 @@
 #include <cstring>
 
 #include "CppUTest/TestHarness.h"
+#include "mavlink/Enums.hpp"
 #include "mavlink/Messages.hpp"
 #include "mavlink_gen/Crc.hpp"
 #include "mavlink_gen/Encoder.hpp"
@@ -19,11 +20,12 @@ TEST(Crc, CheckValueOfMcrf4xx) {
 TEST(Crc, HeartbeatWorkedFrameIsByteExact) {
     // GIVEN the worked HEARTBEAT of the facts sheet (quad, PX4, base_mode 81, POSCTL, STANDBY)
     Heartbeat hb;
-    hb.type = 2;
-    hb.autopilot = 12;
-    hb.base_mode = 81;
+    hb.type = raw(MavType::kQuadrotor);
+    hb.autopilot = raw(MavAutopilot::kPx4);
+    hb.base_mode = static_cast<uint8_t>(raw(MavModeFlag::kCustomModeEnabled) | raw(MavModeFlag::kStabilizeEnabled) |
+                                        raw(MavModeFlag::kManualInputEnabled));
     hb.custom_mode = 0x00030000u;
-    hb.system_status = 3;
+    hb.system_status = raw(MavState::kStandby);
     // WHEN framed from 1/1 with seq 0
     uint8_t out[kMaxFrameLen];
     const size_t n = encodeMessage(common::ByteSpan(out, sizeof(out)), FrameHeader{0, 1, 1}, hb);
@@ -40,9 +42,13 @@ TEST(Crc, VelocitySetpointWorkedFrameHasFactsCrc) {
     sp.time_boot_ms = 1000;
     sp.vx = 1.0f;
     sp.type_mask = 0x09C7;
+    LONGS_EQUAL(0x09C7, raw(PositionTargetTypemask::kXIgnore) | raw(PositionTargetTypemask::kYIgnore) |
+                            raw(PositionTargetTypemask::kZIgnore) | raw(PositionTargetTypemask::kAxIgnore) |
+                            raw(PositionTargetTypemask::kAyIgnore) | raw(PositionTargetTypemask::kAzIgnore) |
+                            raw(PositionTargetTypemask::kYawRateIgnore));
     sp.target_system = 1;
     sp.target_component = 1;
-    sp.coordinate_frame = 1;
+    sp.coordinate_frame = raw(MavFrame::kLocalNed);
     uint8_t out[kMaxFrameLen];
     // WHEN framed from 245/190 with seq 0
     const size_t n = encodeMessage(common::ByteSpan(out, sizeof(out)), FrameHeader{0, 245, 190}, sp);
