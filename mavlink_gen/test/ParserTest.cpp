@@ -231,3 +231,48 @@ TEST(Parser, StreamTableOverflowIsCounted) {
     LONGS_EQUAL(Parser::kMaxStreams, parser.streamCount());
     LONGS_EQUAL(1, parser.stats().stream_overflow);
 }
+
+TEST(Parser, UnknownCompatFlagsAreIgnored) {
+    // GIVEN a HEARTBEAT with a compat flag set (none defined; receivers ignore them)
+    std::vector<uint8_t> f = rawV2(0, 0, std::vector<uint8_t>(9, 1), Heartbeat::kCrcExtra);
+    f[3] = 0x80;
+    uint16_t crc = crcAccumulate(f.data() + 1, f.size() - 3, kCrcInit);
+    crc = crcAccumulate(Heartbeat::kCrcExtra, crc);
+    f[f.size() - 2] = static_cast<uint8_t>(crc);
+    f[f.size() - 1] = static_cast<uint8_t>(crc >> 8);
+    feed(parser, f, sink);
+    LONGS_EQUAL(1, sink.frames.size());
+    LONGS_EQUAL(0x80, sink.frames[0].view.compat_flags);
+}
+
+TEST_GROUP(Framer){};
+
+TEST(Framer, NumbersFramesAndWrapsTheSequence) {
+    // GIVEN a framer for 1/191  WHEN 257 frames are written  THEN seq runs 0..255, 0
+    Framer framer(1, 191);
+    Parser parser;
+    FrameCollector sink;
+    uint8_t buf[kMaxFrameLen];
+    for (int i = 0; i < 257; ++i) {
+        const size_t n = framer.write(common::ByteSpan(buf, sizeof(buf)), Heartbeat{});
+        parser.push(common::ConstByteSpan(buf, n), sink);
+    }
+    LONGS_EQUAL(257, sink.frames.size());
+    LONGS_EQUAL(255, sink.frames[255].view.seq);
+    LONGS_EQUAL(0, sink.frames[256].view.seq);
+    LONGS_EQUAL(191, sink.frames[0].view.compid);
+    LONGS_EQUAL(0, parser.stats().seq_gaps);
+}
+
+TEST(Framer, TooSmallBufferWritesNothingAndKeepsTheSequence) {
+    // GIVEN an ATTITUDE whose last field is set (28 payload bytes, a 40-byte frame) and 20 bytes
+    Framer framer(1, 1);
+    Attitude att;
+    att.yawspeed = 1.0f;
+    uint8_t buf[20];
+    LONGS_EQUAL(0, framer.write(common::ByteSpan(buf, sizeof(buf)), att));
+    LONGS_EQUAL(0, framer.nextSeq());
+    uint8_t v1[4];
+    LONGS_EQUAL(0, encodeFrameV1(common::ByteSpan(v1, sizeof(v1)), FrameHeader{}, 0, 50, v1, 0));
+    LONGS_EQUAL(0, encodeFrameV2(common::ByteSpan(buf, sizeof(buf)), FrameHeader{}, 0x1000000u, 0, buf, 1, nullptr));
+}
