@@ -51,3 +51,7 @@ fuzz-mavlink: $(MAVLINK_FUZZ_BIN) $(MAVLINK_FUZZ_SEEDGEN)
 	@$(MAVLINK_FUZZ_SEEDGEN) $(MAVLINK_FUZZ_DIR)/mavlink_seeds
 	$(MAVLINK_FUZZ_BIN) -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 -max_len=2048 \
 	  -artifact_prefix=$(MAVLINK_FUZZ_DIR)/mavlink- $(MAVLINK_FUZZ_DIR)/mavlink_corpus $(MAVLINK_FUZZ_DIR)/mavlink_seeds
+
+# Footprint and throughput numbers of the codec (host or, cross-built, on the Pi).
+PROGRAMS += mavlink-bench
+mavlink-bench_SRCS := mavlink_gen/bench/BenchMain.cpp
