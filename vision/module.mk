@@ -2,7 +2,8 @@
 # vision/: the int8 SSD engine — model blob loader, arena planner, graph executor with sliced
 # steps, reference and optimised kernels, preprocessing and SSD decoding. Core code.
 VISION_SRCS := vision/Crc32.cpp vision/ModelLoader.cpp vision/ModelValidate.cpp \
-  vision/ArenaPlanner.cpp vision/Engine.cpp vision/kernels/Reference.cpp vision/SsdDecoder.cpp
+  vision/ArenaPlanner.cpp vision/Engine.cpp vision/kernels/Reference.cpp vision/SsdDecoder.cpp \
+  vision/Preprocess.cpp
 
 # Optimised kernels: each file gets exactly the instruction set it is written for; which
 # files exist in a build is the platform choice (x86 picks among them at run time).
@@ -36,7 +37,8 @@ TEST_SUITES += vision_tests
 vision_tests_SRCS := test/TestMain.cpp vision/test/QuantMathTest.cpp vision/test/Crc32Test.cpp \
   vision/test/ModelLoaderTest.cpp vision/test/ArenaPlannerTest.cpp \
   vision/test/ReferenceKernelTest.cpp vision/test/EngineTest.cpp vision/test/BlobBuilder.cpp \
-  vision/test/KernelExactTest.cpp vision/test/SsdDecoderTest.cpp
+  vision/test/KernelExactTest.cpp vision/test/SsdDecoderTest.cpp \
+  vision/test/PreprocessTest.cpp
 vision_tests_PORTABLE := 1
 
 # The whole default model (reference vs every optimised set). Portable too, but slow under
