@@ -18,8 +18,10 @@ CORE_SRCS += $(MAVLINK_CODEC_SRCS)
 TEST_SUITES += mavlink_tests
 mavlink_tests_SRCS := test/TestMain.cpp mavlink_gen/test/CrcTest.cpp mavlink_gen/test/CrcExtraTest.cpp \
   mavlink_gen/test/RoundTripTest.cpp mavlink_gen/test/ParserTest.cpp mavlink_gen/test/Sha256Test.cpp \
-  mavlink_gen/test/SigningTest.cpp
+  mavlink_gen/test/SigningTest.cpp mavlink_gen/test/CoreFlagsCheck.cpp
 mavlink_tests_PORTABLE := 1
+# Generated code must build under the core's strict flags; this one test file proves it.
+$(BUILD)/obj/mavlink_gen/test/CoreFlagsCheck.o: FLAGS = $(CORE_FLAGS)
 
 # libFuzzer over the parser and every unpack (clang++ 14, ASan + UBSan). Not a test suite: CI runs
 # `make fuzz-mavlink [FUZZ_SECONDS=60]`; a crash or an invariant failure exits non-zero and leaves

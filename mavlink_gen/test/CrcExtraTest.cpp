@@ -93,3 +93,23 @@ TEST(CrcExtra, UnknownIdIsNotFound) {
     POINTERS_EQUAL(nullptr, findMessage(3));
     POINTERS_EQUAL(nullptr, findMessage(0xFFFFFFu));
 }
+
+#include "mavlink_gen/test/CoreFlagsCheck.hpp"
+
+TEST(CrcExtra, GeneratedCodeBuildsUnderCoreFlagsAndAgreesWithTheTable) {
+    // GIVEN every message instantiated in a file built with the core's flags
+    uint8_t scratch[kMaxFrameLen];
+    const test::CoreFlagsTotals t = test::instantiateEverything(common::ByteSpan(scratch, sizeof(scratch)));
+    // THEN it saw every message and field the metadata lists, and every full payload
+    size_t fields = 0;
+    size_t bytes = 0;
+    for (const MessageInfo& m : kMessageTable) {
+        fields += m.field_count;
+        bytes += m.len;
+    }
+    LONGS_EQUAL(kMessageCount, t.messages);
+    LONGS_EQUAL(fields, t.fields);
+    LONGS_EQUAL(bytes, t.payload_bytes);
+    CHECK(t.frame_bytes > 0);
+    LONGS_EQUAL(520, t.last_enum_value);
+}

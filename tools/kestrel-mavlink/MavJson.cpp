@@ -379,16 +379,17 @@ bool jsonToFrame(const std::string& line, EncodedLine& out, std::string& error) 
         out.skipped = true;
         return true;
     }
+    mavlink_gen::FrameHeader header;
+    const MessageInfo* info = nullptr;
+    if (!resolveMessage(root, info, error)) return false;
     for (const auto& m : root.members) {
         if (!knownTopLevelKey(m.first)) {
             error = "unknown key \"" + m.first + "\"";
             return false;
         }
     }
-    mavlink_gen::FrameHeader header;
-    const MessageInfo* info = nullptr;
     if (!headerByte(root, "seq", header.seq, error) || !headerByte(root, "sysid", header.sysid, error) ||
-        !headerByte(root, "compid", header.compid, error) || !resolveMessage(root, info, error)) {
+        !headerByte(root, "compid", header.compid, error)) {
         return false;
     }
     uint8_t payload[mavlink_gen::kMaxPayloadLen] = {};

@@ -17,7 +17,8 @@ namespace {
 
 const char kUsage[] =
     "usage: kestrel-mavlink decode FILE|- [--tlog|--raw]   frames to JSON lines (.tlog detected)\n"
-    "       kestrel-mavlink encode FILE|-                  JSON lines to raw MAVLink 2 frames\n"
+    "       kestrel-mavlink encode FILE|-                  JSON lines to raw MAVLink 2 frames (unsigned;\n"
+    "                                                      pipe through sign to sign them)\n"
     "       kestrel-mavlink sign --key KEYFILE [--link-id N] [--timestamp T]\n"
     "                                                      sign a raw stream, stdin to stdout\n"
     "       kestrel-mavlink sample                         one JSON line per message, every field set\n"

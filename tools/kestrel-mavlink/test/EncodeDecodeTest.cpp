@@ -205,6 +205,11 @@ TEST(EncodeDecode, UnknownMessageIsShownWithItsPayload) {
     const std::string json = lines(decode(f))[0];
     CHECK(json.find("\"name\":\"UNKNOWN\",\"crc_ok\":false") != std::string::npos);
     CHECK(json.find("\"payload\":\"abcd\"") != std::string::npos);
+    // AND encode refuses it by its id (no CRC_EXTRA to frame it with)
+    int rc = 0;
+    std::string errors;
+    CHECK(encode(json, &rc, &errors).empty());
+    CHECK(errors.find("line 1: unknown msgid 10000") != std::string::npos);
 }
 
 TEST(EncodeDecode, SignProducesFramesTheVerifierAccepts) {
