@@ -264,32 +264,34 @@ bool headerByte(const JsonValue& root, const char* key, uint8_t& out, std::strin
     return true;
 }
 
+// "msgid" is looked at first, so a decoded unknown frame ("name":"UNKNOWN") is refused by its id.
 bool resolveMessage(const JsonValue& root, const MessageInfo*& info, std::string& error) {
     const JsonValue* name = root.find("name");
     const JsonValue* id = root.find("msgid");
     info = nullptr;
-    if (name != nullptr) {
-        if (name->kind != JsonValue::Kind::kString || (info = messageNamed(name->text)) == nullptr) {
-            error = "unknown message name " + (name->kind == JsonValue::Kind::kString ? "\"" + name->text + "\"" : name->text);
-            return false;
-        }
-    }
     if (id != nullptr) {
         uint64_t msgid = 0;
         if (!integerOf(*id, false, 0, 0xFFFFFFu, msgid, error)) {
             error = "\"msgid\": " + error;
             return false;
         }
-        const MessageInfo* byId = mavlink_gen::findMessage(static_cast<uint32_t>(msgid));
-        if (byId == nullptr) {
+        info = mavlink_gen::findMessage(static_cast<uint32_t>(msgid));
+        if (info == nullptr) {
             error = "unknown msgid " + std::to_string(msgid);
             return false;
         }
-        if (info != nullptr && info != byId) {
+    }
+    if (name != nullptr) {
+        const MessageInfo* byName = name->kind == JsonValue::Kind::kString ? messageNamed(name->text) : nullptr;
+        if (byName == nullptr) {
+            error = "unknown message name " + (name->kind == JsonValue::Kind::kString ? "\"" + name->text + "\"" : name->text);
+            return false;
+        }
+        if (info != nullptr && info != byName) {
             error = "\"name\" and \"msgid\" name different messages";
             return false;
         }
-        info = byId;
+        info = byName;
     }
     if (info == nullptr) {
         error = "needs \"name\" or \"msgid\"";
