@@ -3,14 +3,24 @@
 
 #include "firmware/Log.hpp"
 #include "firmware/Schedule.hpp"
+#include "mavlink_gen/services/Messages.hpp"
 
 namespace fw {
 
-App::App(const AppHal& hal) noexcept
+App::App(const AppHal& hal, const AppConfig& config) noexcept
     : m_hal(hal),
-      m_serialRx(hal.autopilot),
+      m_config(config),
+      m_autopilot(config.autopilot_sysid, 1),
+      m_vehicle(config.autopilot_sysid),
+      m_commands(config.autopilot_sysid, mavlink_gen::services::kOwnCompId),
+      m_outbox(config.autopilot_sysid, mavlink_gen::services::kOwnCompId),
+      m_mavRx(hal.clock, hal.autopilot, RxServices{m_autopilot, m_vehicle, m_commands}),
       m_camera(hal.camera, m_frame),
       m_detect(hal.clock, m_camera, m_frame, cfg::kDetectSliceUs),
+      m_detectionsIn(hal.clock, hal.detections, m_detections),
+      m_gnc(hal.clock, config.guidance, GncTask::Links{m_autopilot, m_vehicle, m_commands, m_outbox, m_detections}),
+      m_heartbeat(m_outbox, m_autopilot.status().link_ok),
+      m_mavTx(hal.clock, hal.autopilot, m_outbox, m_commands),
       m_health(*this),
       m_executive(hal.clock, kSchedule, kSlotCount, m_runnables, cfg::kMinorFramePeriodUs, kMajorFrame) {
     m_frame.data = m_frameBytes;
@@ -18,9 +28,18 @@ App::App(const AppHal& hal) noexcept
 }
 
 common::Status App::init() noexcept {
-    m_runnables[kSlotSerialRx] = &m_serialRx;
+    const guidance::ParamCheck check = guidance::validate(m_config.guidance);
+    if (!check.ok) {
+        logLine(Severity::kCritical, "app: parameter %s out of range; refusing to run", check.bad_name);
+        return common::Status::kInvalid;
+    }
+    m_runnables[kSlotMavRx] = &m_mavRx;
     m_runnables[kSlotCamera] = &m_camera;
     m_runnables[kSlotDetect] = &m_detect;
+    m_runnables[kSlotDetectionsIn] = &m_detectionsIn;
+    m_runnables[kSlotGnc] = &m_gnc;
+    m_runnables[kSlotHeartbeat] = &m_heartbeat;
+    m_runnables[kSlotMavTx] = &m_mavTx;
     m_runnables[kSlotHealth] = &m_health;
     for (Runnable* r : m_runnables) {
         if (r == nullptr) {
@@ -30,9 +49,10 @@ common::Status App::init() noexcept {
     }
     m_executive.start();
     m_ready = true;
-    logLine(Severity::kInfo, "app: ready, %u tasks, minor frame %u us, major frame %u",
+    logLine(Severity::kInfo, "app: ready, %u tasks, minor frame %u us, major frame %u, profile %s",
             static_cast<unsigned>(kSlotCount), static_cast<unsigned>(cfg::kMinorFramePeriodUs),
-            static_cast<unsigned>(kMajorFrame));
+            static_cast<unsigned>(kMajorFrame),
+            m_config.guidance.profile == guidance::Profile::kPaper ? "paper" : "corrected");
     return common::Status::kOk;
 }
 
@@ -41,9 +61,13 @@ void App::runFrame() noexcept {
 }
 
 size_t App::pools(PoolReport (&out)[kPoolCount]) const noexcept {
-    const auto& rx = m_serialRx.rx();
-    out[0] = {"serial_rx_ring", rx.capacity(), rx.highWater(), m_serialRx.overflowBytes()};
-    out[1] = {"frame_buffer", m_frame.capacity, m_frame.bytes(), 0};
+    out[0] = {"mavlink_outbox", Outbox::kCapacityBytes, m_outbox.highWater(), m_outbox.framesDropped()};
+    out[1] = {"mavlink_streams", mavlink_gen::Parser::kMaxStreams, m_mavRx.parser().streamCount(),
+              m_mavRx.parser().stats().stream_overflow};
+    out[2] = {"command_slots", mavlink_gen::services::CommandClient::kSlots, 0, m_commands.refusedBusy()};
+    out[3] = {"tracks", guidance::kTrackCapacity, m_gnc.pipeline().tracker().confirmedCount(),
+              m_gnc.pipeline().tracker().rejectedFull()};
+    out[4] = {"frame_buffer", m_frame.capacity, m_frame.bytes(), 0};
     return kPoolCount;
 }
 
@@ -52,19 +76,20 @@ void HealthTask::run(const Tick&) noexcept {
     const Executive& e = m_app.executive();
     const uint64_t elapsed = e.elapsedUs();
     const unsigned load_pct = elapsed == 0 ? 0u : static_cast<unsigned>(e.busyUs() * 100u / elapsed);
-    const BrightSpot& spot = m_app.detect().job().result();
+    const auto& ap = m_app.autopilot().status();
     logLine(Severity::kInfo,
-            "health: t=%llus load=%u%% slips=%llu cam=%llu drop=%llu camerr=%llu rx=%lluB rxerr=%llu "
-            "scans=%llu spot=(%u,%u)",
+            "health: t=%llus load=%u%% slips=%llu link=%s mode=%u/%u gnc=%s cam=%llu camerr=%llu rx=%lluB "
+            "frames=%llu crc=%u det=%u sp=%u",
             static_cast<unsigned long long>(elapsed / 1000000u), load_pct,
-            static_cast<unsigned long long>(e.frameSlips()),
+            static_cast<unsigned long long>(e.frameSlips()), ap.link_ok ? "up" : "down",
+            static_cast<unsigned>(ap.main_mode), static_cast<unsigned>(ap.sub_mode),
+            guidance::stateName(m_app.gnc().pipeline().modes().state()),
             static_cast<unsigned long long>(m_app.camera().frames()),
-            static_cast<unsigned long long>(m_app.camera().dropped()),
             static_cast<unsigned long long>(m_app.camera().errors()),
-            static_cast<unsigned long long>(m_app.serialRx().bytesIn()),
-            static_cast<unsigned long long>(m_app.serialRx().readErrors()),
-            static_cast<unsigned long long>(m_app.detect().job().completed()),
-            static_cast<unsigned>(spot.x_px), static_cast<unsigned>(spot.y_px));
+            static_cast<unsigned long long>(m_app.mavRx().bytesIn()),
+            static_cast<unsigned long long>(m_app.mavRx().parser().stats().frames_ok),
+            static_cast<unsigned>(m_app.mavRx().parser().stats().crc_errors),
+            static_cast<unsigned>(m_app.detectionsIn().accepted()), static_cast<unsigned>(m_app.gnc().setpointsSent()));
 }
 
 }  // namespace fw

@@ -6,13 +6,19 @@
 #include "common/Status.hpp"
 #include "firmware/Executive.hpp"
 #include "firmware/config/AppCfg.hpp"
+#include "firmware/detect/DetectionInTask.hpp"
+#include "firmware/link/MavRxTask.hpp"
+#include "firmware/link/MavTxTask.hpp"
+#include "firmware/link/Outbox.hpp"
 #include "firmware/tasks/CameraTask.hpp"
 #include "firmware/tasks/DetectTask.hpp"
+#include "firmware/tasks/GncTask.hpp"
 #include "firmware/tasks/HealthTask.hpp"
-#include "firmware/tasks/SerialRxTask.hpp"
+#include "guidance/Params.hpp"
 #include "hal/Camera.hpp"
 #include "hal/Clock.hpp"
 #include "hal/SerialPort.hpp"
+#include "hal/UdpSocket.hpp"
 
 namespace fw {
 
@@ -21,6 +27,12 @@ struct AppHal {
     hal::Clock& clock;
     hal::SerialPort& autopilot;
     hal::Camera& camera;
+    hal::UdpSocket* detections = nullptr;  // external detector (the paper's UDP link), optional
+};
+
+struct AppConfig {
+    guidance::Params guidance;
+    uint8_t autopilot_sysid = 1;  // kestrel shares the vehicle's system id, as component 191
 };
 
 // One row of `make budget`'s pool table.
@@ -35,32 +47,52 @@ struct PoolReport {
 // after init() nothing else may. Composition roots make it a static.
 class App {
 public:
-    explicit App(const AppHal& hal) noexcept;
+    App(const AppHal& hal, const AppConfig& config) noexcept;
 
-    // Validates and wires; the App refuses to run (kInvalid) if init() failed.
+    // Validates the configuration and wires the schedule; kInvalid (logged, naming the bad
+    // value) leaves the App refusing to run.
     [[nodiscard]] common::Status init() noexcept;
     // One minor frame of the executive (sleeps to its deadline first).
     void runFrame() noexcept;
+    // Net state from a parameter or a command; releasing the net turns tracking into avoidance.
+    void setNet(bool has_net) noexcept { m_gnc.setNet(has_net); }
 
     const Executive& executive() const noexcept { return m_executive; }
-    const SerialRxTask& serialRx() const noexcept { return m_serialRx; }
-    SerialRxTask& serialRx() noexcept { return m_serialRx; }
+    const MavRxTask& mavRx() const noexcept { return m_mavRx; }
     const CameraTask& camera() const noexcept { return m_camera; }
     const DetectTask& detect() const noexcept { return m_detect; }
+    const DetectionInTask& detectionsIn() const noexcept { return m_detectionsIn; }
+    const GncTask& gnc() const noexcept { return m_gnc; }
     const HealthTask& health() const noexcept { return m_health; }
+    const HeartbeatTask& heartbeat() const noexcept { return m_heartbeat; }
+    const Outbox& outbox() const noexcept { return m_outbox; }
+    const mavlink_gen::services::AutopilotTracker& autopilot() const noexcept { return m_autopilot; }
+    const mavlink_gen::services::CommandClient& commands() const noexcept { return m_commands; }
 
-    static constexpr size_t kPoolCount = 2;
+    static constexpr size_t kPoolCount = 5;
     size_t pools(PoolReport (&out)[kPoolCount]) const noexcept;
 
 private:
     AppHal m_hal;
+    AppConfig m_config;
     alignas(16) uint8_t m_frameBytes[cfg::kFrameBufferBytes]{};
     hal::FrameBuffer m_frame;
-    SerialRxTask m_serialRx;
+    // Link services and the queues between tasks.
+    mavlink_gen::services::AutopilotTracker m_autopilot;
+    mavlink_gen::services::VehicleState m_vehicle;
+    mavlink_gen::services::CommandClient m_commands;
+    Outbox m_outbox;
+    DetectionBuffer m_detections;
+    // Tasks, in schedule order.
+    MavRxTask m_mavRx;
     CameraTask m_camera;
     DetectTask m_detect;
+    DetectionInTask m_detectionsIn;
+    GncTask m_gnc;
+    HeartbeatTask m_heartbeat;
+    MavTxTask m_mavTx;
     HealthTask m_health;
-    Runnable* m_runnables[4]{};
+    Runnable* m_runnables[8]{};
     Executive m_executive;
     bool m_ready = false;
 };

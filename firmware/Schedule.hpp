@@ -8,14 +8,21 @@ namespace fw {
 
 // THE schedule. Minor frame 10 ms (cfg::kMinorFramePeriodUs); a task runs in minor frame m when
 // m % divisor == offset, in table order. Budgets are worst-case execution times on the Pi 3B+.
-enum Slot : uint8_t { kSlotSerialRx, kSlotCamera, kSlotDetect, kSlotHealth, kSlotCount };
+enum Slot : uint8_t {
+    kSlotMavRx, kSlotCamera, kSlotDetect, kSlotDetectionsIn, kSlotGnc, kSlotHeartbeat, kSlotMavTx, kSlotHealth,
+    kSlotCount
+};
 
 inline constexpr TaskRow kSchedule[] = {
-    //  name        slot           div  off  budget_us
-    {"serial_rx", kSlotSerialRx,   1,   0,   500},                  // 100 Hz: drain the UART
-    {"camera",    kSlotCamera,     3,   0,  1500},                  // 33 Hz: newest frame
-    {"detect",    kSlotDetect,     1,   0,  cfg::kDetectSliceUs},   // a slice every frame
-    {"health",    kSlotHealth,   100,  99,   300},                  // 1 Hz: health line
+    //  name        slot                div  off  budget_us
+    {"mav_rx",    kSlotMavRx,          1,   0,   800},                 // 100 Hz: UART into the parser
+    {"camera",    kSlotCamera,         3,   0,  1500},                 // 33 Hz: newest frame
+    {"detect",    kSlotDetect,         1,   0,  cfg::kDetectSliceUs},  // a detection slice every frame
+    {"det_in",    kSlotDetectionsIn,   1,   0,   300},                 // external detector datagrams
+    {"gnc",       kSlotGnc,            5,   1,  1000},                 // 20 Hz: guidance and setpoints
+    {"heartbeat", kSlotHeartbeat,    100,  50,   100},                 // 1 Hz
+    {"mav_tx",    kSlotMavTx,          1,   0,   400},                 // retries, then the outbox out
+    {"health",    kSlotHealth,       100,  99,   500},                 // 1 Hz: health line (formats and writes the log)
 };
 
 inline constexpr uint32_t kMajorFrame = majorFrame(kSchedule);

@@ -1,11 +1,14 @@
 # firmware/: the cyclic executive, the App that owns every component, the composition roots.
 CORE_SRCS += firmware/Executive.cpp firmware/Log.cpp firmware/App.cpp \
-  firmware/tasks/SerialRxTask.cpp firmware/tasks/CameraTask.cpp firmware/tasks/FrameScanJob.cpp
+  firmware/tasks/CameraTask.cpp firmware/tasks/FrameScanJob.cpp firmware/tasks/GncTask.cpp \
+  firmware/link/Outbox.cpp firmware/link/MavRxTask.cpp firmware/link/HeartbeatTask.cpp \
+  firmware/detect/DetectionDatagram.cpp firmware/detect/DetectionInTask.cpp
 
 TEST_SUITES += executive_tests
 executive_tests_SRCS := test/TestMain.cpp firmware/test/ExecutiveTest.cpp \
   firmware/test/JobSlicerTest.cpp firmware/test/JitterHistogramTest.cpp \
-  firmware/test/OptionsTest.cpp firmware/main/Options.cpp
+  firmware/test/OptionsTest.cpp firmware/main/Options.cpp firmware/test/OutboxTest.cpp \
+  firmware/test/DetectionDatagramTest.cpp
 executive_tests_PORTABLE := 1
 
 CORE_SRCS += firmware/TimingReport.cpp

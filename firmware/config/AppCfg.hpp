@@ -10,13 +10,8 @@ constexpr uint32_t kMaxFrameWidthPx = 640;
 constexpr uint32_t kMaxFrameHeightPx = 480;
 constexpr size_t kFrameBufferBytes = size_t{kMaxFrameWidthPx} * kMaxFrameHeightPx * 2;
 
-// MAVLink RX: bytes read from the autopilot port per minor frame, and the ring they wait in.
-// 921600 baud is ~920 bytes per 10 ms frame; read up to 2 KiB so a late frame catches up.
-constexpr size_t kSerialReadChunkBytes = 2048;
-constexpr size_t kRxRingBytes = 4096;
-
 // Detection job slice and its unit (rows per tile of the frame scan).
-constexpr uint32_t kDetectSliceUs = 4000;
+constexpr uint32_t kDetectSliceUs = 3000;
 constexpr uint32_t kDetectTileRows = 16;
 
 }  // namespace fw::cfg

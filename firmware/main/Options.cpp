@@ -14,6 +14,8 @@ const char kUsage[] =
     "  --camera v4l2:DEV | video:FILE | sim | fake\n"
     "                       camera source (default fake; the Pi Camera V2 is v4l2:/dev/video0)\n"
     "  --accel int8 | ncs2  detector engine (default int8 on the CPU)\n"
+    "  --detections udpin:PORT\n"
+    "                       also take detections from an external detector (docs/icd-detections.md)\n"
     "  --params FILE        parameter file (QGroundControl .params format)\n"
     "  --log DIR            directory for logs and telemetry recordings\n"
     "  --duration-s S       stop after S seconds (default: run until SIGINT/SIGTERM)\n"
@@ -107,7 +109,7 @@ ParseResult parseOptions(int argc, const char* const* argv, Options& o) noexcept
         if (flag("--timing")) { o.print_timing = true; continue; }
         if (flag("--budget")) { o.print_budget = true; continue; }
         if (flag("--realtime")) { o.realtime_priority = true; continue; }
-        const bool takes_value = flag("--mavlink") || flag("--camera") || flag("--accel") ||
+        const bool takes_value = flag("--mavlink") || flag("--detections") || flag("--camera") || flag("--accel") ||
                                  flag("--params") || flag("--log") || flag("--duration-s") ||
                                  flag("--timing-report");
         if (!takes_value) {
@@ -122,6 +124,7 @@ ParseResult parseOptions(int argc, const char* const* argv, Options& o) noexcept
         bool good = true;
         if (flag("--mavlink")) good = parseLinkSpec(v, o.mavlink);
         else if (flag("--camera")) good = parseCamera(v, o);
+        else if (flag("--detections")) good = parseLinkSpec(v, o.detections) && o.detections.kind == LinkKind::kUdpServer;
         else if (flag("--accel")) {
             good = std::strcmp(v, "int8") == 0 || std::strcmp(v, "ncs2") == 0;
             if (good) o.accel = std::strcmp(v, "ncs2") == 0 ? AccelKind::kNcs2 : AccelKind::kInt8;

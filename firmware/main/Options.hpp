@@ -19,6 +19,7 @@ struct LinkSpec {
 
 struct Options {
     LinkSpec mavlink;
+    LinkSpec detections;                   // udpin:PORT for an external detector
     CameraKind camera = CameraKind::kFake;
     const char* camera_path = nullptr;
     AccelKind accel = AccelKind::kInt8;

@@ -21,6 +21,8 @@
 #include "hal/fake/BytePipe.hpp"
 #include "hal/fake/PatternCamera.hpp"
 #include "hal/linux/MonotonicClock.hpp"
+#include "hal/linux/PosixV4l2Device.hpp"
+#include "hal/linux/V4l2Camera.hpp"
 #include "hal/linux/TermiosSerial.hpp"
 #include "hal/linux/UdpLink.hpp"
 
@@ -35,9 +37,12 @@ enum Exit : int { kExitOk = 0, kExitUsage = 2, kExitDevice = 3, kExitInit = 4 };
 hal::linux::MonotonicClock g_clock;
 hal::linux::TermiosSerial g_serial;
 hal::linux::UdpLink g_udp;
+hal::linux::UdpLink g_detections;
 fw::DatagramStream g_udpStream{g_udp};
 hal::fake::BytePipe<4096> g_fakeLink;
 hal::fake::PatternCamera g_fakeCamera{g_clock, 640, 480, 33333};
+hal::linux::PosixV4l2Device g_v4l2Device;
+hal::linux::V4l2Camera g_v4l2Camera{g_v4l2Device, g_clock};
 
 void printLine(const char* line, void* context) { std::fprintf(static_cast<FILE*>(context), "%s\n", line); }
 
@@ -67,11 +72,14 @@ hal::Camera* openCamera(const fw::Options& o) {
     switch (o.camera) {
         case fw::CameraKind::kFake: return &g_fakeCamera;
         case fw::CameraKind::kV4l2:
+            if (g_v4l2Camera.open(o.camera_path, hal::linux::V4l2Config{}) == common::Status::kOk) return &g_v4l2Camera;
+            std::fprintf(stderr, "kestrel: cannot open camera %s: %s\n", o.camera_path, g_v4l2Camera.lastError());
+            return nullptr;
         case fw::CameraKind::kVideo:
         case fw::CameraKind::kSim: break;
     }
-    std::fprintf(stderr, "kestrel: camera backend '%s' is not part of this build yet (use --camera fake)\n",
-                 o.camera == fw::CameraKind::kSim ? "sim" : (o.camera == fw::CameraKind::kVideo ? "video" : "v4l2"));
+    std::fprintf(stderr, "kestrel: camera backend '%s' is not part of this build yet (use --camera fake or v4l2:DEV)\n",
+                 o.camera == fw::CameraKind::kSim ? "sim" : "video");
     return nullptr;
 }
 
@@ -133,7 +141,16 @@ int main(int argc, char** argv) {
                     opt.params_file);
     }
 
-    static fw::App app(fw::AppHal{g_clock, *link, *camera});
+    fw::AppConfig config;  // guidance defaults: corrected profile, no net, 5 m/s limit
+    hal::UdpSocket* detections = nullptr;
+    if (opt.detections.kind == fw::LinkKind::kUdpServer) {
+        if (g_detections.openBound(opt.detections.port) != common::Status::kOk) {
+            std::fprintf(stderr, "kestrel: cannot open the detections port: %s\n", g_detections.lastError());
+            return kExitDevice;
+        }
+        detections = &g_detections;
+    }
+    static fw::App app(fw::AppHal{g_clock, *link, *camera, detections}, config);
     if (app.init() != common::Status::kOk) return kExitInit;
     // Linux's default 50 us timer slack would show up as start jitter on every frame.
     prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);

@@ -4,14 +4,17 @@
 #include <Eigen/Core>
 #include <cstdlib>
 
-#include "CppUTest/TestHarness.h"
 #include "firmware/App.hpp"
 #include "firmware/Log.hpp"
 #include "hal/fake/BytePipe.hpp"
+#include "hal/fake/DatagramPipe.hpp"
 #include "hal/fake/PatternCamera.hpp"
 #include "hal/fake/SteppedClock.hpp"
 #include "test/no_heap/FaultyDevices.hpp"
 #include "test/no_heap/HeapGuard.hpp"
+#include "test/no_heap/ScriptedAutopilot.hpp"
+// CppUTest last: its leak-detector macros must not see the standard headers.
+#include "CppUTest/TestHarness.h"
 
 namespace {
 
@@ -25,7 +28,9 @@ struct Rig {
     hal::fake::PatternCamera pattern{clock, 640, 480, 33333};
     no_heap::FlakySerial serial{link.endA(), 997, 40};
     no_heap::StallingCamera camera{pattern, clock, 500, 14000};
-    fw::App app{fw::AppHal{clock, serial, camera}};
+    hal::fake::DatagramPipe<8, 1024> detections;
+    no_heap::ScriptedAutopilot px4;
+    fw::App app{fw::AppHal{clock, serial, camera, &detections.receiver()}, fw::AppConfig{}};
 };
 Rig g_rig;
 
@@ -52,17 +57,12 @@ TEST(NoHeap, GuardSeesMallocAndNew) {
 TEST(NoHeap, TenThousandCyclesAfterInitAllocateNothing) {
     fw::setLogSink(countingSink, nullptr);
     CHECK(g_rig.app.init() == common::Status::kOk);
-    const uint8_t traffic[] = {0xFD, 9, 0, 0, 1, 1, 1, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 0xAB, 0xCD};
-    size_t echoed = 0;
-    uint8_t sink[512];
-
-    // WHEN the guard is armed and 10,000 minor frames run with the autopilot sending bytes
+    // WHEN the guard is armed and 10,000 minor frames run against a scripted autopilot and
+    // detector (telemetry, heartbeats, mode acks, a target that comes and goes)
     heap_guard::arm();
     Eigen::internal::set_is_malloc_allowed(false);
     for (int cycle = 0; cycle < 10000; ++cycle) {
-        size_t n = 0;
-        (void)g_rig.link.endB().write(common::ConstByteSpan(traffic, sizeof traffic), n);
-        (void)g_rig.link.endB().read(common::ByteSpan(sink), echoed);
+        g_rig.px4.step(g_rig.clock.nowUs(), g_rig.link.endB(), g_rig.detections.sender());
         g_rig.app.runFrame();
     }
     Eigen::internal::set_is_malloc_allowed(true);
@@ -74,8 +74,15 @@ TEST(NoHeap, TenThousandCyclesAfterInitAllocateNothing) {
     // AND every task really worked, and the faults really happened
     const fw::App& app = g_rig.app;
     CHECK(app.executive().framesRun() >= 10000);
-    CHECK(app.serialRx().bytesIn() > 10000);
-    CHECK(app.serialRx().readErrors() > 0);
+    CHECK(app.mavRx().bytesIn() > 100000);
+    CHECK(app.mavRx().readErrors() > 0);
+    CHECK(app.mavRx().parser().stats().frames_ok > 10000);
+    CHECK(app.detectionsIn().accepted() > 500);
+    CHECK(app.heartbeat().sent() >= 90);
+    CHECK(app.gnc().setpointsSent() > 100);
+    CHECK(app.gnc().modeRequests() >= 2);
+    CHECK(g_rig.px4.modeCommands() >= 2);
+    CHECK(g_rig.px4.setpoints() > 100);
     CHECK(app.camera().frames() > 1000);
     CHECK(app.camera().errors() > 0);
     CHECK(app.detect().job().completed() > 1000);
