@@ -17,7 +17,8 @@ ifeq ($(TARGET),host)
   $(VISION_AVX2_OBJS): CORE_FLAGS += -mavx2 -mfma
   $(VISION_VNNI_OBJS): CORE_FLAGS += -mavx2 -mfma -mavx512f -mavx512bw -mavx512vnni
 else
-  VISION_SRCS += vision/kernels/arm/Dispatch.cpp vision/kernels/arm/ConvNeon.cpp
+  VISION_SRCS += vision/kernels/arm/Dispatch.cpp vision/kernels/arm/ConvNeon.cpp \
+    vision/kernels/arm/DepthwiseNeon.cpp
 endif
 CORE_SRCS += $(VISION_SRCS)
 

@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+// NEON depthwise convolution (8 channels per step; int16 products are exact) and add
+// (8 elements per step); tails use the scalar formulas.
+#include "vision/QuantMath.hpp"
+#include "vision/kernels/Reference.hpp"
+#include "vision/kernels/arm/NeonKernels.hpp"
+#include "vision/kernels/arm/RequantNeon.hpp"
+
+namespace vision::kernels {
+namespace {
+
+int32_t scalarDepthwise(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch) noexcept {
+    const int32_t k = a.kernel, c = a.inShape.c;
+    int32_t acc = a.bias[ch];
+    for (int32_t ky = 0; ky < k; ++ky) {
+        const int32_t y = y0 + ky;
+        if (y < 0 || y >= a.inShape.h) continue;
+        for (int32_t kx = 0; kx < k; ++kx) {
+            const int32_t x = x0 + kx;
+            if (x < 0 || x >= a.inShape.w) continue;
+            const int32_t q = a.input[static_cast<size_t>((y * a.inShape.w + x) * c) + ch];
+            acc += (q - a.inZeroPoint) * a.weights[static_cast<size_t>((ky * k + kx) * c) + ch];
+        }
+    }
+    return acc;
+}
+
+void depthwise8(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch, int8_t* out) noexcept {
+    const int32_t k = a.kernel, c = a.inShape.c;
+    const int16x8_t zp = vdupq_n_s16(static_cast<int16_t>(a.inZeroPoint));
+    int32x4_t lo = vld1q_s32(a.bias + ch), hi = vld1q_s32(a.bias + ch + 4);
+    for (int32_t ky = 0; ky < k; ++ky) {
+        const int32_t y = y0 + ky;
+        if (y < 0 || y >= a.inShape.h) continue;
+        for (int32_t kx = 0; kx < k; ++kx) {
+            const int32_t x = x0 + kx;
+            if (x < 0 || x >= a.inShape.w) continue;
+            const int16x8_t q = vsubq_s16(
+                vmovl_s8(vld1_s8(a.input + static_cast<size_t>((y * a.inShape.w + x) * c) + ch)), zp);
+            const int16x8_t w = vmovl_s8(vld1_s8(a.weights + static_cast<size_t>((ky * k + kx) * c) + ch));
+            lo = vmlal_s16(lo, vget_low_s16(q), vget_low_s16(w));
+            hi = vmlal_s16(hi, vget_high_s16(q), vget_high_s16(w));
+        }
+    }
+    const neon::Requant q0 = neon::makeRequant(vld1q_s32(a.multiplier + ch), vld1q_s32(a.shift + ch),
+                                               a.outZeroPoint, a.actMin, a.actMax);
+    const neon::Requant q1 = neon::makeRequant(vld1q_s32(a.multiplier + ch + 4),
+                                               vld1q_s32(a.shift + ch + 4), a.outZeroPoint,
+                                               a.actMin, a.actMax);
+    vst1_s8(out, neon::packToInt8(neon::requantize(lo, q0), neon::requantize(hi, q1)));
+}
+
+}  // namespace
+
+void depthwiseNeon(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
+    const uint32_t outW = a.outShape.w, c = a.outShape.c;
+    for (uint32_t oy = rowBegin; oy < rowEnd; ++oy) {
+        for (uint32_t ox = 0; ox < outW; ++ox) {
+            const int32_t y0 = static_cast<int32_t>(oy) * a.stride - a.padTop;
+            const int32_t x0 = static_cast<int32_t>(ox) * a.stride - a.padLeft;
+            int8_t* out = a.output + (static_cast<size_t>(oy) * outW + ox) * c;
+            uint32_t ch = 0;
+            for (; ch + 8 <= c; ch += 8) depthwise8(a, y0, x0, ch, out + ch);
+            for (; ch < c; ++ch)
+                out[ch] = requantize(scalarDepthwise(a, y0, x0, ch), a.multiplier[ch], a.shift[ch],
+                                     a.outZeroPoint, a.actMin, a.actMax);
+        }
+    }
+}
+
+void addNeon(const AddArgs& a, size_t begin, size_t end) noexcept {
+    const int32x4_t zp1 = vdupq_n_s32(a.input1ZeroPoint), zp2 = vdupq_n_s32(a.input2ZeroPoint);
+    const int32x4_t left = vdupq_n_s32(a.leftShift);
+    const neon::Requant q1 = neon::makeRequant(vdupq_n_s32(a.multiplier1), vdupq_n_s32(a.shift1),
+                                               0, INT32_MIN, INT32_MAX);
+    const neon::Requant q2 = neon::makeRequant(vdupq_n_s32(a.multiplier2), vdupq_n_s32(a.shift2),
+                                               0, INT32_MIN, INT32_MAX);
+    const neon::Requant qo = neon::makeRequant(vdupq_n_s32(a.outMultiplier),
+                                               vdupq_n_s32(a.outShift), a.outZeroPoint, a.actMin,
+                                               a.actMax);
+    size_t i = begin;
+    for (; i + 8 <= end; i += 8) {
+        const int16x8_t x1 = vmovl_s8(vld1_s8(a.input1 + i)), x2 = vmovl_s8(vld1_s8(a.input2 + i));
+        int32x4_t s[2];
+        for (int h = 0; h < 2; ++h) {
+            const int16x4_t p1 = h == 0 ? vget_low_s16(x1) : vget_high_s16(x1);
+            const int16x4_t p2 = h == 0 ? vget_low_s16(x2) : vget_high_s16(x2);
+            const int32x4_t v1 = vshlq_s32(vsubq_s32(vmovl_s16(p1), zp1), left);
+            const int32x4_t v2 = vshlq_s32(vsubq_s32(vmovl_s16(p2), zp2), left);
+            s[h] = neon::requantize(vaddq_s32(neon::requantize(v1, q1), neon::requantize(v2, q2)), qo);
+        }
+        vst1_s8(a.output + i, neon::packToInt8(s[0], s[1]));
+    }
+    if (i < end) addReference(a, i, end);
+}
+
+const KernelSet& neonKernels() noexcept {
+    static constexpr KernelSet kSet{"neon", convNeon, depthwiseNeon, addNeon};
+    return kSet;
+}
+
+}  // namespace vision::kernels
