@@ -20,6 +20,19 @@ Vec3f escapeDirection(const Vec3f& r_ca, const Vec3f& u_los, float heading_rad) 
     return right.normalized();
 }
 
+// Over the speed budget, shorten the part along the LOS before the part across it, so the
+// speed limit does not scale the escape down with everything else.
+Vec3f prioritiseEscape(const Vec3f& v, const Vec3f& u_los, float budget) noexcept {
+    if (!(v.norm() > budget)) return v;
+    const Vec3f along = u_los * v.dot(u_los);
+    const Vec3f across = v - along;
+    const float across_len = across.norm();
+    if (across_len >= budget) return across * (budget / across_len);
+    const float along_len = along.norm();
+    const float room = std::sqrt(budget * budget - across_len * across_len);
+    return across + (along_len > room ? along * (room / along_len) : along);
+}
+
 }  // namespace
 
 LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
@@ -73,7 +86,7 @@ LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
 }
 
 LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                   const LawParams& p) noexcept {
+                   const LawParams& p, float speed_budget_mps) noexcept {
     LawOutput out;
     if (!t.valid || !(t.range_m > 1e-3f)) return out;
     out.valid = true;
@@ -104,7 +117,7 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     // scale its horizontal and vertical parts (urgency grows as t_go shrinks).
     const float dv = (p.avoid_radius_m - t.miss_m) / t_go;
     v += Vec3f(p.k1 * dv * dir.x(), p.k1 * dv * dir.y(), p.k2 * dv * dir.z());
-    out.sp.v_ned_mps = v;
+    out.sp.v_ned_mps = prioritiseEscape(v, u, speed_budget_mps);
     return out;
 }
 
@@ -138,8 +151,9 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
 }
 
 LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                       bool has_net, const LawParams& p) noexcept {
-    return has_net ? trackLaw(t, heading_rad, p) : avoidLaw(t, v_own_ned_mps, heading_rad, p);
+                       bool has_net, const LawParams& p, float speed_budget_mps) noexcept {
+    return has_net ? trackLaw(t, heading_rad, p)
+                   : avoidLaw(t, v_own_ned_mps, heading_rad, p, speed_budget_mps);
 }
 
 }  // namespace guidance

@@ -40,9 +40,10 @@ LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
                    const LawParams& p) noexcept;
 
 // Avoid: escape velocity out of the collision cone, away from the predicted closest-approach
-// point, scaled by urgency; forward speed held, closing speed capped.
+// point, scaled by urgency; forward speed held, closing speed capped. speed_budget_mps (the
+// speed limit) is spent on the escape first: the closing speed gives way, not the escape.
 LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                   const LawParams& p) noexcept;
+                   const LawParams& p, float speed_budget_mps) noexcept;
 
 // Track: parallel navigation toward the target with an approach speed scheduled on range down
 // to the net distance; the central S_x x S_y box suppresses lateral/vertical corrections.
@@ -50,6 +51,6 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
 
 // The corrected profile's dispatcher: has_net -> track, no net -> avoid.
 LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                       bool has_net, const LawParams& p) noexcept;
+                       bool has_net, const LawParams& p, float speed_budget_mps) noexcept;
 
 }  // namespace guidance

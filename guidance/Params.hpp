@@ -45,7 +45,7 @@ struct PositioningParams {
 };
 
 struct TrackerParams {
-    float accel_psd_m2ps3 = 4.0f;  // white-acceleration spectral density of the CV model
+    float accel_psd_m2ps3 = 1.0f;  // white-acceleration spectral density of the CV model
     float gate_chi2 = 11.34f;      // chi-square(3) 99 % Mahalanobis gate
     float init_speed_sigma_mps = 8.0f;
     uint8_t confirm_m = 3;  // M hits ...

@@ -95,18 +95,23 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
     m.p_cam_m = ray * z;
     m.range_valid = true;
     m.range_m = m.p_cam_m.norm();
-    // dz/z = -(dw/w + dh/h)/2 plus the class-size spread; edge noise is sigma_px per edge, so
-    // sqrt(2) sigma_px on each side length. It grows with range twice: z and 1/w both grow.
+    // dz/z = -(dw/w + dh/h)/2; edge noise is sigma_px per edge, so sqrt(2) sigma_px on each
+    // side length. It grows with range twice over: z grows and 1/w grows with it.
     const float sw = 1.41421356f * p.pixel_sigma_px / (w_n * cam.fx());
     const float sh = 1.41421356f * p.pixel_sigma_px / (h_n * cam.fy());
-    const float rel = std::sqrt(p.class_size_rel_sigma * p.class_size_rel_sigma +
-                                0.25f * (sw * sw + sh * sh));
-    const float sigma_z = rel * z;
+    const float rel_white = 0.5f * std::sqrt(sw * sw + sh * sh);
+    const float sigma_z_white = rel_white * z;
     const float sigma_ang = p.pixel_sigma_px / (0.5f * (cam.fx() + cam.fy()));
-    // p = z (a, b, 1): range error acts along the ray, centre noise across it.
-    m.cov_cam_m2 = ray * ray.transpose() * (sigma_z * sigma_z);
+    // The covariance (what the tracker weighs each frame by) holds the frame-to-frame noise
+    // only: p = z (a, b, 1), range noise along the ray, centre noise across it. The class-size
+    // spread is a fixed scale error of one airframe, not noise that averages out, so it is in
+    // sigma_range_m (the honest range uncertainty) but not in the covariance.
+    m.cov_cam_m2 = ray * ray.transpose() * (sigma_z_white * sigma_z_white);
     m.cov_cam_m2(0, 0) += z * z * sigma_ang * sigma_ang;
     m.cov_cam_m2(1, 1) += z * z * sigma_ang * sigma_ang;
+    const float rel = std::sqrt(p.class_size_rel_sigma * p.class_size_rel_sigma +
+                                rel_white * rel_white);
+    const float sigma_z = rel * z;
     m.sigma_range_m = sigma_z * ray.norm();
     return m;
 }

@@ -28,9 +28,9 @@ struct CameraMeasurement {
     float centre_y = 0.0f;
     float size = 0.0f;      // box area / frame area
     Vec3f p_cam_m = Vec3f::Zero();  // position, or the unit bearing ray when !range_valid
-    Mat3f cov_cam_m2 = Mat3f::Identity();
+    Mat3f cov_cam_m2 = Mat3f::Identity();  // frame-to-frame noise (what a filter weighs)
     float range_m = 0.0f;
-    float sigma_range_m = 0.0f;
+    float sigma_range_m = 0.0f;  // total range uncertainty, class-size spread included
     float azimuth_rad = 0.0f;    // bearing, right positive
     float elevation_rad = 0.0f;  // up positive
 };

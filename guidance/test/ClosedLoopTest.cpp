@@ -2,6 +2,8 @@
 // Point-mass closed loops: ally and enemy as points, the law and the limits at 20 Hz, and a
 // first-order velocity response of 0.3 s standing in for PX4's velocity controller.
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "guidance/GuidanceLaw.hpp"
@@ -70,7 +72,7 @@ LoopResult runAvoid(Body ally, Body enemy, float seconds) {
     Vec3f prev = ally.v;
     for (float t = 0.0f; t < seconds; t += kDt) {
         const TargetState ts = truthState(ally, enemy, cam);
-        const LawOutput law = avoidLaw(ts, ally.v, ally.yaw, lp);
+        const LawOutput law = avoidLaw(ts, ally.v, ally.yaw, lp, LimitParams{}.speed_max_mps);
         uint8_t flags = 0;
         const Setpoint sp = limits.apply(law.sp, ally.p, kDt, flags);
         r.max_speed_mps = std::fmax(r.max_speed_mps, sp.v_ned_mps.norm());
@@ -80,6 +82,12 @@ LoopResult runAvoid(Body ally, Body enemy, float seconds) {
         r.min_separation_m = std::fmin(r.min_separation_m, (enemy.p - ally.p).norm());
     }
     return r;
+}
+
+void report(const char* what, float value) {
+    if (std::getenv("KESTREL_TEST_REPORT") != nullptr) {
+        std::printf("\n  %s: %.2f\n", what, static_cast<double>(value));
+    }
 }
 
 }  // namespace
@@ -93,6 +101,7 @@ TEST(ClosedLoop, HeadOnAvoidanceKeepsThreeMetres) {
     const Body enemy{Vec3f(20.0f, 0.0f, -20.0f), Vec3f(-7.0f, 0.0f, 0.0f), kPi};
     // WHEN the corrected avoidance law and the limits fly it at 20 Hz
     const LoopResult r = runAvoid(ally, enemy, 5.0f);
+    report("closed-loop head-on min separation m", r.min_separation_m);
     // THEN the minimum separation is at least 3 m and no limit is broken
     CHECK(r.min_separation_m >= 3.0f);
     CHECK(r.max_speed_mps <= LimitParams{}.speed_max_mps + 1e-4f);
@@ -110,6 +119,7 @@ TEST(ClosedLoop, OffsetAndVerticalEncountersAlsoClear) {
     for (const Body& enemy : cases) {
         // WHEN avoided
         const LoopResult r = runAvoid(ally, enemy, 6.0f);
+        report("closed-loop offset/vertical/crossing min separation m", r.min_separation_m);
         // THEN each clears by 3 m
         CHECK(r.min_separation_m >= 3.0f);
     }
@@ -159,7 +169,7 @@ TEST(ClosedLoop, TrackedThreatThroughNoisyBoxesIsAvoided) {
         trk.step(veh, common::Span<const CameraMeasurement>(&m, m.valid ? 1u : 0u));
         const TargetState ts = trk.primary(veh);
         // WHEN the law flies on the tracker's estimate (hold velocity until confirmed)
-        LawOutput law = avoidLaw(ts, ally.v, ally.yaw, lp);
+        LawOutput law = avoidLaw(ts, ally.v, ally.yaw, lp, LimitParams{}.speed_max_mps);
         if (!law.valid) law.sp.v_ned_mps = ally.v;
         uint8_t flags = 0;
         const Setpoint sp = limits.apply(law.sp, ally.p, 0.05f, flags);
@@ -167,6 +177,7 @@ TEST(ClosedLoop, TrackedThreatThroughNoisyBoxesIsAvoided) {
         min_sep = std::fmin(min_sep, (enemy.p - ally.p).norm());
     }
     // THEN it still clears by 3 m
+    report("closed-loop tracked head-on min separation m", min_sep);
     CHECK(min_sep >= 3.0f);
 }
 
@@ -191,6 +202,7 @@ TEST(ClosedLoop, TrackingInterceptReachesCaptureRadius) {
         advance(ally, sp, enemy);
         min_range = std::fmin(min_range, (enemy.p - ally.p).norm());
     }
+    report("closed-loop intercept closest range m", min_range);
     // THEN it gets within the 1 m capture radius, having used the dead zone on the way
     CHECK(min_range <= 1.0f);
     CHECK(saw_dead_zone);

@@ -127,7 +127,7 @@ TEST(PaperErrors, CorrectedAvoidanceStepsAwayAtHeading90) {
     t.range_m = t.r_ned_m.norm();
     closestApproach(t.r_ned_m, t.v_rel_ned_mps, t.tca_s, t.miss_m);
     // WHEN the corrected avoidance law runs
-    const LawOutput out = avoidLaw(t, Vec3f::Zero(), degToRad(90.0f), LawParams{});
+    const LawOutput out = avoidLaw(t, Vec3f::Zero(), degToRad(90.0f), LawParams{}, 5.0f);
     // THEN it moves south, away from the threat's closest-approach point
     CHECK(out.threat);
     CHECK(out.sp.v_ned_mps.x() < -0.5f);

@@ -83,8 +83,9 @@ TEST(Positioning, UncertaintyGrowsWithRange) {
         const CameraMeasurement m =
             positionCorrected(test::renderBox(cam, Vec3f(0.0f, 0.0f, z), 0.35f, 0.35f), cam, pp);
         CHECK(m.sigma_range_m > prev);
-        // the covariance's along-ray part is the range variance
-        DOUBLES_EQUAL(m.sigma_range_m * m.sigma_range_m, m.cov_cam_m2(2, 2), 1e-3 * z * z);
+        // the covariance (frame-to-frame noise) is part of the total range uncertainty
+        CHECK(m.cov_cam_m2(2, 2) > 0.0f);
+        CHECK(m.cov_cam_m2(2, 2) < m.sigma_range_m * m.sigma_range_m);
         prev = m.sigma_range_m;
     }
     CHECK(prev > 1.0f);  // 20 m: class spread and ~10 px boxes make it metres

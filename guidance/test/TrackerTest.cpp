@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "guidance/Tracker.hpp"
@@ -84,7 +86,10 @@ TEST(Tracker, ConvergesOnConstantVelocityTargetAndBeatsSingleFrameNoise) {
     CHECK(rms_raw > 0.1);
     CHECK(rms_filt < 0.7 * rms_raw);
     const double rms_v = std::sqrt(sq_v / n);
-    printf("\nrms_raw %.3f rms_filt %.3f rms_v %.3f\n", rms_raw, rms_filt, rms_v);
+    if (std::getenv("KESTREL_TEST_REPORT") != nullptr) {
+        std::printf("\n  tracker range rms single-frame %.3f m, filtered %.3f m, velocity %.3f m/s\n",
+                    rms_raw, rms_filt, rms_v);
+    }
     CHECK(rms_v < 0.6);
     LONGS_EQUAL(1, trk.confirmedCount());
 }
