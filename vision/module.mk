@@ -50,3 +50,32 @@ vision_model_tests_PORTABLE := 1
 
 PROGRAMS += kestrel-bench
 kestrel-bench_SRCS := vision/bench/BenchMain.cpp
+
+# fuzz-model: libFuzzer on the blob loader (and on running what it accepts), clang only, run
+# for $(FUZZ_SECONDS) from a small valid seed. Its own recipe: the g++ pattern rule and the
+# core archive are not used.
+FUZZ_SECONDS ?= 60
+VISION_FUZZ_DIR := build/fuzz/vision
+VISION_FUZZ_CORE := vision/Crc32.cpp vision/ModelLoader.cpp vision/ModelValidate.cpp \
+  vision/ArenaPlanner.cpp vision/Engine.cpp vision/kernels/Reference.cpp \
+  vision/kernels/x86/Dispatch.cpp
+VISION_FUZZ_SIMD := vision/kernels/x86/ConvAvx2.cpp vision/kernels/x86/DepthwiseAvx2.cpp \
+  vision/kernels/x86/ConvVnni.cpp
+VISION_FUZZ_FLAGS := -std=c++17 -O1 -g -I. -fsanitize=fuzzer,address,undefined \
+  -fno-sanitize-recover=undefined
+.PHONY: fuzz-model
+fuzz-model: vision/fuzz/ModelLoaderFuzz.cpp vision/fuzz/WriteSeed.cpp vision/test/BlobBuilder.cpp \
+    $(VISION_FUZZ_CORE) $(VISION_FUZZ_SIMD)
+	@mkdir -p $(VISION_FUZZ_DIR)/corpus
+	clang++ -std=c++17 -O1 -I. -o $(VISION_FUZZ_DIR)/write-seed vision/fuzz/WriteSeed.cpp \
+	  vision/test/BlobBuilder.cpp vision/Crc32.cpp
+	$(VISION_FUZZ_DIR)/write-seed $(VISION_FUZZ_DIR)/corpus/small.kmodel
+	clang++ $(VISION_FUZZ_FLAGS) -c -mavx2 -mfma vision/kernels/x86/ConvAvx2.cpp -o $(VISION_FUZZ_DIR)/ConvAvx2.o
+	clang++ $(VISION_FUZZ_FLAGS) -c -mavx2 -mfma vision/kernels/x86/DepthwiseAvx2.cpp -o $(VISION_FUZZ_DIR)/DepthwiseAvx2.o
+	clang++ $(VISION_FUZZ_FLAGS) -c -mavx2 -mfma -mavx512f -mavx512bw -mavx512vnni \
+	  vision/kernels/x86/ConvVnni.cpp -o $(VISION_FUZZ_DIR)/ConvVnni.o
+	clang++ $(VISION_FUZZ_FLAGS) -o $(VISION_FUZZ_DIR)/model-fuzz vision/fuzz/ModelLoaderFuzz.cpp \
+	  $(VISION_FUZZ_CORE) $(VISION_FUZZ_DIR)/ConvAvx2.o $(VISION_FUZZ_DIR)/DepthwiseAvx2.o \
+	  $(VISION_FUZZ_DIR)/ConvVnni.o
+	$(VISION_FUZZ_DIR)/model-fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=65536 \
+	  -print_final_stats=1 $(VISION_FUZZ_DIR)/corpus
