@@ -304,6 +304,11 @@ def main():
     ids = [m.id for m in messages]
     if len(set(ids)) != len(ids):
         raise SystemExit("generate.py: duplicate message id")
+    defined = {e.name for e in enums}
+    for m in messages:
+        for f in m.fields:
+            if f.enum and f.enum not in defined:
+                raise SystemExit(f"generate.py: {m.name}.{f.name} uses enum {f.enum}, which no XML defines")
     if args.print_crc:
         for m in messages:
             print(m.name, m.id, m.length, m.min_length, m.crc_extra)
