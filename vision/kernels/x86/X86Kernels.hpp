@@ -13,5 +13,6 @@ void addAvx2(const AddArgs& args, size_t begin, size_t end) noexcept;
 // Built with -mavx512f -mavx512bw -mavx512vnni; call only where the CPU has them. Its
 // depthwise and add are the AVX2 ones (memory-bound; VNNI adds nothing there).
 const KernelSet& vnniKernels() noexcept;
+void convVnni(const ConvArgs& args, uint32_t rowBegin, uint32_t rowEnd) noexcept;
 
 }  // namespace vision::kernels
