@@ -28,6 +28,7 @@ ModeOutput ModeManager::step(const ModeInput& in) noexcept {
     if (in.target_fresh) m_lastFreshUs = in.time_us;
     if (!in.target_confirmed) m_lockout = false;  // lost: finding it again may engage
     handleResult(in, out);
+    if (m_state != GncState::kTrack) m_netReleased = false;  // only a tracking vehicle drops out
     switch (m_state) {
         case GncState::kMission: stepMission(in, out); break;
         case GncState::kPreroll: stepPreroll(in, out); break;
@@ -50,6 +51,13 @@ void ModeManager::stepMission(const ModeInput& in, ModeOutput& out) noexcept {
 void ModeManager::stepPreroll(const ModeInput& in, ModeOutput& out) noexcept {
     if (!in.target_confirmed) {
         enter(GncState::kMission, in, out);  // never got OFFBOARD: just stop streaming
+        return;
+    }
+    if (!engageableMode(in.ap) && in.ap.main_mode != px4::kMainOffboard) {
+        // Someone else changed the mode before OFFBOARD was ours: stand off this encounter.
+        emit(out, EventKind::kExternalModeChange, Severity::kWarning, in.ap.main_mode);
+        m_lockout = true;
+        enter(GncState::kMission, in, out);
         return;
     }
     stream(in, holdSetpoint(in), out);

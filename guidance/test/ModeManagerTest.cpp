@@ -238,6 +238,41 @@ TEST(ModeManager, ExternalModeChangeStopsAtOnceAndStaysOutUntilLostAndFound) {
     CHECK(h.mm.state() == GncState::kPreroll);
 }
 
+TEST(ModeManager, ModeChangeDuringPrerollStandsOff) {
+    // GIVEN a preroll under way
+    Harness h;
+    h.step();
+    h.see();
+    h.step();
+    CHECK(h.mm.state() == GncState::kPreroll);
+    // WHEN the pilot takes over (POSCTL) before OFFBOARD is requested
+    h.setMode(3, 0);
+    const ModeOutput out = h.step();
+    // THEN the stream stops, nothing is requested and the manager stays out
+    CHECK_FALSE(out.stream);
+    CHECK(out.request == ModeRequest::kNone);
+    CHECK(h.mm.lockedOut());
+    CHECK(h.mm.state() == GncState::kMission);
+}
+
+TEST(ModeManager, LateOffboardAckAfterLosingTheTargetReturnsCleanly) {
+    // GIVEN an OFFBOARD request outstanding when the target is lost
+    Harness h;
+    h.step();
+    h.see();
+    CHECK(h.runUntilRequest(100));
+    h.lose();
+    h.step();
+    CHECK(h.mm.state() == GncState::kMission);
+    // WHEN PX4 accepts it after all
+    h.step(CommandResult::kAccepted);
+    // THEN the manager streams and asks for the mission back instead of leaving PX4 without
+    // setpoints in OFFBOARD
+    CHECK(h.mm.state() == GncState::kReturn);
+    CHECK(h.last.request == ModeRequest::kMission);
+    CHECK(h.last.stream);
+}
+
 TEST(ModeManager, NoDetectionForTrReturnsToMission) {
     // GIVEN kestrel avoiding, then detections stop (the track still coasts)
     Harness h;

@@ -142,6 +142,20 @@ TEST(Pipeline, CorrectedProfileAvoidsHeadOnThroughTheWholeChain) {
     CHECK(e.min_separation_m >= 1.5f);
 }
 
+TEST(Pipeline, NoHeapInTheWholeChain) {
+    // GIVEN Eigen forbidden to allocate (EIGEN_RUNTIME_NO_MALLOC: an allocation asserts)
+    Eigen::internal::set_is_malloc_allowed(false);
+    // WHEN both profiles fly an avoidance and an interception
+    const Encounter a = fly(Profile::kCorrected, false, Vec3f(20.0f, 0.0f, -20.0f),
+                            Vec3f(-7.0f, 0.0f, 0.0f), 3.0f);
+    const Encounter b = fly(Profile::kPaper, true, Vec3f(12.0f, 2.0f, -21.0f),
+                            Vec3f(0.0f, 1.5f, 0.0f), 3.0f);
+    Eigen::internal::set_is_malloc_allowed(true);
+    // THEN they ran (no assertion fired) and engaged
+    CHECK(a.engaged);
+    CHECK(b.engaged);
+}
+
 TEST(Pipeline, PaperProfileRunsTheSameChain) {
     const Encounter e = fly(Profile::kPaper, false, Vec3f(20.0f, 0.0f, -20.0f),
                             Vec3f(-7.0f, 0.0f, 0.0f), 4.0f);
