@@ -52,17 +52,51 @@ int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup) {
     return 0;
 }
 
+uint64_t steadyUs(void*) {
+    return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                     std::chrono::steady_clock::now().time_since_epoch())
+                                     .count());
+}
+
+// Time per layer kind: with one tile per layer, step(0) runs exactly one layer.
+void profileLayers(const vision::kernels::KernelSet& set, int runs) {
+    vision::ErrorText error;
+    if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes), set, error, 1u << 31) !=
+        common::Status::kOk)
+        return;
+    const char* names[] = {"conv1x1", "conv3x3", "depthwise", "add", "concat", "reshape"};
+    double total[6] = {};
+    const vision::TimeSource none{steadyUs, nullptr};
+    for (int r = 0; r < runs; ++r) {
+        g_engine.begin();
+        for (size_t i = 0; i < g_model.numLayers; ++i) {
+            const vision::LayerInfo& l = g_model.layers[i];
+            const auto t0 = std::chrono::steady_clock::now();
+            (void)g_engine.step(0, none);
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            const int kind = l.op == vision::OpType::kConv2d ? (l.kernel == 1 ? 0 : 1)
+                                                             : static_cast<int>(l.op) + 0;
+            total[kind] += ms / runs;
+        }
+    }
+    std::printf("%s per layer kind (mean of %d runs):", set.name, runs);
+    for (int k = 0; k < 6; ++k) std::printf("  %s %.2f ms", names[k], total[k]);
+    std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     int runs = 200, warmup = 10;
+    bool layers = false;
     const char* only = nullptr;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
         else if (!std::strcmp(argv[i], "--warmup") && i + 1 < argc) warmup = std::atoi(argv[++i]);
         else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) only = argv[++i];
+        else if (!std::strcmp(argv[i], "--layers")) layers = true;
         else {
-            std::fprintf(stderr, "usage: kestrel-bench [--runs N] [--warmup N] [--set NAME]\n");
+            std::fprintf(stderr, "usage: kestrel-bench [--runs N] [--warmup N] [--set NAME] [--layers]\n");
             return 2;
         }
     }
@@ -86,7 +120,10 @@ int main(int argc, char** argv) {
     const size_t n = vision::kernels::availableKernels(sets, 4);
     int rc = 0;
     for (size_t i = 0; i < n; ++i)
-        if (only == nullptr || !std::strcmp(only, sets[i]->name)) rc |= benchSet(*sets[i], runs, warmup);
+        if (only == nullptr || !std::strcmp(only, sets[i]->name)) {
+            rc |= benchSet(*sets[i], runs, warmup);
+            if (layers) profileLayers(*sets[i], 5);
+        }
     std::printf("OpenCV DNN comparison: not measured (needs the ONNX export of the model)\n");
     return rc;
 }
