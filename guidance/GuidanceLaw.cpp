@@ -130,8 +130,8 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
     const Vec3f u = t.r_ned_m / t.range_m;
     // Parallel navigation (PN's ideal): match the target's velocity, which holds the LOS
     // still, and close along the LOS at a speed scheduled on range down to the net distance.
-    const float v_app = clampf(p.k_net * (t.range_m - p.net_distance_m), p.approach_min_mps,
-                               p.approach_max_mps);
+    const float v_app =
+        clampf(p.k_net * (t.range_m - p.net_distance_m), p.approach_min_mps, p.approach_max_mps);
     Vec3f corr = u * v_app;
     const CameraMeasurement& m = t.last_meas;
     if (m.valid) {

@@ -17,10 +17,10 @@ struct Setpoint {
 
 // Which lines of Algorithm 2 ran (bits), in the order the paper executes them.
 enum PaperBranch : uint8_t {
-    kBranchNoNet = 1u << 0,        // line 10: avoid
-    kBranchNetOutside = 1u << 1,   // line 13: target outside the box on both axes
-    kBranchNetX = 1u << 2,         // line 16: "(x_I > S_min OR x_I < S_max)", always true
-    kBranchNetY = 1u << 3,         // line 19: "(y_I > S_min OR y_I < S_max)", always true
+    kBranchNoNet = 1u << 0,       // line 10: avoid
+    kBranchNetOutside = 1u << 1,  // line 13: target outside the box on both axes
+    kBranchNetX = 1u << 2,        // line 16: "(x_I > S_min OR x_I < S_max)", always true
+    kBranchNetY = 1u << 3,        // line 19: "(y_I > S_min OR y_I < S_max)", always true
 };
 
 enum class LawMode : uint8_t { kNone = 0, kAvoid, kTrack };
@@ -30,8 +30,8 @@ struct LawOutput {
     LawMode mode = LawMode::kNone;
     Setpoint sp;
     uint8_t paper_branches = 0;
-    bool threat = false;      // avoid: on a collision course inside the horizon
-    bool dead_zone = false;   // track: target centred, lateral/vertical corrections suppressed
+    bool threat = false;     // avoid: on a collision course inside the horizon
+    bool dead_zone = false;  // track: target centred, lateral/vertical corrections suppressed
 };
 
 // Algorithm 2 exactly as printed, on the raw detection (x_D, y_D, z_D) and the heading in

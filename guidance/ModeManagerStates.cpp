@@ -30,12 +30,21 @@ ModeOutput ModeManager::step(const ModeInput& in) noexcept {
     handleResult(in, out);
     if (m_state != GncState::kTrack) m_netReleased = false;  // only a tracking vehicle drops out
     switch (m_state) {
-        case GncState::kMission: stepMission(in, out); break;
-        case GncState::kPreroll: stepPreroll(in, out); break;
+        case GncState::kMission:
+            stepMission(in, out);
+            break;
+        case GncState::kPreroll:
+            stepPreroll(in, out);
+            break;
         case GncState::kAvoid:
-        case GncState::kTrack: stepCommanding(in, out); break;
-        case GncState::kReturn: stepReturn(in, out); break;
-        case GncState::kFailsafe: break;
+        case GncState::kTrack:
+            stepCommanding(in, out);
+            break;
+        case GncState::kReturn:
+            stepReturn(in, out);
+            break;
+        case GncState::kFailsafe:
+            break;
     }
     return out;
 }

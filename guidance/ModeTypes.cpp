@@ -7,12 +7,18 @@ namespace guidance {
 
 const char* stateName(GncState s) noexcept {
     switch (s) {
-        case GncState::kMission: return "MISSION";
-        case GncState::kPreroll: return "PREROLL";
-        case GncState::kAvoid: return "AVOID";
-        case GncState::kTrack: return "TRACK";
-        case GncState::kReturn: return "RETURN";
-        case GncState::kFailsafe: return "FAILSAFE";
+        case GncState::kMission:
+            return "MISSION";
+        case GncState::kPreroll:
+            return "PREROLL";
+        case GncState::kAvoid:
+            return "AVOID";
+        case GncState::kTrack:
+            return "TRACK";
+        case GncState::kReturn:
+            return "RETURN";
+        case GncState::kFailsafe:
+            return "FAILSAFE";
     }
     return "?";
 }
@@ -22,7 +28,8 @@ size_t formatEvent(const Event& e, char* buf, size_t buf_len) noexcept {
     int n = 0;
     switch (e.kind) {
         case EventKind::kTransition:
-            n = std::snprintf(buf, buf_len, "kestrel: %s -> %s", stateName(e.from), stateName(e.to));
+            n = std::snprintf(buf, buf_len, "kestrel: %s -> %s", stateName(e.from),
+                              stateName(e.to));
             break;
         case EventKind::kOffboardRefused:
             n = std::snprintf(buf, buf_len, "kestrel: offboard refused, retry in %u ms",

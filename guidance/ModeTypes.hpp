@@ -39,7 +39,13 @@ struct AutopilotState {
 };
 
 // COMMAND_ACK of the outstanding DO_SET_MODE, as it arrived this step (kNone: nothing new).
-enum class CommandResult : uint8_t { kNone = 0, kAccepted, kTemporarilyRejected, kDenied, kTimeout };
+enum class CommandResult : uint8_t {
+    kNone = 0,
+    kAccepted,
+    kTemporarilyRejected,
+    kDenied,
+    kTimeout
+};
 
 enum class ModeRequest : uint8_t { kNone = 0, kOffboard, kMission, kHold };
 

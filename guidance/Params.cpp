@@ -45,12 +45,14 @@ const char* checkCamera(const CameraParams& c) noexcept {
 }
 
 const char* checkPositioning(const PositioningParams& p) noexcept {
-    static const char* const kWidthNames[kClassCount] = {"cls0_width_m", "cls1_width_m", "cls2_width_m"};
+    static const char* const kWidthNames[kClassCount] = {"cls0_width_m", "cls1_width_m",
+                                                         "cls2_width_m"};
     static const char* const kHeightNames[kClassCount] = {"cls0_height_m", "cls1_height_m",
                                                           "cls2_height_m"};
     for (size_t i = 0; i < kClassCount; ++i) {
         if (!inRange({kWidthNames[i], p.class_size[i].width_m, 0.05f, 5.0f})) return kWidthNames[i];
-        if (!inRange({kHeightNames[i], p.class_size[i].height_m, 0.05f, 5.0f})) return kHeightNames[i];
+        if (!inRange({kHeightNames[i], p.class_size[i].height_m, 0.05f, 5.0f}))
+            return kHeightNames[i];
     }
     const Range rows[] = {
         {"confidence_min", p.confidence_min, 0.0f, 1.0f},

@@ -41,7 +41,7 @@ struct PositioningParams {
     float class_size_rel_sigma = 0.1f;  // spread of real airframes about the table value
     float pixel_sigma_px = 1.5f;        // box edge noise of the detector
     float clip_margin_px = 2.0f;        // a box edge this close to the frame edge is clipped
-    float paper_sigma_m = 1.0f;         // the paper gives no uncertainty; a nominal one for the filter
+    float paper_sigma_m = 1.0f;  // the paper gives no uncertainty; a nominal one for the filter
 };
 
 struct TrackerParams {
@@ -58,11 +58,11 @@ struct LawParams {
     float k_net = 1.0f;  // approach-speed gain on range, 1/s (track) / paper k_net
     float s_x = 0.4f;    // dead-zone half-width in centre_modified units (40 % of the frame)
     float s_y = 0.4f;
-    float avoid_radius_m = 5.0f;       // miss distance the escape aims for
-    float avoid_horizon_s = 6.0f;      // threats further in the future than this are ignored
+    float avoid_radius_m = 5.0f;         // miss distance the escape aims for
+    float avoid_horizon_s = 6.0f;        // threats further in the future than this are ignored
     float avoid_closing_max_mps = 2.0f;  // own speed toward the threat is reduced to this
-    float min_time_to_go_s = 0.2f;     // urgency saturates here
-    float net_distance_m = 1.0f;       // net capture distance
+    float min_time_to_go_s = 0.2f;       // urgency saturates here
+    float net_distance_m = 1.0f;         // net capture distance
     float approach_min_mps = 0.8f;
     float approach_max_mps = 4.0f;
 };

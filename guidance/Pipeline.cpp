@@ -39,9 +39,9 @@ ModeOutput Pipeline::onTick(const AutopilotState& ap, const VehicleState& veh,
     const float heading_rad = headingOf(veh.q_body_to_ned);
     if (m_profile == Profile::kPaper) {
         // Algorithm 2 acts on the detection itself (the latest box of the target).
-        m_law = m_target.valid ? paperLaw(m_target.last_meas, radToDeg(heading_rad), has_net,
-                                          m_lawParams)
-                               : LawOutput{};
+        m_law = m_target.valid
+                    ? paperLaw(m_target.last_meas, radToDeg(heading_rad), has_net, m_lawParams)
+                    : LawOutput{};
     } else {
         m_law = correctedLaw(m_target, veh.v_ned_mps, heading_rad, has_net, m_lawParams,
                              m_speedMax_mps);

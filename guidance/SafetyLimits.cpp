@@ -7,7 +7,8 @@ namespace guidance {
 namespace {
 
 // Velocity bound on one axis so that position x stays within [lo, hi] for tau seconds.
-float axisLimit(float v, float x, float lo, float hi, float tau, bool& hit_lo, bool& hit_hi) noexcept {
+float axisLimit(float v, float x, float lo, float hi, float tau, bool& hit_lo,
+                bool& hit_hi) noexcept {
     const float v_min = (lo - x) / tau;
     const float v_max = (hi - x) / tau;
     if (v < v_min) {
@@ -34,14 +35,16 @@ Vec3f SafetyLimits::boxLimit(const Vec3f& v, const Vec3f& p_ned_m, uint8_t& flag
     Vec3f out = v;
     bool lo = false;
     bool hi = false;
-    out.x() = axisLimit(v.x(), p_ned_m.x(), m_p.fence_north_min_m, m_p.fence_north_max_m, tau, lo, hi);
-    out.y() = axisLimit(v.y(), p_ned_m.y(), m_p.fence_east_min_m, m_p.fence_east_max_m, tau, lo, hi);
+    out.x() =
+        axisLimit(v.x(), p_ned_m.x(), m_p.fence_north_min_m, m_p.fence_north_max_m, tau, lo, hi);
+    out.y() =
+        axisLimit(v.y(), p_ned_m.y(), m_p.fence_east_min_m, m_p.fence_east_max_m, tau, lo, hi);
     if (lo || hi) flags |= kLimitFence;
     // Down axis: the band in "down" is [-ceiling, -floor].
     bool up_hit = false;
     bool down_hit = false;
-    out.z() = axisLimit(v.z(), p_ned_m.z(), -m_p.alt_ceiling_m, -m_p.alt_floor_m, tau, up_hit,
-                        down_hit);
+    out.z() =
+        axisLimit(v.z(), p_ned_m.z(), -m_p.alt_ceiling_m, -m_p.alt_floor_m, tau, up_hit, down_hit);
     if (up_hit) flags |= kLimitCeiling;
     if (down_hit) flags |= kLimitFloor;
     return out;

@@ -79,8 +79,8 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
     m.azimuth_rad = std::atan(c.x());
     m.elevation_rad = std::atan(-c.y() / std::sqrt(1.0f + c.x() * c.x()));
     const float margin = p.clip_margin_px;
-    m.clipped = u0 <= margin || v0 <= margin || u1 >= cam.width() - margin ||
-                v1 >= cam.height() - margin;
+    m.clipped =
+        u0 <= margin || v0 <= margin || u1 >= cam.width() - margin || v1 >= cam.height() - margin;
     m.valid = true;
     if (m.clipped) {
         m.p_cam_m = ray.normalized();
@@ -109,8 +109,8 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
     m.cov_cam_m2 = ray * ray.transpose() * (sigma_z_white * sigma_z_white);
     m.cov_cam_m2(0, 0) += z * z * sigma_ang * sigma_ang;
     m.cov_cam_m2(1, 1) += z * z * sigma_ang * sigma_ang;
-    const float rel = std::sqrt(p.class_size_rel_sigma * p.class_size_rel_sigma +
-                                rel_white * rel_white);
+    const float rel =
+        std::sqrt(p.class_size_rel_sigma * p.class_size_rel_sigma + rel_white * rel_white);
     const float sigma_z = rel * z;
     m.sigma_range_m = sigma_z * ray.norm();
     return m;

@@ -26,8 +26,8 @@ struct CameraMeasurement {
     uint8_t class_id = 0;
     float centre_x = 0.0f;  // Algorithm 1 centre_modified, [-1, 1], x right, y up
     float centre_y = 0.0f;
-    float size = 0.0f;      // box area / frame area
-    Vec3f p_cam_m = Vec3f::Zero();  // position, or the unit bearing ray when !range_valid
+    float size = 0.0f;                     // box area / frame area
+    Vec3f p_cam_m = Vec3f::Zero();         // position, or the unit bearing ray when !range_valid
     Mat3f cov_cam_m2 = Mat3f::Identity();  // frame-to-frame noise (what a filter weighs)
     float range_m = 0.0f;
     float sigma_range_m = 0.0f;  // total range uncertainty, class-size spread included

@@ -78,7 +78,8 @@ void Tracker::predict(Track& t, uint64_t time_us) const noexcept {
     t.time_us = time_us;
 }
 
-bool Tracker::mahalanobis(const Track& t, const Vec3f& z, const Mat3f& r, float& d2) const noexcept {
+bool Tracker::mahalanobis(const Track& t, const Vec3f& z, const Mat3f& r,
+                          float& d2) const noexcept {
     const Mat3f s = t.p.block<3, 3>(0, 0) + r;
     const Eigen::LLT<Mat3f> llt(s);
     if (llt.info() != Eigen::Success) return false;

@@ -40,8 +40,8 @@ struct Track {
 struct TargetState {
     bool valid = false;
     uint16_t id = 0;
-    bool fresh = false;  // updated by the latest scan
-    Vec3f r_ned_m = Vec3f::Zero();     // target - vehicle
+    bool fresh = false;                   // updated by the latest scan
+    Vec3f r_ned_m = Vec3f::Zero();        // target - vehicle
     Vec3f v_rel_ned_mps = Vec3f::Zero();  // target - vehicle
     Vec3f v_target_ned_mps = Vec3f::Zero();
     float range_m = 0.0f;

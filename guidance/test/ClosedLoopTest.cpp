@@ -6,19 +6,18 @@
 #include <cstdlib>
 #include <random>
 
+#include "CppUTest/TestHarness.h"
 #include "guidance/GuidanceLaw.hpp"
 #include "guidance/SafetyLimits.hpp"
 #include "guidance/Tracker.hpp"
 #include "guidance/test/SyntheticScene.hpp"
 
-#include "CppUTest/TestHarness.h"
-
 using namespace guidance;
 
 namespace {
 
-constexpr float kDt = 0.05f;   // 20 Hz
-constexpr float kTau = 0.3f;   // velocity response
+constexpr float kDt = 0.05f;  // 20 Hz
+constexpr float kTau = 0.3f;  // velocity response
 constexpr float kYawTau = 0.3f;
 
 struct Body {
@@ -47,8 +46,8 @@ TargetState truthState(const Body& ally, const Body& enemy, const CameraModel& c
     veh.q_body_to_ned = test::yawQuat(ally.yaw);
     const Vec3f p_cam = test::nedToCamera(enemy.p, veh, CameraParams{});
     if (p_cam.z() > 0.3f) {
-        t.last_meas = positionCorrected(test::renderBox(cam, p_cam, 0.35f, 0.35f), cam,
-                                        PositioningParams{});
+        t.last_meas =
+            positionCorrected(test::renderBox(cam, p_cam, 0.35f, 0.35f), cam, PositioningParams{});
     }
     return t;
 }

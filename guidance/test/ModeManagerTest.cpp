@@ -2,9 +2,8 @@
 #include <cstdint>
 #include <cstring>
 
-#include "guidance/ModeManager.hpp"
-
 #include "CppUTest/TestHarness.h"
+#include "guidance/ModeManager.hpp"
 
 using namespace guidance;
 

@@ -3,11 +3,10 @@
 // shown on the `paper` profile, and its fix shown on `corrected`.
 #include <cmath>
 
+#include "CppUTest/TestHarness.h"
 #include "guidance/GuidanceLaw.hpp"
 #include "guidance/TargetPositioning.hpp"
 #include "guidance/test/SyntheticScene.hpp"
-
-#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 
@@ -15,8 +14,8 @@ namespace {
 CameraMeasurement centredBox(float size) {
     // A square-ish centred box of the given area fraction, through Algorithm 1.
     const float side = std::sqrt(size);
-    BoxDetection b{1, 0.9f, 0.5f - side / 2.0f, 0.5f - side / 2.0f, 0.5f + side / 2.0f,
-                   0.5f + side / 2.0f};
+    BoxDetection b{
+        1, 0.9f, 0.5f - side / 2.0f, 0.5f - side / 2.0f, 0.5f + side / 2.0f, 0.5f + side / 2.0f};
     return positionPaper(b, CameraParams{}, PositioningParams{});
 }
 }  // namespace
@@ -55,7 +54,11 @@ TEST(PaperErrors, CorrectedRangeIsContinuousAndPositiveAcrossTheBreakPoints) {
     float ranges[5];
     for (int i = 0; i < 5; ++i) {
         const float side = std::sqrt(sizes[i]);
-        BoxDetection b{1, 0.9f, 0.5f - side / 2.0f, 0.5f - side / 2.0f, 0.5f + side / 2.0f,
+        BoxDetection b{1,
+                       0.9f,
+                       0.5f - side / 2.0f,
+                       0.5f - side / 2.0f,
+                       0.5f + side / 2.0f,
                        0.5f + side / 2.0f};
         const CameraMeasurement m = positionCorrected(b, cam, pp);
         CHECK(m.range_valid);

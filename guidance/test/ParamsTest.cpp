@@ -3,9 +3,8 @@
 #include <cstring>
 #include <limits>
 
-#include "guidance/Params.hpp"
-
 #include "CppUTest/TestHarness.h"
+#include "guidance/Params.hpp"
 
 using namespace guidance;
 

@@ -6,10 +6,9 @@
 #include <cstdlib>
 #include <random>
 
+#include "CppUTest/TestHarness.h"
 #include "guidance/Pipeline.hpp"
 #include "guidance/test/SyntheticScene.hpp"
-
-#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 
@@ -103,7 +102,10 @@ Encounter fly(Profile profile, bool has_net, const Vec3f& enemy_p0, const Vec3f&
             size_t n = 0;
             if (p_cam.z() > 0.5f) {
                 b[0] = test::renderBox(cam, p_cam, 0.35f, 0.35f, 1, 1.0f, &rng);
-                n = (b[0].x_max > 0.0f && b[0].x_min < 1.0f && b[0].y_max > 0.0f && b[0].y_min < 1.0f) ? 1u : 0u;
+                n = (b[0].x_max > 0.0f && b[0].x_min < 1.0f && b[0].y_max > 0.0f &&
+                     b[0].y_min < 1.0f)
+                        ? 1u
+                        : 0u;
             }
             g.onFrame(veh, common::Span<const BoxDetection>(b, n));
         }
@@ -121,7 +123,8 @@ Encounter fly(Profile profile, bool has_net, const Vec3f& enemy_p0, const Vec3f&
 }
 
 void report(const char* what, float value) {
-    if (std::getenv("KESTREL_TEST_REPORT") != nullptr) std::printf("\n  %s: %.2f\n", what, static_cast<double>(value));
+    if (std::getenv("KESTREL_TEST_REPORT") != nullptr)
+        std::printf("\n  %s: %.2f\n", what, static_cast<double>(value));
 }
 
 }  // namespace
@@ -131,8 +134,8 @@ TEST_GROUP(Pipeline){};
 TEST(Pipeline, CorrectedProfileAvoidsHeadOnThroughTheWholeChain) {
     // GIVEN the ally on its mission at 5 m/s north, an enemy 20 m ahead at 7 m/s south
     // WHEN the corrected pipeline detects, confirms, prerolls, switches to OFFBOARD and avoids
-    const Encounter e = fly(Profile::kCorrected, false, Vec3f(20.0f, 0.0f, -20.0f),
-                            Vec3f(-7.0f, 0.0f, 0.0f), 4.0f);
+    const Encounter e =
+        fly(Profile::kCorrected, false, Vec3f(20.0f, 0.0f, -20.0f), Vec3f(-7.0f, 0.0f, 0.0f), 4.0f);
     report("pipeline corrected head-on min separation m", e.min_separation_m);
     // THEN it engaged and stayed clear. Confirmation (3 scans at 10 Hz), the 0.3 s preroll and
     // the ack use 0.6 s of the 1.67 s to impact; in the 1.1 s left, 5 m/s^2 through a 0.3 s
@@ -146,10 +149,10 @@ TEST(Pipeline, NoHeapInTheWholeChain) {
     // GIVEN Eigen forbidden to allocate (EIGEN_RUNTIME_NO_MALLOC: an allocation asserts)
     Eigen::internal::set_is_malloc_allowed(false);
     // WHEN both profiles fly an avoidance and an interception
-    const Encounter a = fly(Profile::kCorrected, false, Vec3f(20.0f, 0.0f, -20.0f),
-                            Vec3f(-7.0f, 0.0f, 0.0f), 3.0f);
-    const Encounter b = fly(Profile::kPaper, true, Vec3f(12.0f, 2.0f, -21.0f),
-                            Vec3f(0.0f, 1.5f, 0.0f), 3.0f);
+    const Encounter a =
+        fly(Profile::kCorrected, false, Vec3f(20.0f, 0.0f, -20.0f), Vec3f(-7.0f, 0.0f, 0.0f), 3.0f);
+    const Encounter b =
+        fly(Profile::kPaper, true, Vec3f(12.0f, 2.0f, -21.0f), Vec3f(0.0f, 1.5f, 0.0f), 3.0f);
     Eigen::internal::set_is_malloc_allowed(true);
     // THEN they ran (no assertion fired) and engaged
     CHECK(a.engaged);
@@ -157,8 +160,8 @@ TEST(Pipeline, NoHeapInTheWholeChain) {
 }
 
 TEST(Pipeline, PaperProfileRunsTheSameChain) {
-    const Encounter e = fly(Profile::kPaper, false, Vec3f(20.0f, 0.0f, -20.0f),
-                            Vec3f(-7.0f, 0.0f, 0.0f), 4.0f);
+    const Encounter e =
+        fly(Profile::kPaper, false, Vec3f(20.0f, 0.0f, -20.0f), Vec3f(-7.0f, 0.0f, 0.0f), 4.0f);
     report("pipeline paper head-on min separation m", e.min_separation_m);
     // Head-on at heading 0, x_D ~ 0 and y_D ~ 0: Algorithm 2 commands (0, ~0, ~0) and the
     // vehicle stops in the threat's path
@@ -168,8 +171,8 @@ TEST(Pipeline, PaperProfileRunsTheSameChain) {
 
 TEST(Pipeline, CorrectedProfileInterceptsWithANet) {
     // GIVEN a hovering ally with a net and an enemy 12 m ahead crossing at 1.5 m/s
-    const Encounter e = fly(Profile::kCorrected, true, Vec3f(12.0f, 2.0f, -21.0f),
-                            Vec3f(0.0f, 1.5f, 0.0f), 15.0f);
+    const Encounter e =
+        fly(Profile::kCorrected, true, Vec3f(12.0f, 2.0f, -21.0f), Vec3f(0.0f, 1.5f, 0.0f), 15.0f);
     report("pipeline corrected intercept closest range m", e.capture_range_m);
     // THEN it closes to the 1 m capture radius
     CHECK(e.engaged);

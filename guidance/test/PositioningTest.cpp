@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <cmath>
 
+#include "CppUTest/TestHarness.h"
 #include "guidance/TargetPositioning.hpp"
 #include "guidance/test/SyntheticScene.hpp"
-
-#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 
@@ -51,7 +50,8 @@ TEST(Positioning, RadialDistortionIsUndoneBeforeRanging) {
     const BoxDetection b = test::renderBox(cam, p, 0.35f, 0.35f);
     // WHEN ranged with the calibration and without it
     const CameraMeasurement with = positionCorrected(b, cam, PositioningParams{});
-    const CameraMeasurement without = positionCorrected(b, CameraModel(CameraParams{}), PositioningParams{});
+    const CameraMeasurement without =
+        positionCorrected(b, CameraModel(CameraParams{}), PositioningParams{});
     // THEN the calibrated range is within 1 % and the uncalibrated one is worse
     const float err_with = std::fabs(with.range_m - p.norm()) / p.norm();
     const float err_without = std::fabs(without.range_m - p.norm()) / p.norm();
@@ -105,7 +105,11 @@ TEST(Positioning, LowConfidenceOrUnknownClassGivesNothing) {
 TEST(Positioning, PaperFollowsAlgorithm1) {
     // GIVEN a 10 % box centred at (0.75, 0.25) of the frame
     const float side = std::sqrt(0.1f);
-    BoxDetection b{0, 0.9f, 0.75f - side / 2.0f, 0.25f - side / 2.0f, 0.75f + side / 2.0f,
+    BoxDetection b{0,
+                   0.9f,
+                   0.75f - side / 2.0f,
+                   0.25f - side / 2.0f,
+                   0.75f + side / 2.0f,
                    0.25f + side / 2.0f};
     const CameraMeasurement m = positionPaper(b, CameraParams{}, PositioningParams{});
     // THEN centre_modified is (0.5, 0.5), z_D = -3.42 * 0.1 + 2.2, and the lateral laws apply

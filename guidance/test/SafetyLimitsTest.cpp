@@ -3,9 +3,8 @@
 #include <limits>
 #include <random>
 
-#include "guidance/SafetyLimits.hpp"
-
 #include "CppUTest/TestHarness.h"
+#include "guidance/SafetyLimits.hpp"
 
 using namespace guidance;
 

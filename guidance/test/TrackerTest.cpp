@@ -4,10 +4,9 @@
 #include <cstdlib>
 #include <random>
 
+#include "CppUTest/TestHarness.h"
 #include "guidance/Tracker.hpp"
 #include "guidance/test/SyntheticScene.hpp"
-
-#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 
@@ -87,8 +86,9 @@ TEST(Tracker, ConvergesOnConstantVelocityTargetAndBeatsSingleFrameNoise) {
     CHECK(rms_filt < 0.7 * rms_raw);
     const double rms_v = std::sqrt(sq_v / n);
     if (std::getenv("KESTREL_TEST_REPORT") != nullptr) {
-        std::printf("\n  tracker range rms single-frame %.3f m, filtered %.3f m, velocity %.3f m/s\n",
-                    rms_raw, rms_filt, rms_v);
+        std::printf(
+            "\n  tracker range rms single-frame %.3f m, filtered %.3f m, velocity %.3f m/s\n",
+            rms_raw, rms_filt, rms_v);
     }
     CHECK(rms_v < 0.6);
     LONGS_EQUAL(1, trk.confirmedCount());
@@ -127,7 +127,8 @@ TEST(Tracker, GatingRejectsAnOutlier) {
     const VehicleState veh = vehicleAt(10 * kScanUs);
     const TargetState before = trk.primary(veh);
     // WHEN one measurement arrives 4 m to the side
-    const CameraMeasurement outlier = measure(cam, cp, pt + Vec3f(0.0f, 4.0f, 0.0f), veh, 0.0f, nullptr);
+    const CameraMeasurement outlier =
+        measure(cam, cp, pt + Vec3f(0.0f, 4.0f, 0.0f), veh, 0.0f, nullptr);
     scan(trk, veh, &outlier, 1);
     const TargetState after = trk.primary(veh);
     // THEN the track ignores it (not updated, position unchanged) and the gate counts it
@@ -224,7 +225,8 @@ TEST(Tracker, CapacityIsFixedAndCounted) {
     CameraMeasurement m[6];
     const VehicleState veh = vehicleAt(0);
     for (int i = 0; i < 6; ++i) {
-        m[i] = measure(cam, cp, Vec3f(10.0f, -3.0f + 1.2f * static_cast<float>(i), -20.0f), veh, 0.0f, nullptr);
+        m[i] = measure(cam, cp, Vec3f(10.0f, -3.0f + 1.2f * static_cast<float>(i), -20.0f), veh,
+                       0.0f, nullptr);
     }
     scan(trk, veh, m, 6);
     LONGS_EQUAL(2, trk.rejectedFull());
