@@ -34,7 +34,7 @@ LINK_LIBS := $(BACKEND_LIB) $(CORE_LIB)
 # onboard binary never links them. Suites and programs that set name_SIM := 1 link it.
 SIM_OBJS := $(call obj,$(SIM_SRCS))
 SIM_LIB := $(BUILD)/libkestrel_sim.a
-SIM_CFLAGS := -I/usr/include/opencv4
+SIM_CFLAGS := -isystem /usr/include/opencv4
 SIM_LDLIBS := -lopencv_imgcodecs -lopencv_imgproc -lopencv_videoio -lopencv_core -lyaml-cpp
 $(SIM_OBJS): FLAGS = $(BACKEND_FLAGS) $(SIM_CFLAGS)
 

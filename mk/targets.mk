@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # User-facing goals. run and test depend on deps so a fresh Debian 12 machine needs nothing else.
-.PHONY: all deps deps-cross test tests run cross cross-test portable-tests check budget \
+
+.PHONY: all deps deps-cross test tests run suite cross cross-test portable-tests check budget \
         timing-report clean
 
 all: $(CORE_LIB) $(BACKEND_LIB) $(ALL_PROGRAM_BINS) $(ALL_SUITE_BINS)
@@ -17,9 +18,21 @@ test: deps
 	@$(MAKE) --no-print-directory tests
 	@bash test/run_tests.sh "" $(ALL_SUITE_BINS)
 
+# The main job on a host: fly the default scenario in the simulator, firmware in the loop.
+RUN_SCENARIO ?= sim/scenarios/demo_avoid_then_capture.yaml
+RUN_OUT ?= build/run
 run: deps
-	@$(MAKE) --no-print-directory $(BUILD)/kestrel
-	$(BUILD)/kestrel --mavlink fake --camera fake --duration-s 10 --timing
+	@$(MAKE) --no-print-directory build/host/kestrel-sim build/host/kestrel
+	build/host/kestrel-sim --scenario $(RUN_SCENARIO) --out $(RUN_OUT); status=$$?; \
+	  echo "== metrics ($(RUN_OUT)/metrics.json)"; cat $(RUN_OUT)/metrics.json; \
+	  echo "video: $(RUN_OUT)/run.avi  plot: $(RUN_OUT)/trajectory.png  tlog: $(RUN_OUT)/telemetry.tlog"; \
+	  exit $$status
+
+# Every scenario in sim/scenarios with the oracle detector; a table, non-zero if one misses.
+PROFILE ?= corrected
+suite: deps
+	@$(MAKE) --no-print-directory build/host/kestrel-sim
+	build/host/kestrel-sim --suite sim/scenarios --out build/suite-$(PROFILE) --profile $(PROFILE) --no-video
 
 cross: deps-cross
 	@$(MAKE) --no-print-directory TARGET=$(ARCH) build/$(ARCH)/kestrel

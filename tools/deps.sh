@@ -8,7 +8,7 @@ set -euo pipefail
 what=${1:-host}
 
 host_pkgs=(g++ make cpputest libcpputest-dev libeigen3-dev python3 python3-matplotlib
-           clang libclang-rt-14-dev file binutils)
+           clang libclang-rt-14-dev file binutils libopencv-dev libyaml-cpp-dev)
 cross_pkgs=(crossbuild-essential-armhf crossbuild-essential-arm64 qemu-user
             libcpputest-dev:armhf libcpputest-dev:arm64)
 foreign_archs=()

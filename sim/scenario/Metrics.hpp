@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sim::scenario {
+
+struct ModeChange {
+    double t_s;
+    std::string px4_mode;   // the vehicle's nav state
+    std::string gnc_state;  // kestrel's mode manager
+};
+
+// What one run measured; written to metrics.json and checked against the scenario's expectations.
+struct Metrics {
+    std::string scenario;
+    std::string profile;
+    std::string detector;
+    uint32_t seed = 0;
+    bool has_net = false;
+    double duration_s = 0;
+    double min_separation_m = 1e9;
+    double min_separation_t_s = 0;
+    bool collided = false;
+    double collision_radius_m = 1.0;
+    bool captured = false;
+    double time_to_capture_s = -1;       // from the start; -1 if never
+    double time_in_offboard_s = 0;
+    int offboard_entries = 0;
+    uint32_t offboard_rejections = 0;
+    uint32_t offboard_failsafes = 0;
+    double return_to_mission_s = -1;     // last detection to AUTO.MISSION again; -1 if not applicable
+    double last_detection_s = -1;
+    double max_commanded_speed_mps = 0;
+    double setpoint_rate_hz = 0;         // setpoints the vehicle accepted per second in Offboard
+    double setpoint_max_gap_s = 0;       // longest silence between setpoints while in Offboard
+    uint32_t setpoints = 0;
+    // Ranging: the tracker's range against the truth while a track is held.
+    double range_error_median_m = -1;
+    double range_error_p95_m = -1;
+    double range_error_median_pct = -1;
+    uint32_t range_samples = 0;
+    // Detection: of visible enemies within the detector's range, how many were reported.
+    double detection_recall = -1;
+    double detection_precision = -1;
+    std::vector<ModeChange> timeline;
+    double wall_s = 0;
+
+    std::string toJson() const;
+};
+
+// One expectation, checked.
+struct Verdict {
+    std::string what;
+    bool pass;
+};
+
+}  // namespace sim::scenario

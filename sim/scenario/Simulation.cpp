@@ -1,0 +1,289 @@
+// SPDX-License-Identifier: MIT
+#include "sim/scenario/Simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sys/stat.h>
+
+#include "firmware/App.hpp"
+#include "firmware/Log.hpp"
+#include "firmware/detect/DetectionDatagram.hpp"
+#include "guidance/ModeTypes.hpp"
+#include "hal/fake/BytePipe.hpp"
+#include "hal/fake/DatagramPipe.hpp"
+#include "hal/fake/SteppedClock.hpp"
+#include "sim/scenario/GroundTruth.hpp"
+#include "sim/scenario/Oracle.hpp"
+#include "sim/scenario/Recorder.hpp"
+#include "sim/scenario/TrajectoryPlot.hpp"
+#include "sim/scenario/VideoRecorder.hpp"
+#include "sim/scenario/WorldBuilder.hpp"
+#include "sim/vehicle/Px4Vehicle.hpp"
+
+namespace sim::scenario {
+namespace {
+
+constexpr uint64_t kFrameUs = 10000;        // the firmware's minor frame
+constexpr uint64_t kCameraPeriodUs = 33333;  // 30 Hz
+constexpr double kCaptureHoldS = 0.2;
+
+// A camera that never has a frame: with the oracle detector the firmware's pixel path idles.
+class NoFrames final : public hal::Camera {
+public:
+    common::Status latest(hal::FrameBuffer&) noexcept override { return common::Status::kWouldBlock; }
+};
+
+void quietSink(fw::Severity, const char*, void*) {}
+void stderrSink(fw::Severity s, const char* line, void*) { std::fprintf(stderr, "[fw %s] %s\n", fw::severityName(s), line); }
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return -1;
+    std::sort(v.begin(), v.end());
+    const size_t i = std::min(v.size() - 1, static_cast<size_t>(p / 100.0 * static_cast<double>(v.size() - 1) + 0.5));
+    return v[i];
+}
+
+// Enemy inside the net zone: up to 1.5 m ahead, 2 m wide, 1 m tall, in the ally's body frame.
+bool inNetZone(const Eigen::Vector3d& rel_body) {
+    return rel_body.x() >= 0.0 && rel_body.x() <= 1.5 && std::abs(rel_body.y()) <= 1.0 && std::abs(rel_body.z()) <= 0.5;
+}
+
+}  // namespace
+
+RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    const uint32_t seed = opt.seed_given ? opt.seed : sc.seed;
+    RunResult result;
+    Metrics& m = result.metrics;
+    m.scenario = sc.name;
+    m.profile = opt.profile;
+    m.detector = opt.detector;
+    m.seed = seed;
+    m.has_net = sc.has_net;
+    m.duration_s = sc.duration_s;
+    fw::setLogSink(opt.quiet ? quietSink : stderrSink, nullptr);
+
+    // The world and the vehicle.
+    world::World world = buildWorld(sc);
+    std::vector<bool> active(world.enemies.size(), false);
+    std::vector<bool> caught(world.enemies.size(), false);
+    Px4VehicleConfig vcfg;
+    vcfg.cruise_speed_mps = sc.cruise_speed_mps;
+    vcfg.airframe.gust_sigma_mps = sc.gust_sigma_mps;
+    vcfg.seed = seed;
+    Px4Vehicle vehicle(vcfg);
+    std::vector<MissionItem> mission;
+    for (const auto& p : sc.mission_ned_m) mission.push_back({MissionItem::Kind::kWaypoint, p});
+    vehicle.setMission(mission);
+    vehicle.startInMission(sc.ally_start_ned_m, sc.ally_yaw_deg * M_PI / 180.0);
+
+    // The firmware, on simulated devices.
+    hal::fake::SteppedClock clock(0);
+    auto link = std::make_unique<hal::fake::BytePipe<65536>>();
+    auto detections = std::make_unique<hal::fake::DatagramPipe<16, 1024>>();
+    NoFrames camera;
+    fw::AppConfig cfg;
+    cfg.guidance.profile = opt.profile == "paper" ? guidance::Profile::kPaper : guidance::Profile::kCorrected;
+    cfg.guidance.has_net = sc.has_net;
+    cfg.guidance.camera.mount_pitch_deg = static_cast<float>(sc.camera_pitch_deg);
+    for (size_t c = 0; c < guidance::kClassCount; ++c) {
+        // The simulated quadcopter seen level from the side: rotor-tip span wide, 0.28 span tall.
+        const float span = c == 0 ? 0.25f : (c == 1 ? 0.35f : 0.6f);
+        cfg.guidance.positioning.class_size[c] = {span, 0.28f * span};
+    }
+    auto app = std::make_unique<fw::App>(fw::AppHal{clock, link->endA(), camera, &detections->receiver()}, cfg);
+    if (app->init() != common::Status::kOk) {
+        result.verdicts.push_back({"firmware init", false});
+        return result;
+    }
+
+    // Outputs.
+    if (!opt.out_dir.empty()) mkdir(opt.out_dir.c_str(), 0755);
+    TlogWriter tlog;
+    if (!opt.out_dir.empty()) tlog.open(opt.out_dir + "/telemetry.tlog");
+    vehicle.addLink([&](const uint8_t* b, size_t n) {
+        size_t w = 0;
+        (void)link->endB().write(common::ConstByteSpan(b, n), w);
+        tlog.feed(0, b, n, vehicle.nowUs());
+    });
+    const render::CameraModel cam = render::CameraModel::piCameraV2(640, 480);
+    GroundTruth truth(cam, world);
+    OracleDetector oracle(sc.oracle, seed, cam.width_px, cam.height_px);
+    std::unique_ptr<VideoRecorder> video;
+    if (!opt.out_dir.empty() && opt.video) {
+        video = std::make_unique<VideoRecorder>(opt.out_dir + "/run.avi", opt.video_fps, opt.video_width_px,
+                                                opt.video_height_px, seed);
+    }
+    std::vector<TrajectorySample> samples;
+
+    // State for the metrics.
+    NavState prev_nav = vehicle.navState();
+    std::string prev_gnc;
+    double capture_since = -1;
+    uint32_t last_setpoints = 0;
+    double last_setpoint_t = -1;
+    uint32_t sp_in_offboard = 0;
+    double first_detection_t = -1;
+    bool returned_after_last = false;
+    std::vector<double> range_err, range_err_pct;
+    uint64_t next_camera_us = 0;
+    uint32_t camera_seq = 0;
+    std::vector<TruthBox> last_truth;
+    bool net_released = false;
+    bool net_on = sc.has_net;
+
+    const uint64_t end_us = static_cast<uint64_t>(sc.duration_s * 1e6);
+    for (uint64_t t_us = 0; t_us <= end_us; t_us += kFrameUs) {
+        const double t = static_cast<double>(t_us) * 1e-6;
+        for (size_t i = 0; i < world.enemies.size(); ++i) {
+            active[i] = !caught[i] && t >= sc.enemies[i].start_s && t <= sc.enemies[i].end_s;
+        }
+        vehicle.advanceTo(t_us);
+        const Eigen::Vector3d p_ally = vehicle.body().positionNed();
+        const Eigen::Quaterniond q_ally = vehicle.body().attitude();
+        const world::CameraPose pose = world::cameraPoseFromVehicle(
+            p_ally.cast<float>(), q_ally.cast<float>(), static_cast<float>(sc.camera_pitch_deg * M_PI / 180.0),
+            vehicle.body().angularRateBody().cast<float>());
+
+        if (t_us >= next_camera_us) {
+            next_camera_us += kCameraPeriodUs;
+            last_truth = truth.compute(pose, t, active);
+            oracle.onFrame(t_us, ++camera_seq, last_truth);
+            if (video && video->due(t)) video->frame(pose, world, t, last_truth, *app, vehicle);
+        }
+        fw::DetectionFrame f;
+        while (oracle.release(t_us, f)) {
+            if (f.count > 0) {
+                if (first_detection_t < 0) first_detection_t = t;
+                m.last_detection_s = t;
+                returned_after_last = false;
+            }
+            char text[1024];
+            const size_t n = fw::formatDetectionDatagram(f, cam.width_px, cam.height_px, text, sizeof text);
+            (void)detections->sender().send(common::ConstByteSpan(reinterpret_cast<const uint8_t*>(text), n));
+        }
+        if (sc.net_release_s && !net_released && t >= *sc.net_release_s) {
+            app->setNet(false);
+            net_released = true;
+            net_on = false;
+        }
+        if (sc.net_attach_s && !net_on && t >= *sc.net_attach_s) {
+            app->setNet(true);
+            net_on = true;
+            m.has_net = true;
+        }
+
+        app->runFrame();
+        uint8_t out[4096];
+        size_t n = 0;
+        while (link->endB().read(common::ByteSpan(out, sizeof out), n) == common::Status::kOk && n > 0) {
+            vehicle.receive(0, out, n);
+            tlog.feed(1, out, n, t_us);
+        }
+
+        // Metrics.
+        const NavState nav = vehicle.navState();
+        const std::string gnc = guidance::stateName(app->gnc().pipeline().modes().state());
+        if (nav != prev_nav || gnc != prev_gnc) m.timeline.push_back({t, navStateName(nav), gnc});
+        if (nav == NavState::kOffboard && prev_nav != NavState::kOffboard) ++m.offboard_entries;
+        if (nav == NavState::kAutoMission && prev_nav != NavState::kAutoMission && m.last_detection_s >= 0 &&
+            !returned_after_last && m.offboard_entries > 0) {
+            m.return_to_mission_s = t - m.last_detection_s;
+            returned_after_last = true;
+        }
+        prev_nav = nav;
+        prev_gnc = gnc;
+        if (nav == NavState::kOffboard) {
+            m.time_in_offboard_s += static_cast<double>(kFrameUs) * 1e-6;
+            if (vehicle.setpointsAccepted() != last_setpoints) {
+                if (last_setpoint_t >= 0) m.setpoint_max_gap_s = std::max(m.setpoint_max_gap_s, t - last_setpoint_t);
+                sp_in_offboard += vehicle.setpointsAccepted() - last_setpoints;
+            } else if (last_setpoint_t >= 0) {
+                m.setpoint_max_gap_s = std::max(m.setpoint_max_gap_s, t - last_setpoint_t);
+            }
+        }
+        if (vehicle.setpointsAccepted() != last_setpoints) last_setpoint_t = t;
+        last_setpoints = vehicle.setpointsAccepted();
+
+        double nearest = 1e9;
+        int nearest_i = -1;
+        bool any_in_net = false;
+        for (size_t i = 0; i < world.enemies.size(); ++i) {
+            if (!active[i]) continue;
+            const Eigen::Vector3d pe = world.enemies[i].state(t).p_ned.cast<double>();
+            const double d = (pe - p_ally).norm();
+            if (d < nearest) nearest = d, nearest_i = static_cast<int>(i);
+            const Eigen::Vector3d rel_body = q_ally.conjugate() * (pe - p_ally);
+            if (net_on && inNetZone(rel_body)) {
+                any_in_net = true;
+                if (capture_since >= 0 && t - capture_since >= kCaptureHoldS) {
+                    if (!m.captured) m.time_to_capture_s = capture_since;
+                    m.captured = true;
+                    caught[i] = true;  // entangled: it flies no more
+                }
+            }
+        }
+        if (!any_in_net) capture_since = -1;
+        else if (capture_since < 0) capture_since = t;
+        if (nearest < m.min_separation_m) {
+            m.min_separation_m = nearest;
+            m.min_separation_t_s = t;
+        }
+        const auto& target = app->gnc().pipeline().lastTarget();
+        if (target.valid && target.fresh && nearest_i >= 0 && t_us % 50000 == 10000) {
+            const double err = std::abs(static_cast<double>(target.range_m) - nearest);
+            range_err.push_back(err);
+            range_err_pct.push_back(100.0 * err / nearest);
+        }
+        if (t_us % 100000 == 0) {
+            TrajectorySample s{t, p_ally.x(), p_ally.y(), p_ally.z(), NAN, NAN, NAN, nearest_i >= 0 ? nearest : NAN,
+                               navStateName(nav), gnc, static_cast<double>(vehicle.offboardVelocitySetpoint().norm())};
+            if (nearest_i >= 0) {
+                const Eigen::Vector3f pe = world.enemies[static_cast<size_t>(nearest_i)].state(t).p_ned;
+                s.enemy_n = pe.x(), s.enemy_e = pe.y(), s.enemy_d = pe.z();
+            }
+            samples.push_back(s);
+        }
+    }
+
+    m.collided = m.min_separation_m < m.collision_radius_m;
+    m.offboard_rejections = vehicle.offboardRejections();
+    m.offboard_failsafes = vehicle.offboardFailsafes();
+    m.max_commanded_speed_mps = app->gnc().maxCommandedSpeedMps();
+    m.setpoints = app->gnc().setpointsSent();
+    m.setpoint_rate_hz = m.time_in_offboard_s > 0 ? sp_in_offboard / m.time_in_offboard_s : 0;
+    m.range_samples = static_cast<uint32_t>(range_err.size());
+    m.range_error_median_m = percentile(range_err, 50);
+    m.range_error_p95_m = percentile(range_err, 95);
+    m.range_error_median_pct = percentile(range_err_pct, 50);
+    if (oracle.reportable() > 0) m.detection_recall = static_cast<double>(oracle.truePositives()) / oracle.reportable();
+    if (oracle.truePositives() + oracle.falsePositives() > 0) {
+        m.detection_precision = static_cast<double>(oracle.truePositives()) / (oracle.truePositives() + oracle.falsePositives());
+    }
+    result.verdicts = checkExpectations(sc, m);
+    m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+    if (!opt.out_dir.empty()) {
+        tlog.close();
+        const std::string metrics_path = opt.out_dir + "/metrics.json";
+        if (FILE* f = std::fopen(metrics_path.c_str(), "w")) {
+            const std::string j = m.toJson();
+            std::fwrite(j.data(), 1, j.size(), f);
+            std::fclose(f);
+        }
+        writeTrajectoryCsv(opt.out_dir + "/trajectory.csv", samples);
+        writeTrajectoryPlot(opt.out_dir + "/trajectory.png", samples, sc.name + " (" + opt.profile + ")");
+        result.files = {metrics_path, opt.out_dir + "/trajectory.png", opt.out_dir + "/telemetry.tlog",
+                        opt.out_dir + "/trajectory.csv"};
+        if (video) {
+            video->close();
+            result.files.push_back(opt.out_dir + "/run.avi");
+        }
+    }
+    fw::setLogSink(nullptr, nullptr);
+    return result;
+}
+
+}  // namespace sim::scenario

@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/Metrics.hpp"
+#include "sim/scenario/Scenario.hpp"
+
+namespace sim::scenario {
+
+struct RunOptions {
+    std::string out_dir;          // empty: write nothing
+    bool seed_given = false;      // --seed overrides the scenario's seed
+    uint32_t seed = 1;
+    std::string profile = "corrected";  // paper | corrected
+    std::string detector = "oracle";    // oracle (vision comes with the trained model)
+    bool video = true;
+    double video_fps = 15.0;
+    int video_width_px = 640;
+    int video_height_px = 480;
+    bool quiet = true;            // no firmware log on stderr (kestrel-sim --verbose shows it)
+};
+
+struct RunResult {
+    Metrics metrics;
+    std::vector<Verdict> verdicts;
+    bool passed() const {
+        for (const Verdict& v : verdicts) if (!v.pass) return false;
+        return true;
+    }
+    std::vector<std::string> files;  // what was written
+};
+
+// Flies one scenario in lockstep: the firmware's App on a stepped clock, the PX4-like vehicle,
+// the scripted world and the detector advance together in 10 ms frames, and every byte between
+// App and vehicle goes through the MAVLink codec. Same scenario, seed and options: same bytes.
+RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+// The expectations of the scenario against what the run measured.
+std::vector<Verdict> checkExpectations(const Scenario& s, const Metrics& m);
+
+}  // namespace sim::scenario

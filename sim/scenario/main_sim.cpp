@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+// kestrel-sim: flies scenarios in lockstep with the firmware and writes what happened.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "sim/scenario/Simulation.hpp"
+
+namespace {
+
+const char kUsage[] =
+    "usage: kestrel-sim --scenario FILE --out DIR [options]\n"
+    "       kestrel-sim --suite DIR --out DIR [options]\n"
+    "  --seed N                 override the scenario's seed\n"
+    "  --detector oracle        detections from ground truth with the scenario's noise (default)\n"
+    "  --profile paper|corrected  the guidance profile the firmware runs (default corrected)\n"
+    "  --no-video               skip the annotated video (faster)\n"
+    "  --video-fps F            video frame rate (default 15)\n"
+    "  --verbose                show the firmware's log\n"
+    "  --help\n";
+
+int usage(const char* why, const char* what) {
+    std::fprintf(stderr, "kestrel-sim: %s '%s'\n%s", why, what, kUsage);
+    return 2;
+}
+
+void printRow(const sim::scenario::RunResult& r) {
+    const auto& m = r.metrics;
+    std::printf("%-28s %-5s %8.2f %-8s %-8s %6.1f %4d %7.2f %6.1f  %s\n", m.scenario.c_str(), r.passed() ? "PASS" : "FAIL",
+                m.min_separation_m, m.collided ? "yes" : "no", m.has_net ? (m.captured ? "yes" : "no") : "-",
+                m.time_in_offboard_s, m.offboard_entries, m.max_commanded_speed_mps, m.wall_s,
+                m.return_to_mission_s >= 0 ? std::to_string(m.return_to_mission_s).substr(0, 5).c_str() : "-");
+    for (const auto& v : r.verdicts) {
+        if (!v.pass) std::printf("      expectation failed: %s\n", v.what.c_str());
+    }
+}
+
+void printHeader() {
+    std::printf("%-28s %-5s %8s %-8s %-8s %6s %4s %7s %6s  %s\n", "scenario", "", "min_sep", "collided", "captured",
+                "offb_s", "entr", "max_v", "wall_s", "return_s");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string scenario_file, suite_dir;
+    sim::scenario::RunOptions opt;
+    opt.quiet = true;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        auto value = [&](const char* name) -> const char* {
+            if (i + 1 >= argc) return nullptr;
+            (void)name;
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        } else if (a == "--scenario" || a == "--suite" || a == "--out" || a == "--seed" || a == "--detector" ||
+                   a == "--profile" || a == "--video-fps") {
+            const char* v = value(a.c_str());
+            if (v == nullptr) return usage("option needs a value:", a.c_str());
+            if (a == "--scenario") scenario_file = v;
+            else if (a == "--suite") suite_dir = v;
+            else if (a == "--out") opt.out_dir = v;
+            else if (a == "--seed") {
+                char* end = nullptr;
+                const unsigned long s = std::strtoul(v, &end, 10);
+                if (*end != '\0' || *v == '-') return usage("bad seed", v);
+                opt.seed = static_cast<uint32_t>(s);
+                opt.seed_given = true;
+            } else if (a == "--detector") {
+                if (std::strcmp(v, "oracle") == 0) opt.detector = v;
+                else if (std::strcmp(v, "vision") == 0) return usage("the vision detector needs the trained model, not in this build:", v);
+                else return usage("unknown detector", v);
+            } else if (a == "--profile") {
+                if (std::strcmp(v, "paper") != 0 && std::strcmp(v, "corrected") != 0) return usage("unknown profile", v);
+                opt.profile = v;
+            } else {
+                opt.video_fps = std::atof(v);
+                if (!(opt.video_fps > 0.5 && opt.video_fps <= 60)) return usage("bad video fps", v);
+            }
+        } else if (a == "--no-video") {
+            opt.video = false;
+        } else if (a == "--verbose") {
+            opt.quiet = false;
+        } else if (a == "--realtime") {
+            return usage("real-time mode is not in this build yet; lockstep is", a.c_str());
+        } else {
+            return usage("unknown option", a.c_str());
+        }
+    }
+    if (scenario_file.empty() == suite_dir.empty()) return usage("give exactly one of --scenario or --suite", "");
+    if (opt.out_dir.empty()) return usage("--out DIR is required", "");
+
+    std::vector<std::string> files = suite_dir.empty() ? std::vector<std::string>{scenario_file}
+                                                       : sim::scenario::listScenarioFiles(suite_dir);
+    if (files.empty()) {
+        std::fprintf(stderr, "kestrel-sim: no *.yaml scenarios in %s\n", suite_dir.c_str());
+        return 2;
+    }
+    const std::string out_root = opt.out_dir;
+    if (!suite_dir.empty()) std::system(("mkdir -p '" + out_root + "'").c_str());
+    int failed = 0, errors = 0;
+    printHeader();
+    for (const auto& f : files) {
+        sim::scenario::Scenario sc;
+        std::string error;
+        if (!sim::scenario::loadScenario(f, sc, error)) {
+            std::fprintf(stderr, "kestrel-sim: %s\n", error.c_str());
+            ++errors;
+            continue;
+        }
+        sim::scenario::RunOptions o = opt;
+        if (!suite_dir.empty()) o.out_dir = out_root + "/" + sc.name;
+        const auto r = sim::scenario::runScenario(sc, o);
+        printRow(r);
+        if (!r.passed()) ++failed;
+        if (suite_dir.empty()) {
+            for (const auto& out : r.files) std::printf("  wrote %s\n", out.c_str());
+        }
+    }
+    std::printf("scenarios: %zu passed, %d failed%s\n", files.size() - static_cast<size_t>(failed + errors), failed + errors,
+                errors ? " (some files did not load)" : "");
+    return failed + errors == 0 ? 0 : 1;
+}

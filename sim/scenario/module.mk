@@ -1,0 +1,17 @@
+# sim/scenario: scenario files (YAML), the lockstep runner, oracle detector, metrics, outputs,
+# and the kestrel-sim program. Host only.
+ifeq ($(TARGET),host)
+SIM_SRCS += sim/scenario/ScenarioLoader.cpp sim/scenario/WorldBuilder.cpp sim/scenario/GroundTruth.cpp \
+  sim/scenario/Oracle.cpp sim/scenario/Metrics.cpp sim/scenario/Recorder.cpp sim/scenario/Expectations.cpp \
+  sim/scenario/TrajectoryPlot.cpp sim/scenario/VideoRecorder.cpp sim/scenario/Simulation.cpp
+
+PROGRAMS += kestrel-sim
+kestrel-sim_SIM := 1
+kestrel-sim_SRCS := sim/scenario/main_sim.cpp
+endif
+
+ifeq ($(TARGET),host)
+TEST_SUITES += sim_scenario_tests
+sim_scenario_tests_SIM := 1
+sim_scenario_tests_SRCS := test/SimTestMain.cpp sim/scenario/test/ScenarioTest.cpp
+endif

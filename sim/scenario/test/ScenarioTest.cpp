@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "sim/scenario/Scenario.hpp"
+#include "sim/scenario/Simulation.hpp"
+// CppUTest last: its leak-detector macros must not see the standard headers.
+#include "CppUTest/TestHarness.h"
+
+using namespace sim::scenario;
+
+namespace {
+std::string slurp(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+}  // namespace
+
+TEST_GROUP(ScenarioLoader){};
+
+TEST(ScenarioLoader, EveryShippedScenarioLoads) {
+    const auto files = listScenarioFiles("sim/scenarios");
+    CHECK(files.size() >= 12);
+    for (const auto& f : files) {
+        Scenario s;
+        std::string error;
+        CHECK_TEXT(loadScenario(f, s, error), error.c_str());
+    }
+}
+
+TEST(ScenarioLoader, UnknownKeyNamesFileLineAndKey) {
+    Scenario s;
+    std::string error;
+    CHECK_FALSE(loadScenario("sim/scenario/test/bad/unknown_key.yaml", s, error));
+    STRCMP_CONTAINS("unknown_key.yaml:6:", error.c_str());
+    STRCMP_CONTAINS("ally.cruise_sped_mps", error.c_str());
+    STRCMP_CONTAINS("unknown key", error.c_str());
+}
+
+TEST(ScenarioLoader, OutOfRangeValueIsNamed) {
+    Scenario s;
+    std::string error;
+    CHECK_FALSE(loadScenario("sim/scenario/test/bad/out_of_range.yaml", s, error));
+    STRCMP_CONTAINS("out_of_range.yaml:8:", error.c_str());
+    STRCMP_CONTAINS("enemies[0].trajectory.closing_speed_mps", error.c_str());
+    STRCMP_CONTAINS("out of range", error.c_str());
+}
+
+TEST(ScenarioLoader, BadEnumValueIsNamed) {
+    Scenario s;
+    std::string error;
+    CHECK_FALSE(loadScenario("sim/scenario/test/bad/bad_kind.yaml", s, error));
+    STRCMP_CONTAINS("enemies[0].size", error.c_str());
+}
+
+TEST(ScenarioLoader, MissingFileIsAClearError) {
+    Scenario s;
+    std::string error;
+    CHECK_FALSE(loadScenario("sim/scenario/test/bad/nope.yaml", s, error));
+    STRCMP_CONTAINS("cannot read", error.c_str());
+}
+
+TEST_GROUP(Lockstep){};
+
+TEST(Lockstep, SameSeedGivesByteIdenticalMetricsAndTlog) {
+    Scenario s;
+    std::string error;
+    CHECK_TEXT(loadScenario("sim/scenarios/headon_08mps.yaml", s, error), error.c_str());
+    RunOptions o;
+    o.video = false;
+    o.out_dir = "build/host/test-out/lockstep_a";
+    std::system("mkdir -p build/host/test-out");
+    runScenario(s, o);
+    o.out_dir = "build/host/test-out/lockstep_b";
+    runScenario(s, o);
+    const std::string ma = slurp("build/host/test-out/lockstep_a/metrics.json");
+    const std::string ta = slurp("build/host/test-out/lockstep_a/telemetry.tlog");
+    CHECK(ma.size() > 500);
+    CHECK(ta.size() > 10000);
+    CHECK(ma == slurp("build/host/test-out/lockstep_b/metrics.json"));
+    CHECK(ta == slurp("build/host/test-out/lockstep_b/telemetry.tlog"));
+    // A different seed changes the run (the oracle's noise and the gusts)
+    o.out_dir = "build/host/test-out/lockstep_c";
+    o.seed_given = true;
+    o.seed = 999;
+    runScenario(s, o);
+    CHECK(ta != slurp("build/host/test-out/lockstep_c/telemetry.tlog"));
+}
+
+TEST(Lockstep, TlogIsTimestampedFramesAndTheFirmwareReallyFlew) {
+    Scenario s;
+    std::string error;
+    CHECK(loadScenario("sim/scenarios/headon_04mps.yaml", s, error));
+    RunOptions o;
+    o.video = false;
+    o.out_dir = "build/host/test-out/tlog";
+    std::system("mkdir -p build/host/test-out");
+    const RunResult r = runScenario(s, o);
+    const std::string t = slurp("build/host/test-out/tlog/telemetry.tlog");
+    // First record: 8-byte big-endian timestamp, then a MAVLink v2 frame
+    CHECK(t.size() > 20);
+    LONGS_EQUAL(0xFD, static_cast<unsigned char>(t[8]));
+    // Second record follows the first frame: header length + payload + crc
+    const size_t first_len = 12 + static_cast<unsigned char>(t[9]);
+    LONGS_EQUAL(0xFD, static_cast<unsigned char>(t[8 + first_len + 8]));
+    // The firmware took over once, streamed at 20 Hz, and handed back to the mission
+    CHECK(r.metrics.offboard_entries >= 1);
+    DOUBLES_EQUAL(20.0, r.metrics.setpoint_rate_hz, 1.5);
+    CHECK(r.metrics.return_to_mission_s > 0);
+    CHECK(r.metrics.max_commanded_speed_mps <= 5.0 + 1e-3);
+}

@@ -1,0 +1,6 @@
+name: bad_unknown
+duration_s: 10
+ally:
+  start_ned_m: [0, 0, -20]
+  mission: [[10, 0, -20]]
+  cruise_sped_mps: 3
