@@ -23,10 +23,12 @@ RUN_SCENARIO ?= sim/scenarios/demo_avoid_then_capture.yaml
 RUN_OUT ?= build/run
 run: deps
 	@$(MAKE) --no-print-directory build/host/kestrel-sim build/host/kestrel
-	build/host/kestrel-sim --scenario $(RUN_SCENARIO) --out $(RUN_OUT); status=$$?; \
+	@build/host/kestrel-sim --scenario $(RUN_SCENARIO) --out $(RUN_OUT); status=$$?; \
+	  [ $$status -le 1 ] || exit $$status; \
 	  echo "== metrics ($(RUN_OUT)/metrics.json)"; cat $(RUN_OUT)/metrics.json; \
-	  echo "video: $(RUN_OUT)/run.avi  plot: $(RUN_OUT)/trajectory.png  tlog: $(RUN_OUT)/telemetry.tlog"; \
-	  exit $$status
+	  echo "video: $(RUN_OUT)/run.avi"; echo "plot:  $(RUN_OUT)/trajectory.png"; \
+	  echo "tlog:  $(RUN_OUT)/telemetry.tlog (QGroundControl: Analyze > Log Replay)"; \
+	  [ $$status -eq 0 ] || echo "run: the scenario missed expectations (listed above); the outputs are complete"
 
 # Every scenario in sim/scenarios with the oracle detector; a table, non-zero if one misses.
 PROFILE ?= corrected
