@@ -6,11 +6,13 @@
 #include <cstdlib>
 #include <random>
 
-#include "CppUTest/TestHarness.h"
 #include "guidance/GuidanceLaw.hpp"
 #include "guidance/SafetyLimits.hpp"
 #include "guidance/Tracker.hpp"
 #include "guidance/test/SyntheticScene.hpp"
+
+// CppUTest last: its operator new macros must not reach the placement new in Eigen.
+#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 

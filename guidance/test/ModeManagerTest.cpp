@@ -2,8 +2,10 @@
 #include <cstdint>
 #include <cstring>
 
-#include "CppUTest/TestHarness.h"
 #include "guidance/ModeManager.hpp"
+
+// CppUTest last: its operator new macros must not reach the placement new in Eigen.
+#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 

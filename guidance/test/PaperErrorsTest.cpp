@@ -3,10 +3,12 @@
 // shown on the `paper` profile, and its fix shown on `corrected`.
 #include <cmath>
 
-#include "CppUTest/TestHarness.h"
 #include "guidance/GuidanceLaw.hpp"
 #include "guidance/TargetPositioning.hpp"
 #include "guidance/test/SyntheticScene.hpp"
+
+// CppUTest last: its operator new macros must not reach the placement new in Eigen.
+#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 

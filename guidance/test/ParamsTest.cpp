@@ -3,8 +3,10 @@
 #include <cstring>
 #include <limits>
 
-#include "CppUTest/TestHarness.h"
 #include "guidance/Params.hpp"
+
+// CppUTest last: its operator new macros must not reach the placement new in Eigen.
+#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 

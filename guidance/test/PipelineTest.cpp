@@ -6,9 +6,11 @@
 #include <cstdlib>
 #include <random>
 
-#include "CppUTest/TestHarness.h"
 #include "guidance/Pipeline.hpp"
 #include "guidance/test/SyntheticScene.hpp"
+
+// CppUTest last: its operator new macros must not reach the placement new in Eigen.
+#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 

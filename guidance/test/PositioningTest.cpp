@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include <cmath>
 
-#include "CppUTest/TestHarness.h"
 #include "guidance/TargetPositioning.hpp"
 #include "guidance/test/SyntheticScene.hpp"
+
+// CppUTest last: its operator new macros must not reach the placement new in Eigen.
+#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 

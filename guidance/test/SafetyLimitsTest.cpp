@@ -3,8 +3,10 @@
 #include <limits>
 #include <random>
 
-#include "CppUTest/TestHarness.h"
 #include "guidance/SafetyLimits.hpp"
+
+// CppUTest last: its operator new macros must not reach the placement new in Eigen.
+#include "CppUTest/TestHarness.h"
 
 using namespace guidance;
 
