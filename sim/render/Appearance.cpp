@@ -41,7 +41,7 @@ Appearance Appearance::randomised(uint32_t seed) {
     a.sky_horizon_rgb = horizon + overcast * (grey * 1.1f - horizon);
     a.sun_glow = (1.0f - overcast) * range(0.5f, 1.2f);
     a.cloud_altitude_m = range(500.0f, 3000.0f);
-    a.cloud_scale_m = range(300.0f, 1500.0f);
+    a.cloud_scale_m = range(500.0f, 1500.0f);
     a.cloud_rgb = Eigen::Vector3f::Constant(range(0.85f, 1.0f)) + low_sun * Eigen::Vector3f(0.0f, -0.08f, -0.15f);
     a.cloud_shadow = range(0.15f, 0.5f);
     a.cloud_seed = static_cast<uint32_t>(rng());

@@ -13,10 +13,20 @@ namespace {
 
 constexpr float kSunDiscCos = 0.99988f;    // ~0.9 deg radius: the disc as the sensor blooms it
 constexpr float kSunEdgeCos = 0.99978f;
+constexpr float kCloudCos = 0.93233f;      // cloud tile turned by 21.2 degrees
+constexpr float kCloudSin = 0.36162f;
 
 float smoothstep(float a, float b, float x) {
     const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
     return t * t * (3.0f - 2.0f * t);
+}
+
+// A pixel's footprint on a plane seen at grazing sine s is 1/s longer along the view than across
+// it. Filtering for s^-0.75 (between the geometric mean and the long side) keeps far ground and
+// far clouds from sparkling without smearing the near field.
+float grazing(float s) {
+    const float r = std::sqrt(s);
+    return r * std::sqrt(r);
 }
 
 }  // namespace
@@ -51,9 +61,11 @@ Background::Background(const CameraModel& camera, const Appearance& look, int do
     m_detail = Texture(8, 1);
     fillFractalNoise(m_detail, look.ground_seed * 7919U + 1U, 8, 5, 0.55f);
     m_detail_texel_m = 0.12f;
+    // Eight large features across the tile (so the tile is 8 cloud scales wide), with the tile
+    // turned off the compass axes: repeats lined up with the view show as rays to the horizon.
     m_clouds = Texture(9, 1);
-    fillFractalNoise(m_clouds, look.cloud_seed, 4, 7, 0.55f);
-    m_cloud_texel_m = look.cloud_scale_m / 128.0f;
+    fillFractalNoise(m_clouds, look.cloud_seed, 8, 6, 0.55f);
+    m_cloud_texel_m = look.cloud_scale_m / 64.0f;
     m_log2_field_texel = std::log2(m_field_texel_m);
     m_log2_detail_texel = std::log2(m_detail_texel_m);
     m_log2_cloud_texel = std::log2(m_cloud_texel_m);
@@ -82,13 +94,18 @@ Eigen::Vector3f Background::sky(const Ctx& ctx, const Eigen::Vector3f& d) const 
     // Clouds go over the sun: thick ones hide it, their edges catch its light.
     if (m_look.cloud_cover > 0.0f && ctx.cloud_above_m > 0.0f && s > 1e-3f) {
         const float t = ctx.cloud_above_m / s;
-        const float u = (ctx.p_ned.x() + t * d.x()) / m_cloud_texel_m;
-        const float v = (ctx.p_ned.y() + t * d.y()) / m_cloud_texel_m;
-        const float footprint_m = t * m_pixel_angle_rad / std::sqrt(s);
+        const float cn = (ctx.p_ned.x() + t * d.x()) / m_cloud_texel_m;
+        const float ce = (ctx.p_ned.y() + t * d.y()) / m_cloud_texel_m;
+        const float u = kCloudCos * cn - kCloudSin * ce;
+        const float v = kCloudSin * cn + kCloudCos * ce;
+        const float footprint_m = t * m_pixel_angle_rad / grazing(s);
         float n = 0.0f;
-        m_clouds.sample(u, v, std::log2(footprint_m + 1e-3f) - m_log2_cloud_texel, &n);
+        const float lod = std::log2(footprint_m + 1e-3f) - m_log2_cloud_texel;
+        m_clouds.sample(u, v, lod, &n);
         const float thr = 0.78f - 0.6f * m_look.cloud_cover;
-        const float cover = smoothstep(thr, thr + 0.12f, n);
+        // Filtered noise has less contrast; soften the edge with it, or far clouds turn to dots.
+        const float soft = 0.12f + 0.06f * std::max(0.0f, lod - 1.0f);
+        const float cover = smoothstep(thr + 0.06f - 0.5f * soft, thr + 0.06f + 0.5f * soft, n);
         if (cover > 0.0f) {
             const float thick = smoothstep(thr, thr + 0.4f, n);
             Eigen::Vector3f cloud = m_look.cloud_rgb * (1.0f - m_look.cloud_shadow * thick) + Eigen::Vector3f::Constant(0.6f * halo);
@@ -105,8 +122,7 @@ Eigen::Vector3f Background::ground(const Ctx& ctx, const Eigen::Vector3f& d) con
     const float t = ctx.altitude_m / down;
     const float pn = ctx.p_ned.x() + t * d.x();
     const float pe = ctx.p_ned.y() + t * d.y();
-    // Geometric mean of the pixel's along- and across-track footprint on the ground.
-    const float log2_footprint = std::log2(t * m_pixel_angle_rad / std::sqrt(down) + 1e-4f);
+    const float log2_footprint = std::log2(t * m_pixel_angle_rad / grazing(down) + 1e-4f);
     float rgb[3];
     m_fields.sample(pn / m_field_texel_m, pe / m_field_texel_m, log2_footprint - m_log2_field_texel, rgb);
     Eigen::Vector3f c(rgb[0], rgb[1], rgb[2]);

@@ -80,6 +80,34 @@ float wrapDelta(float d, float n) {
     return d;
 }
 
+// The cell nearest to (px, py) and the squared distances to the nearest two seeds. Seeds sit
+// one per grid cell, so the nearest two lie in the 3x3 grid cells around the point.
+const Cell* nearestTwo(const std::vector<Cell>& cells, float px, float py, float nf, float& d1, float& d2) {
+    const float cell_texels = nf / kCellsAcross;
+    d1 = d2 = 1e9f;
+    const Cell* best = &cells[0];
+    const int gx = static_cast<int>(std::floor(px / cell_texels));
+    const int gy = static_cast<int>(std::floor(py / cell_texels));
+    for (int oy = -1; oy <= 1; ++oy) {
+        for (int ox = -1; ox <= 1; ++ox) {
+            const int cx = ((gx + ox) % kCellsAcross + kCellsAcross) % kCellsAcross;
+            const int cy = ((gy + oy) % kCellsAcross + kCellsAcross) % kCellsAcross;
+            const Cell& c = cells[static_cast<size_t>(cy * kCellsAcross + cx)];
+            const float dx = wrapDelta(px - c.x, nf);
+            const float dy = wrapDelta(py - c.y, nf);
+            const float d = dx * dx + dy * dy;
+            if (d < d1) {
+                d2 = d1;
+                d1 = d;
+                best = &c;
+            } else if (d < d2) {
+                d2 = d;
+            }
+        }
+    }
+    return best;
+}
+
 }  // namespace
 
 Texture makeGroundTexture(const Appearance& look, float& texel_m) {
@@ -88,7 +116,6 @@ Texture makeGroundTexture(const Appearance& look, float& texel_m) {
     const auto nf = static_cast<float>(n);
     texel_m = look.field_size_m * kCellsAcross / nf;
     const std::vector<Cell> cells = makeCells(look, n);
-    const float cell_texels = nf / kCellsAcross;
     Texture warp(7, 1);
     fillFractalNoise(warp, look.ground_seed ^ 0xabcdU, 4, 4, 0.5f);
     // Patchiness inside fields (wet and dry ground, thin crops) on a scale of tens of metres.
@@ -104,28 +131,8 @@ Texture makeGroundTexture(const Appearance& look, float& texel_m) {
             warp.sample(static_cast<float>(x) * 0.25f, static_cast<float>(y) * 0.25f, 0.0f, w);
             const float px = static_cast<float>(x) + 18.0f * (w[0] - 0.5f);
             const float py = static_cast<float>(y) + 18.0f * (w[0] - 0.5f) * -0.7f;
-            // Seeds sit one per grid cell, so the nearest two lie in the 3x3 cells around.
-            float d1 = 1e9f, d2 = 1e9f;
-            const Cell* best = &cells[0];
-            const int gx = static_cast<int>(std::floor(px / cell_texels));
-            const int gy = static_cast<int>(std::floor(py / cell_texels));
-            for (int oy = -1; oy <= 1; ++oy) {
-                for (int ox = -1; ox <= 1; ++ox) {
-                    const int cx = ((gx + ox) % kCellsAcross + kCellsAcross) % kCellsAcross;
-                    const int cy = ((gy + oy) % kCellsAcross + kCellsAcross) % kCellsAcross;
-                    const Cell& c = cells[static_cast<size_t>(cy * kCellsAcross + cx)];
-                    const float dx = wrapDelta(px - c.x, nf);
-                    const float dy = wrapDelta(py - c.y, nf);
-                    const float d = dx * dx + dy * dy;
-                    if (d < d1) {
-                        d2 = d1;
-                        d1 = d;
-                        best = &c;
-                    } else if (d < d2) {
-                        d2 = d;
-                    }
-                }
-            }
+            float d1 = 0.0f, d2 = 0.0f;
+            const Cell* best = nearestTwo(cells, px, py, nf, d1, d2);
             float shade = 1.0f;
             if (striped) {
                 const float s = (px * best->stripe_cos + py * best->stripe_sin) / best->stripe_period;

@@ -4,7 +4,7 @@
 ifeq ($(TARGET),host)
 SIM_RENDER_SRCS := sim/render/Appearance.cpp sim/render/Texture.cpp sim/render/GroundTexture.cpp \
   sim/render/Background.cpp sim/render/Mesh.cpp sim/render/MeshPainter.cpp sim/render/Effects.cpp \
-  sim/render/Renderer.cpp
+  sim/render/Renderer.cpp sim/render/YoloLabel.cpp
 SIM_SRCS += $(SIM_RENDER_SRCS)
 SIM_RENDER_CV_INC := -isystem /usr/include/opencv4
 SIM_RENDER_CV_LIBS := -lopencv_imgcodecs -lopencv_imgproc -lopencv_core

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <cmath>
 
+#include "sim/render/YoloLabel.hpp"
 #include "sim/render/test/RenderTestUtil.hpp"
 
 #include "CppUTest/TestHarness.h"
@@ -142,4 +143,19 @@ TEST(GroundTruth, BirdsAreReportedAfterEnemiesWithTheirOwnKind) {
     CHECK(truth[1].kind == GroundTruth::Kind::kBird);
     CHECK(truth[1].visible);
     CHECK(truth[1].x_px + truth[1].w_px < cam.cx_px);
+}
+
+TEST(GroundTruth, YoloLineIsNormalisedCentreAndSizeAndOnlyForVisibleEnemies) {
+    GroundTruth g;
+    g.visible = true;
+    g.x_px = 64.0f;
+    g.y_px = 48.0f;
+    g.w_px = 32.0f;
+    g.h_px = 24.0f;
+    STRCMP_EQUAL("0 0.125000 0.125000 0.050000 0.050000", sim::render::yoloLine(g, cam, 0).c_str());
+    g.kind = GroundTruth::Kind::kBird;
+    STRCMP_EQUAL("", sim::render::yoloLine(g, cam, 0).c_str());
+    g.kind = GroundTruth::Kind::kEnemy;
+    g.visible = false;
+    STRCMP_EQUAL("", sim::render::yoloLine(g, cam, 0).c_str());
 }
