@@ -18,6 +18,7 @@ uniform int8 in [-127, 127], per-channel multipliers aim each layer's accumulato
 of about 25 output steps, ReLU6 tensors use scale 6/255 with zero point -128.
 """
 import argparse
+import hashlib
 import math
 import random
 import struct
@@ -64,9 +65,36 @@ def quantize_multiplier(real):
     return q, min(exp, 30)
 
 
+class Rng:
+    """Only random.Random.random() is promised to repeat across Python versions, so every other
+    draw is derived from it here, and bulk weight bytes come from SHA-256 in counter mode."""
+
+    def __init__(self, seed):
+        self._r = random.Random(seed)
+        self._seed = seed
+        self._blocks = 0
+
+    def uniform(self, lo, hi):
+        return lo + (hi - lo) * self._r.random()
+
+    def randint(self, lo, hi):
+        return lo + min(hi - lo, int(self._r.random() * (hi - lo + 1)))
+
+    def gauss(self, mu, sigma):  # Box-Muller
+        u1 = max(self._r.random(), 1e-300)
+        return mu + sigma * math.sqrt(-2.0 * math.log(u1)) * math.cos(2.0 * math.pi * self._r.random())
+
+    def randbytes(self, n):
+        out = bytearray()
+        while len(out) < n:
+            out += hashlib.sha256(f"kestrel-{self._seed}-{self._blocks}".encode()).digest()
+            self._blocks += 1
+        return bytes(out[:n])
+
+
 class Graph:
     def __init__(self, seed):
-        self.rng = random.Random(seed)
+        self.rng = Rng(seed)
         self.tensors = []  # (h, w, c, scale, zp, spread)
         self.layers = []
         self.macs = 0

@@ -12,6 +12,8 @@
 #include "vision/DefaultModel.hpp"
 #include "vision/Engine.hpp"
 #include "vision/ModelLoader.hpp"
+#include "vision/Preprocess.hpp"
+#include "vision/SsdDecoder.hpp"
 #include "vision/kernels/Reference.hpp"
 
 namespace {
@@ -49,6 +51,46 @@ int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup) {
     const double gmacs = static_cast<double>(g_model.macs) / (median * 1e6);
     std::printf("%-12s median %8.2f ms   p90 %8.2f ms   %6.2f GMAC/s   (%d runs)\n", set.name,
                 median, p90, gmacs, runs);
+    return 0;
+}
+
+// The whole per-frame path with the best kernels: a 640x480 YUYV frame through preprocessing,
+// inference and SSD decoding.
+int benchPipeline(int runs, int warmup) {
+    static uint8_t frame[640 * 480 * 2];
+    for (size_t i = 0; i < sizeof frame; ++i) frame[i] = static_cast<uint8_t>((i * 7) ^ (i >> 9));
+    vision::ErrorText error;
+    if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes),
+                      vision::kernels::bestKernels(), error) != common::Status::kOk)
+        return 1;
+    static vision::Preprocess pre;
+    static vision::SsdDecoder decoder;
+    static common::FixedVector<vision::Detection, vision::kMaxDetections> dets;
+    if (pre.init(g_engine.inputInfo(), g_model.inputMean, g_model.inputStd) != common::Status::kOk ||
+        decoder.init(g_model, vision::DecoderConfig{0.3f, 0.45f}) != common::Status::kOk)
+        return 1;
+    const vision::ImageView view{frame, 640, 480, 1280, vision::PixelLayout::kYuyv};
+    std::vector<double> total, prep, post;
+    for (int i = 0; i < warmup + runs; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        if (pre.run(view, vision::Roi{}, g_engine.input()) != common::Status::kOk) return 1;
+        const auto t1 = std::chrono::steady_clock::now();
+        g_engine.runToEnd();
+        const auto t2 = std::chrono::steady_clock::now();
+        decoder.decode(g_engine.tensorData(g_model.boxTensor),
+                       g_engine.tensorData(g_model.scoreTensor), dets);
+        const auto t3 = std::chrono::steady_clock::now();
+        if (i < warmup) continue;
+        total.push_back(std::chrono::duration<double, std::milli>(t3 - t0).count());
+        prep.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        post.push_back(std::chrono::duration<double, std::milli>(t3 - t2).count());
+    }
+    for (auto* v : {&total, &prep, &post}) std::sort(v->begin(), v->end());
+    const size_t m = total.size() / 2, p = std::min(total.size() - 1, total.size() * 9 / 10);
+    std::printf("pipeline (%s): median %.2f ms  p90 %.2f ms  [preprocess median %.2f ms, "
+                "decode+NMS median %.2f ms, %zu detections]\n",
+                vision::kernels::bestKernels().name, total[m], total[p], prep[m], post[m],
+                dets.size());
     return 0;
 }
 
@@ -124,6 +166,7 @@ int main(int argc, char** argv) {
             rc |= benchSet(*sets[i], runs, warmup);
             if (layers) profileLayers(*sets[i], 5);
         }
+    if (only == nullptr) rc |= benchPipeline(runs, warmup);
     std::printf("OpenCV DNN comparison: not measured (needs the ONNX export of the model)\n");
     return rc;
 }

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "CppUTest/TestHarness.h"
+#include "vision/Crc32.hpp"
 #include "vision/DefaultModel.hpp"
 #include "vision/Engine.hpp"
 #include "vision/ModelLoader.hpp"
@@ -18,6 +19,7 @@ alignas(16) uint8_t g_arenaRef[kArenaBytes];
 alignas(16) uint8_t g_arenaOpt[kArenaBytes];
 Engine g_ref;
 Engine g_opt;
+constexpr uint32_t kGoldenOutputCrc = 0x6BEC1475u;
 
 void loadDefault() {
     ErrorText e;
@@ -75,4 +77,28 @@ TEST(DefaultModel, EveryOptimisedSetMatchesTheReferenceBitForBit) {
                        sets[i]->name);
         }
     }
+}
+
+TEST(DefaultModel, ReferenceOutputsArePinnedSoEveryTargetGivesTheSameBits) {
+    // GIVEN the fixed input THEN the reference outputs hash to the recorded value; this suite
+    // also runs under qemu for armhf and aarch64, so x86 and ARM are held to the same bits.
+    // (A change of the generator or of the arithmetic must update this value on purpose.)
+    ErrorText e;
+    CHECK(g_ref.init(g_model, common::ByteSpan(g_arenaRef, kArenaBytes),
+                     kernels::referenceKernels(), e) == common::Status::kOk);
+    fill(g_ref, 42);
+    g_ref.runToEnd();
+    const auto bytes = [](uint16_t t) { return g_model.tensors[t].shape.elements(); };
+    uint32_t crc = crc32Update(0, reinterpret_cast<const uint8_t*>(g_ref.tensorData(g_model.boxTensor)),
+                               bytes(g_model.boxTensor));
+    crc = crc32Update(crc, reinterpret_cast<const uint8_t*>(g_ref.tensorData(g_model.scoreTensor)),
+                      bytes(g_model.scoreTensor));
+    UNSIGNED_LONGS_EQUAL(kGoldenOutputCrc, crc);
+    // AND the random network is not degenerate: the box outputs spread over many values
+    bool seen[256] = {};
+    int distinct = 0;
+    const int8_t* box = g_ref.tensorData(g_model.boxTensor);
+    for (size_t i = 0; i < bytes(g_model.boxTensor); ++i)
+        if (!seen[box[i] + 128]) seen[box[i] + 128] = true, ++distinct;
+    CHECK(distinct > 50);
 }
