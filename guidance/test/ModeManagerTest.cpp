@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -212,6 +213,41 @@ TEST(ModeManager, RefusedOffboardRetriesWithBackoffAndStatustext) {
     }
     CHECK(h.mm.state() == GncState::kPreroll);
     CHECK(h.last.stream || h.streamed > 100);  // the proof of life never stopped
+}
+
+TEST(ModeManager, CommandTimeoutRetriesLikeARefusal) {
+    // GIVEN an OFFBOARD request that gets no ack
+    Harness h;
+    h.step();
+    h.see();
+    CHECK(h.runUntilRequest(100));
+    const uint64_t t_first = h.in.time_us - kStepUs;
+    // WHEN the link layer reports the timeout
+    h.step(CommandResult::kTimeout);
+    // THEN a STATUSTEXT says so and the request is repeated after the backoff
+    CHECK(h.hasEvent(EventKind::kCommandTimeout));
+    CHECK(h.runUntilRequest(100));
+    CHECK(h.in.time_us - kStepUs - t_first >= 500000);
+    CHECK(h.last.request == ModeRequest::kOffboard);
+}
+
+TEST(ModeManager, ClampedSetpointIsReported) {
+    // GIVEN kestrel avoiding and a law asking for 20 m/s
+    Harness h;
+    h.step();
+    h.engage();
+    h.in.law.sp.v_ned_mps = Vec3f(20.0f, 0.0f, 0.0f);
+    bool clamp_event = false;
+    float max_speed = 0.0f;
+    for (int i = 0; i < 200; ++i) {
+        h.step();
+        clamp_event = clamp_event || h.hasEvent(EventKind::kLimitClamp);
+        if (h.last.stream) max_speed = std::fmax(max_speed, h.last.sp.v_ned_mps.norm());
+    }
+    // THEN no streamed setpoint exceeds 5 m/s and the clamp is reported
+    CHECK(clamp_event);
+    CHECK(max_speed <= 5.0f + 1e-4f);
+    CHECK(h.mm.limits().count(0) > 0);
 }
 
 TEST(ModeManager, ExternalModeChangeStopsAtOnceAndStaysOutUntilLostAndFound) {

@@ -103,3 +103,18 @@ TEST(SafetyLimits, GeofenceBoxHoldsEachAxis) {
     DOUBLES_EQUAL(-0.5, out.v_ned_mps.y(), 1e-4);
     CHECK(flags & kLimitFence);
 }
+
+TEST(SafetyLimits, NonFiniteInputBrakesAndIsReported) {
+    // GIVEN a stream flying 4 m/s north
+    const LimitParams lp;
+    SafetyLimits lim(lp);
+    lim.reset(Vec3f(4.0f, 0.0f, 0.0f));
+    Setpoint bad;
+    bad.v_ned_mps = Vec3f(std::numeric_limits<float>::infinity(), 0.0f, 0.0f);
+    uint8_t flags = 0;
+    // WHEN the law hands over a non-finite setpoint
+    const Setpoint out = lim.apply(bad, Vec3f(0.0f, 0.0f, -20.0f), 0.05f, flags);
+    // THEN it brakes toward a hover within the acceleration limit, and says so
+    CHECK(flags & kLimitNonFinite);
+    DOUBLES_EQUAL(4.0 - lp.accel_max_mps2 * 0.05, out.v_ned_mps.x(), 1e-4);
+}

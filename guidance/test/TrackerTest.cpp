@@ -220,6 +220,32 @@ TEST(Tracker, ClosestApproachHeadOn) {
     DOUBLES_EQUAL(std::sqrt(404.0), miss, 1e-4);
 }
 
+TEST(Tracker, ClippedBoxStillUpdatesTheTrackByBearing) {
+    // GIVEN a confirmed track on a target that then moves sideways to the frame edge
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f pt(6.0f, 0.0f, -20.0f);
+    for (int k = 0; k < 5; ++k) {
+        const VehicleState veh = vehicleAt(static_cast<uint64_t>(k) * kScanUs);
+        const CameraMeasurement m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+        scan(trk, veh, &m, 1);
+    }
+    // WHEN its box is clipped (bearing only)
+    const VehicleState veh = vehicleAt(5 * kScanUs);
+    CameraMeasurement m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+    m.clipped = true;
+    m.range_valid = false;
+    m.p_cam_m.normalize();
+    scan(trk, veh, &m, 1);
+    // THEN the track is updated (fresh) and keeps its range; no second track is started
+    const TargetState s = trk.primary(veh);
+    CHECK(s.valid);
+    CHECK(s.fresh);
+    DOUBLES_EQUAL(6.0, s.range_m, 0.2);
+    CHECK(trk.track(1).status == TrackStatus::kFree);
+}
+
 TEST(Tracker, CapacityIsFixedAndCounted) {
     const CameraParams cp;
     const CameraModel cam(cp);
