@@ -19,8 +19,12 @@ struct CameraModel {
     float cy_px = 0.0f;
 
     // The Raspberry Pi Camera V2 (62.2 x 48.8 degrees full field of view) at any resolution.
+    // A 4:3 image sees the whole field; any other shape is taken as a crop of the 62.2 degree
+    // width with square pixels (fy = fx), as the sensor's wide video modes are.
     static CameraModel piCameraV2(int width_px = 640, int height_px = 480) {
-        return fromFov(width_px, height_px, 62.2f, 48.8f);
+        CameraModel m = fromFov(width_px, height_px, 62.2f, 48.8f);
+        if (std::abs(3 * width_px - 4 * height_px) > width_px / 50) m.fy_px = m.fx_px;
+        return m;
     }
     static CameraModel fromFov(int width_px, int height_px, float hfov_deg, float vfov_deg) {
         constexpr float kDegToRad = 3.14159265358979f / 180.0f;

@@ -61,7 +61,8 @@ std::vector<Cell> makeCells(const Appearance& look, int n) {
             c.x = (static_cast<float>(i) + 0.15f + 0.7f * unitHash(look.ground_seed, 4 * id)) * cell;
             c.y = (static_cast<float>(j) + 0.15f + 0.7f * unitHash(look.ground_seed, 4 * id + 1)) * cell;
             const auto pick = static_cast<size_t>(unitHash(look.ground_seed, 4 * id + 2) * static_cast<float>(palette.count));
-            const float jitter = 0.9f + 0.2f * unitHash(look.ground_seed, 4 * id + 3);
+            const bool plain = look.ground_kind == Appearance::GroundKind::kPlain;
+            const float jitter = plain ? 1.0f : 0.9f + 0.2f * unitHash(look.ground_seed, 4 * id + 3);
             for (int k = 0; k < 3; ++k) c.rgb[static_cast<size_t>(k)] = palette.colours[pick % palette.count][static_cast<size_t>(k)] * jitter;
             const float ang = 3.14159f * unitHash(look.ground_seed, 1000 + id);
             c.stripe_cos = std::cos(ang);

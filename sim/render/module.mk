@@ -10,7 +10,7 @@ SIM_RENDER_CV_INC := -isystem /usr/include/opencv4
 SIM_RENDER_CV_LIBS := -lopencv_imgcodecs -lopencv_imgproc -lopencv_core
 
 SIM_RENDER_TEST_SRCS := sim/render/test/ProjectionTest.cpp sim/render/test/GroundTruthTest.cpp \
-  sim/render/test/ImageTest.cpp sim/render/test/OpenCvWarmUp.cpp
+  sim/render/test/ImageTest.cpp sim/render/test/MeshTest.cpp sim/render/test/OpenCvWarmUp.cpp
 SIM_RENDER_TOOL_SRCS := sim/render/bench/RenderBench.cpp sim/render/tools/RenderShots.cpp
 # (rules.mk's obj function is defined after the fragments are read, hence the patsubst.)
 $(patsubst %.cpp,$(BUILD)/obj/%.o,$(SIM_RENDER_SRCS)): FLAGS = $(BACKEND_FLAGS) $(SIM_RENDER_CV_INC)

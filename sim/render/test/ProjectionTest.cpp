@@ -35,6 +35,8 @@ TEST(Projection, PiCameraV2GeometryAt640x480) {
     const CameraModel hd = CameraModel::piCameraV2(1280, 720);
     DOUBLES_EQUAL(2.0 * cam.fx_px, hd.fx_px, 1e-3);
     DOUBLES_EQUAL(640.0, hd.cx_px, 1e-6);
+    // A 16:9 mode is a crop with square pixels, not a squeezed 48.8 degree field
+    DOUBLES_EQUAL(hd.fx_px, hd.fy_px, 1e-3);
 }
 
 TEST(Projection, PointStraightAheadProjectsToThePrincipalPoint) {

@@ -136,3 +136,17 @@ TEST(Trajectory, HoverBobsAboutItsPoint) {
     DOUBLES_EQUAL(-6.5, bob.position(1.0).z(), 1e-4);
     DOUBLES_EQUAL(0.0, bob.velocity(1.0).norm(), 1e-4);
 }
+
+TEST(Trajectory, ApproachFromAboveAndTheRightComesDownTheLineOfSight) {
+    // GIVEN a hovering ally (track north) and an enemy coming from 30 deg right, 20 deg above
+    CollisionCourseSpec spec;
+    spec.approach_azimuth_rad = 0.5235988f;
+    spec.approach_elevation_rad = 0.3490659f;
+    spec.closing_speed_mps = 10.0f;
+    spec.time_to_impact_s = 3.0f;
+    const Vector3f p0 = Trajectory::collisionCourse(spec).position(0.0);
+    // THEN it starts 30 m out on that line of sight: north-east of the ally and above it
+    DOUBLES_EQUAL(30.0, p0.norm(), 1e-3);
+    DOUBLES_EQUAL(-30.0 * std::sin(0.3490659), p0.z(), 1e-3);
+    DOUBLES_EQUAL(0.5235988, std::atan2(p0.y(), p0.x()), 1e-5);
+}
