@@ -90,5 +90,8 @@ budget: deps deps-cross
 	  $$tool -A build/$$t/kestrel | awk -v t=$$t '$$1==".text"{x=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} \
 	    END{printf "%-8s %10d %10d %10d\n", t, x, d, b}'; \
 	done
-	@echo "== static pools after a 5 s run on fake HAL"
+	@$(MAKE) --no-print-directory TARGET=host build/host/kestrel-sim
+	@echo "== static pools after the default scenario (firmware in the loop)"
+	@build/host/kestrel-sim --scenario $(RUN_SCENARIO) --out build/budget --no-video --budget | sed -n '/^pool/,$$p'
+	@echo "== static pools after a 5 s run of the onboard binary on fake HAL"
 	@build/host/kestrel --mavlink fake --camera fake --duration-s 5 --budget 2>/dev/null

@@ -282,6 +282,17 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             result.files.push_back(opt.out_dir + "/run.avi");
         }
     }
+    if (opt.print_budget) {
+        fw::PoolReport pools[fw::App::kPoolCount];
+        const size_t n = app->pools(pools);
+        std::printf("%-16s %10s %10s %8s   (firmware pools after %s)\n", "pool", "capacity", "high_water", "refused",
+                    sc.name.c_str());
+        for (size_t i = 0; i < n; ++i) {
+            std::printf("%-16s %10zu %10zu %8llu\n", pools[i].name, pools[i].capacity, pools[i].high_water,
+                        static_cast<unsigned long long>(pools[i].refused));
+        }
+        std::printf("%-16s %10zu bytes (sizeof(fw::App): every buffer the firmware owns)\n", "app_total", sizeof(fw::App));
+    }
     fw::setLogSink(nullptr, nullptr);
     return result;
 }

@@ -18,6 +18,7 @@ const char kUsage[] =
     "  --no-video               skip the annotated video (faster)\n"
     "  --video-fps F            video frame rate (default 15)\n"
     "  --verbose                show the firmware's log\n"
+    "  --budget                 print the firmware's static pools and their high-water marks\n"
     "  --help\n";
 
 int usage(const char* why, const char* what) {
@@ -81,6 +82,8 @@ int main(int argc, char** argv) {
                 opt.video_fps = std::atof(v);
                 if (!(opt.video_fps > 0.5 && opt.video_fps <= 60)) return usage("bad video fps", v);
             }
+        } else if (a == "--budget") {
+            opt.print_budget = true;
         } else if (a == "--no-video") {
             opt.video = false;
         } else if (a == "--verbose") {
