@@ -7,13 +7,8 @@
 #include <memory>
 #include <sys/stat.h>
 
-#include "firmware/App.hpp"
-#include "firmware/Log.hpp"
 #include "firmware/detect/DetectionDatagram.hpp"
-#include "guidance/ModeTypes.hpp"
-#include "hal/fake/BytePipe.hpp"
-#include "hal/fake/DatagramPipe.hpp"
-#include "hal/fake/SteppedClock.hpp"
+#include "sim/scenario/FirmwareSide.hpp"
 #include "sim/scenario/GroundTruth.hpp"
 #include "sim/scenario/Oracle.hpp"
 #include "sim/scenario/Recorder.hpp"
@@ -28,15 +23,6 @@ namespace {
 constexpr uint64_t kFrameUs = 10000;        // the firmware's minor frame
 constexpr uint64_t kCameraPeriodUs = 33333;  // 30 Hz
 constexpr double kCaptureHoldS = 0.2;
-
-// A camera that never has a frame: with the oracle detector the firmware's pixel path idles.
-class NoFrames final : public hal::Camera {
-public:
-    common::Status latest(hal::FrameBuffer&) noexcept override { return common::Status::kWouldBlock; }
-};
-
-void quietSink(fw::Severity, const char*, void*) {}
-void stderrSink(fw::Severity s, const char* line, void*) { std::fprintf(stderr, "[fw %s] %s\n", fw::severityName(s), line); }
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return -1;
@@ -63,7 +49,6 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     m.seed = seed;
     m.has_net = sc.has_net;
     m.duration_s = sc.duration_s;
-    fw::setLogSink(opt.quiet ? quietSink : stderrSink, nullptr);
 
     // The world and the vehicle.
     world::World world = buildWorld(sc);
@@ -79,23 +64,16 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     vehicle.setMission(mission);
     vehicle.startInMission(sc.ally_start_ned_m, sc.ally_yaw_deg * M_PI / 180.0);
 
-    // The firmware, on simulated devices.
-    hal::fake::SteppedClock clock(0);
-    auto link = std::make_unique<hal::fake::BytePipe<65536>>();
-    auto detections = std::make_unique<hal::fake::DatagramPipe<16, 1024>>();
-    NoFrames camera;
-    fw::AppConfig cfg;
-    cfg.guidance.profile = opt.profile == "paper" ? guidance::Profile::kPaper : guidance::Profile::kCorrected;
-    cfg.guidance.has_net = sc.has_net;
-    cfg.guidance.camera.mount_pitch_deg = static_cast<float>(sc.camera_pitch_deg);
-    for (size_t c = 0; c < guidance::kClassCount; ++c) {
-        // The simulated quadcopter seen level from the side: rotor-tip span wide, 0.28 span tall.
-        const float span = c == 0 ? 0.25f : (c == 1 ? 0.35f : 0.6f);
-        cfg.guidance.positioning.class_size[c] = {span, 0.28f * span};
-    }
-    auto app = std::make_unique<fw::App>(fw::AppHal{clock, link->endA(), camera, &detections->receiver()}, cfg);
-    if (app->init() != common::Status::kOk) {
-        result.verdicts.push_back({"firmware init", false});
+    // The firmware: in process (lockstep) or a kestrel process over UDP (real time).
+    FirmwareOptions fo;
+    fo.profile = opt.profile;
+    fo.quiet = opt.quiet;
+    fo.print_budget = opt.print_budget;
+    std::string fw_error;
+    std::unique_ptr<FirmwareSide> firmware =
+        opt.realtime ? makeRealtimeFirmware(fo, fw_error) : makeInProcessFirmware(sc, fo, fw_error);
+    if (!firmware) {
+        result.verdicts.push_back({"firmware start: " + fw_error, false});
         return result;
     }
 
@@ -104,8 +82,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     TlogWriter tlog;
     if (!opt.out_dir.empty()) tlog.open(opt.out_dir + "/telemetry.tlog");
     vehicle.addLink([&](const uint8_t* b, size_t n) {
-        size_t w = 0;
-        (void)link->endB().write(common::ConstByteSpan(b, n), w);
+        firmware->toFirmware(b, n);
         tlog.feed(0, b, n, vehicle.nowUs());
     });
     const render::CameraModel cam = render::CameraModel::piCameraV2(640, 480);
@@ -117,6 +94,8 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
                                                 opt.video_height_px, seed);
     }
     std::vector<TrajectorySample> samples;
+    std::vector<uint8_t> from_firmware;
+    double max_sp_seen = 0;
 
     // State for the metrics.
     NavState prev_nav = vehicle.navState();
@@ -151,7 +130,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             next_camera_us += kCameraPeriodUs;
             last_truth = truth.compute(pose, t, active);
             oracle.onFrame(t_us, ++camera_seq, last_truth);
-            if (video && video->due(t)) video->frame(pose, world, t, last_truth, *app, vehicle);
+            if (video && video->due(t)) video->frame(pose, world, t, last_truth, firmware->view(), vehicle);
         }
         fw::DetectionFrame f;
         while (oracle.release(t_us, f)) {
@@ -162,30 +141,30 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             }
             char text[1024];
             const size_t n = fw::formatDetectionDatagram(f, cam.width_px, cam.height_px, text, sizeof text);
-            (void)detections->sender().send(common::ConstByteSpan(reinterpret_cast<const uint8_t*>(text), n));
+            firmware->detections(text, n);
         }
         if (sc.net_release_s && !net_released && t >= *sc.net_release_s) {
-            app->setNet(false);
+            firmware->setNet(false);
             net_released = true;
             net_on = false;
         }
         if (sc.net_attach_s && !net_on && t >= *sc.net_attach_s) {
-            app->setNet(true);
+            firmware->setNet(true);
             net_on = true;
             m.has_net = true;
         }
 
-        app->runFrame();
-        uint8_t out[4096];
-        size_t n = 0;
-        while (link->endB().read(common::ByteSpan(out, sizeof out), n) == common::Status::kOk && n > 0) {
-            vehicle.receive(0, out, n);
-            tlog.feed(1, out, n, t_us);
+        from_firmware.clear();
+        firmware->runUntil(t_us, from_firmware);
+        if (!from_firmware.empty()) {
+            vehicle.receive(0, from_firmware.data(), from_firmware.size());
+            tlog.feed(1, from_firmware.data(), from_firmware.size(), t_us);
         }
+        const FirmwareView fv = firmware->view();
 
         // Metrics.
         const NavState nav = vehicle.navState();
-        const std::string gnc = guidance::stateName(app->gnc().pipeline().modes().state());
+        const std::string& gnc = fv.gnc_state;
         if (nav != prev_nav || gnc != prev_gnc) m.timeline.push_back({t, navStateName(nav), gnc});
         if (nav == NavState::kOffboard && prev_nav != NavState::kOffboard) ++m.offboard_entries;
         if (nav == NavState::kAutoMission && prev_nav != NavState::kAutoMission && m.last_detection_s >= 0 &&
@@ -204,7 +183,10 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
                 m.setpoint_max_gap_s = std::max(m.setpoint_max_gap_s, t - last_setpoint_t);
             }
         }
-        if (vehicle.setpointsAccepted() != last_setpoints) last_setpoint_t = t;
+        if (vehicle.setpointsAccepted() != last_setpoints) {
+            last_setpoint_t = t;
+            max_sp_seen = std::max(max_sp_seen, vehicle.offboardVelocitySetpoint().norm());
+        }
         last_setpoints = vehicle.setpointsAccepted();
 
         double nearest = 1e9;
@@ -231,9 +213,8 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             m.min_separation_m = nearest;
             m.min_separation_t_s = t;
         }
-        const auto& target = app->gnc().pipeline().lastTarget();
-        if (target.valid && target.fresh && nearest_i >= 0 && t_us % 50000 == 10000) {
-            const double err = std::abs(static_cast<double>(target.range_m) - nearest);
+        if (fv.target_valid && fv.target_fresh && nearest_i >= 0 && t_us % 50000 == 10000) {
+            const double err = std::abs(fv.target_range_m - nearest);
             range_err.push_back(err);
             range_err_pct.push_back(100.0 * err / nearest);
         }
@@ -251,8 +232,10 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     m.collided = m.min_separation_m < m.collision_radius_m;
     m.offboard_rejections = vehicle.offboardRejections();
     m.offboard_failsafes = vehicle.offboardFailsafes();
-    m.max_commanded_speed_mps = app->gnc().maxCommandedSpeedMps();
-    m.setpoints = app->gnc().setpointsSent();
+    const FirmwareView fv_end = firmware->view();
+    // In process the firmware says what it asked for; otherwise the vehicle says what it got.
+    m.max_commanded_speed_mps = fv_end.max_commanded_speed_mps >= 0 ? fv_end.max_commanded_speed_mps : max_sp_seen;
+    m.setpoints = fv_end.max_commanded_speed_mps >= 0 ? fv_end.setpoints_sent : vehicle.setpointsAccepted();
     m.setpoint_rate_hz = m.time_in_offboard_s > 0 ? sp_in_offboard / m.time_in_offboard_s : 0;
     m.range_samples = static_cast<uint32_t>(range_err.size());
     m.range_error_median_m = percentile(range_err, 50);
@@ -282,18 +265,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             result.files.push_back(opt.out_dir + "/run.avi");
         }
     }
-    if (opt.print_budget) {
-        fw::PoolReport pools[fw::App::kPoolCount];
-        const size_t n = app->pools(pools);
-        std::printf("%-16s %10s %10s %8s   (firmware pools after %s)\n", "pool", "capacity", "high_water", "refused",
-                    sc.name.c_str());
-        for (size_t i = 0; i < n; ++i) {
-            std::printf("%-16s %10zu %10zu %8llu\n", pools[i].name, pools[i].capacity, pools[i].high_water,
-                        static_cast<unsigned long long>(pools[i].refused));
-        }
-        std::printf("%-16s %10zu bytes (sizeof(fw::App): every buffer the firmware owns)\n", "app_total", sizeof(fw::App));
-    }
-    fw::setLogSink(nullptr, nullptr);
+    firmware.reset();  // prints the pool table when asked
     return result;
 }
 

@@ -3,7 +3,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "guidance/ModeTypes.hpp"
 
 namespace sim::scenario {
 
@@ -16,25 +15,24 @@ VideoRecorder::VideoRecorder(const std::string& path, double fps, int width_px, 
 }
 
 void VideoRecorder::frame(const world::CameraPose& pose, const world::World& world, double t_s,
-                          const std::vector<TruthBox>& truth, const fw::App& app, const Px4Vehicle& vehicle) {
+                          const std::vector<TruthBox>& truth, const FirmwareView& firmware, const Px4Vehicle& vehicle) {
     m_next_s += m_period_s;
     if (!m_writer.isOpened()) return;
     m_renderer.render(pose, world, t_s, m_bgr, m_truth);
     const double sx = static_cast<double>(m_w) / 640.0, sy = static_cast<double>(m_h) / 480.0;
-    const auto& target = app.gnc().pipeline().lastTarget();
     for (const TruthBox& b : truth) {
         if (!b.visible) continue;
         const cv::Rect r(cv::Point(static_cast<int>(b.x0_px * sx) - 2, static_cast<int>(b.y0_px * sy) - 2),
                          cv::Point(static_cast<int>(b.x1_px * sx) + 2, static_cast<int>(b.y1_px * sy) + 2));
         cv::rectangle(m_bgr, r, cv::Scalar(40, 220, 40), 1);
         char label[64];
-        if (target.valid) std::snprintf(label, sizeof label, "true %.1f m  est %.1f m", b.range_m, target.range_m);
+        if (firmware.target_valid) std::snprintf(label, sizeof label, "true %.1f m  est %.1f m", b.range_m, firmware.target_range_m);
         else std::snprintf(label, sizeof label, "true %.1f m", b.range_m);
         cv::putText(m_bgr, label, r.tl() + cv::Point(0, -4), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(40, 220, 40), 1);
     }
     char line[128];
     std::snprintf(line, sizeof line, "t %.1f s  PX4 %s  kestrel %s", t_s, navStateName(vehicle.navState()),
-                  guidance::stateName(app.gnc().pipeline().modes().state()));
+                  firmware.gnc_state.c_str());
     cv::rectangle(m_bgr, cv::Rect(0, 0, m_w, 40), cv::Scalar(0, 0, 0), cv::FILLED);
     cv::putText(m_bgr, line, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1);
     const Eigen::Vector3d v = vehicle.body().velocityNed();

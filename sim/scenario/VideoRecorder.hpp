@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/App.hpp"
+#include "sim/scenario/FirmwareSide.hpp"
 #include "sim/render/Renderer.hpp"
 #include "sim/scenario/GroundTruth.hpp"
 #include "sim/vehicle/Px4Vehicle.hpp"
@@ -21,7 +21,7 @@ public:
     VideoRecorder(const std::string& path, double fps, int width_px, int height_px, uint32_t seed);
     bool due(double t_s) const { return t_s + 1e-9 >= m_next_s; }
     void frame(const world::CameraPose& pose, const world::World& world, double t_s, const std::vector<TruthBox>& truth,
-               const fw::App& app, const Px4Vehicle& vehicle);
+               const FirmwareView& firmware, const Px4Vehicle& vehicle);
     void close();
     bool ok() const { return m_writer.isOpened(); }
     uint32_t frames() const { return m_frames; }

@@ -16,6 +16,9 @@ const char kUsage[] =
     "  --detector oracle        detections from ground truth with the scenario's noise (default)\n"
     "  --profile paper|corrected  the guidance profile the firmware runs (default corrected)\n"
     "  --no-video               skip the annotated video (faster)\n"
+    "  --realtime               fly against a kestrel process over UDP in real time: start\n"
+    "                           kestrel --mavlink udpin:14540 --detections udpin:14600 first;\n"
+    "                           the vehicle also sends to 14550 for QGroundControl\n"
     "  --video-fps F            video frame rate (default 15)\n"
     "  --verbose                show the firmware's log\n"
     "  --budget                 print the firmware's static pools and their high-water marks\n"
@@ -89,7 +92,7 @@ int main(int argc, char** argv) {
         } else if (a == "--verbose") {
             opt.quiet = false;
         } else if (a == "--realtime") {
-            return usage("real-time mode is not in this build yet; lockstep is", a.c_str());
+            opt.realtime = true;
         } else {
             return usage("unknown option", a.c_str());
         }

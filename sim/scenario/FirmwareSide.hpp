@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/scenario/Scenario.hpp"
+
+namespace sim::scenario {
+
+// What the simulator can see of the firmware beyond the MAVLink bytes (only in process).
+struct FirmwareView {
+    std::string gnc_state = "?";
+    bool target_valid = false;
+    bool target_fresh = false;
+    double target_range_m = 0;
+    double max_commanded_speed_mps = -1;  // -1: not visible
+    uint32_t setpoints_sent = 0;
+};
+
+// The firmware the vehicle talks to: the App in this process on a stepped clock (lockstep), or
+// a separate kestrel process over UDP in real time. The runner drives both the same way.
+class FirmwareSide {
+public:
+    virtual ~FirmwareSide() = default;
+    // Bytes from the vehicle to the firmware's autopilot port.
+    virtual void toFirmware(const uint8_t* bytes, size_t n) = 0;
+    // One detection datagram for the firmware's detection port.
+    virtual void detections(const char* datagram, size_t n) = 0;
+    // Lets the firmware run up to t_us (lockstep: one minor frame; real time: sleeps to t_us)
+    // and returns what it sent the vehicle.
+    virtual void runUntil(uint64_t t_us, std::vector<uint8_t>& from_firmware) = 0;
+    virtual void setNet(bool has_net) = 0;
+    virtual FirmwareView view() const = 0;
+    virtual std::string describe() const = 0;
+};
+
+struct FirmwareOptions {
+    std::string profile = "corrected";
+    bool quiet = true;
+    bool print_budget = false;
+    // Real time: UDP endpoints of the kestrel process (PX4 SITL's offboard layout).
+    std::string host = "127.0.0.1";
+    uint16_t firmware_port = 14540;     // the simulated PX4 sends here (kestrel --mavlink udpin:14540)
+    uint16_t gcs_port = 14550;          // and also to a QGroundControl on this host
+    uint16_t detections_port = 14600;   // kestrel --detections udpin:14600
+};
+
+// nullptr with `error` set when the firmware cannot start (bad parameters, ports in use).
+std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const FirmwareOptions& o, std::string& error);
+std::unique_ptr<FirmwareSide> makeRealtimeFirmware(const FirmwareOptions& o, std::string& error);
+
+}  // namespace sim::scenario
