@@ -48,7 +48,7 @@ class Router {
 public:
     static constexpr size_t kMaxLinks = 4;
     static constexpr size_t kMaxRoutes = 32;
-    static constexpr size_t kDedupSlots = 64;
+    static constexpr size_t kDedupSlots = 128;  // ~60 ms of a full 921600 baud link
     static constexpr uint64_t kDedupWindowUs = 200000;
     static constexpr int kNoLink = -1;
 

@@ -13,7 +13,8 @@ mavlink_services_tests_PORTABLE := 1
 # Parameter server, STATUSTEXT and router against scripted peers and in-memory links.
 TEST_SUITES += mavlink_services2_tests
 mavlink_services2_tests_SRCS := test/TestMain.cpp mavlink_gen/services/test/ParamServerTest.cpp \
-  mavlink_gen/services/test/StatusTextTest.cpp mavlink_gen/services/test/RouterTest.cpp
+  mavlink_gen/services/test/StatusTextTest.cpp mavlink_gen/services/test/RouterTest.cpp \
+  mavlink_gen/services/test/GcsSessionTest.cpp
 mavlink_services2_tests_PORTABLE := 1
 
 # The no-heap proof for these services: the allocator is wrapped (x86-64 symbol names, so host
