@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 
@@ -19,6 +21,17 @@ constexpr float kCloudSin = 0.36162f;
 float smoothstep(float a, float b, float x) {
     const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
     return t * t * (3.0f - 2.0f * t);
+}
+
+// log2 to about 0.01: plenty for choosing a mip level, and several times cheaper than std::log2.
+float fastLog2(float x) {
+    uint32_t bits = 0;
+    std::memcpy(&bits, &x, sizeof bits);
+    const auto exponent = static_cast<float>(static_cast<int>(bits >> 23) - 128);  // poly adds ~1
+    bits = (bits & 0x7fffffu) | 0x3f800000u;
+    float m = 1.0f;
+    std::memcpy(&m, &bits, sizeof m);  // mantissa in [1, 2)
+    return exponent + (-0.34484843f * m + 2.02466578f) * m - 0.67487759f;
 }
 
 // A pixel's footprint on a plane seen at grazing sine s is 1/s longer along the view than across
@@ -100,7 +113,7 @@ Eigen::Vector3f Background::sky(const Ctx& ctx, const Eigen::Vector3f& d) const 
         const float v = kCloudSin * cn + kCloudCos * ce;
         const float footprint_m = t * m_pixel_angle_rad / grazing(s);
         float n = 0.0f;
-        const float lod = std::log2(footprint_m + 1e-3f) - m_log2_cloud_texel;
+        const float lod = fastLog2(footprint_m + 1e-3f) - m_log2_cloud_texel;
         m_clouds.sample(u, v, lod, &n);
         const float thr = 0.78f - 0.6f * m_look.cloud_cover;
         // Filtered noise has less contrast; soften the edge with it, or far clouds turn to dots.
@@ -122,7 +135,7 @@ Eigen::Vector3f Background::ground(const Ctx& ctx, const Eigen::Vector3f& d) con
     const float t = ctx.altitude_m / down;
     const float pn = ctx.p_ned.x() + t * d.x();
     const float pe = ctx.p_ned.y() + t * d.y();
-    const float log2_footprint = std::log2(t * m_pixel_angle_rad / grazing(down) + 1e-4f);
+    const float log2_footprint = fastLog2(t * m_pixel_angle_rad / grazing(down) + 1e-4f);
     float rgb[3];
     m_fields.sample(pn / m_field_texel_m, pe / m_field_texel_m, log2_footprint - m_log2_field_texel, rgb);
     Eigen::Vector3f c(rgb[0], rgb[1], rgb[2]);

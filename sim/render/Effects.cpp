@@ -24,6 +24,23 @@ float drift(uint32_t seed, double t_s) {
     return static_cast<float>(0.6 * std::sin(0.37 * t_s + p1) + 0.4 * std::sin(1.13 * t_s + p2));
 }
 
+uint64_t splitmix64(uint64_t& state) {
+    uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+}
+
+// Standard normal quantile by bisection on the CDF (once per Effects, 4096 times).
+double normalQuantile(double p) {
+    double lo = -8.0, hi = 8.0;
+    for (int i = 0; i < 48; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (0.5 * std::erfc(-mid / std::sqrt(2.0)) < p ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
 }  // namespace
 
 Effects::Effects(const CameraModel& camera, const Appearance& look) : m_camera(camera), m_look(look) {
@@ -38,6 +55,13 @@ Effects::Effects(const CameraModel& camera, const Appearance& look) : m_camera(c
             const float g = 1.0f - look.vignetting * r2 * r2 * 0.5f - look.vignetting * 0.5f * r2;
             const auto v = static_cast<uint8_t>(std::clamp(g, 0.0f, 1.0f) * 255.0f + 0.5f);
             row[3 * x] = row[3 * x + 1] = row[3 * x + 2] = v;
+        }
+    }
+    if (look.noise_sigma > 0.0f) {
+        m_gauss_16.resize(4096);
+        for (size_t i = 0; i < m_gauss_16.size(); ++i) {
+            const double z = normalQuantile((static_cast<double>(i) + 0.5) / 4096.0);
+            m_gauss_16[i] = static_cast<int16_t>(std::lround(16.0 * static_cast<double>(look.noise_sigma) * z));
         }
     }
 }
@@ -90,11 +114,21 @@ void Effects::gainAndVignette(cv::Mat& bgr, float g) {
 }
 
 void Effects::noise(cv::Mat& bgr, uint64_t frame_seed) {
-    if (m_look.noise_sigma <= 0.0f) return;
-    cv::RNG rng(frame_seed);
-    m_noise.create(bgr.size(), CV_16SC3);
-    rng.fill(m_noise, cv::RNG::NORMAL, 0.0, static_cast<double>(m_look.noise_sigma));
-    cv::add(bgr, m_noise, bgr, cv::noArray(), CV_8U);
+    if (m_gauss_16.empty()) return;
+    // Each 64-bit draw of splitmix64 picks five Gaussian quantiles (12 bits each): a third of
+    // the cost of sampling the normal distribution directly, and the same histogram.
+    uint64_t state = frame_seed;
+    const size_t row_bytes = static_cast<size_t>(bgr.cols) * bgr.elemSize();
+    for (int y = 0; y < bgr.rows; ++y) {
+        uint8_t* p = bgr.ptr<uint8_t>(y);
+        for (size_t x = 0; x < row_bytes;) {
+            uint64_t r = splitmix64(state);
+            for (int k = 0; k < 5 && x < row_bytes; ++k, ++x, r >>= 12) {
+                const int v = p[x] * 16 + m_gauss_16[static_cast<size_t>(r & 4095u)] + 8;
+                p[x] = static_cast<uint8_t>(v < 0 ? 0 : std::min(v >> 4, 255));
+            }
+        }
+    }
 }
 
 void Effects::jpeg(cv::Mat& bgr) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -36,7 +37,7 @@ private:
     CameraModel m_camera;
     Appearance m_look;
     cv::Mat m_vignette;   // CV_8UC3, 255 = no loss
-    cv::Mat m_noise;      // CV_16SC3 scratch
+    std::vector<int16_t> m_gauss_16;  // 4096 quantiles of N(0, sigma^2), in 1/16 levels
     cv::Mat m_kernel;
     cv::Mat m_scratch;
 };
