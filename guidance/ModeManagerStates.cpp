@@ -102,7 +102,7 @@ void ModeManager::stepCommanding(const ModeInput& in, ModeOutput& out) noexcept 
     }
     const LawMode expected = m_state == GncState::kTrack ? LawMode::kTrack : LawMode::kAvoid;
     const bool law_ok = in.law.valid && in.law.mode == expected;
-    // T_D: a manoeuvre is held this long before a new law output may replace it.
+    // T_D: a manoeuvre is held this long before the next law output may replace it.
     if (law_ok && (!m_haveLatch || in.time_us - m_latchUs >= secondsToUs(m_p.t_d_s))) {
         m_latched = in.law.sp;
         m_latchUs = in.time_us;
@@ -125,7 +125,7 @@ void ModeManager::stepReturn(const ModeInput& in, ModeOutput& out) noexcept {
     }
     if (in.ap.main_mode == px4::kMainOffboard) m_seenOffboard = true;
     if (in.target_confirmed && in.target_fresh && m_pending == ModeRequest::kNone) {
-        enter(lawState(), in, out);  // still in OFFBOARD: back to work without a new preroll
+        enter(lawState(), in, out);  // still in OFFBOARD: back to work without another preroll
         stream(in, holdSetpoint(in), out);
         return;
     }

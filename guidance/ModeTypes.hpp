@@ -38,7 +38,7 @@ struct AutopilotState {
     float heading_rad = 0.0f;
 };
 
-// COMMAND_ACK of the outstanding DO_SET_MODE, as it arrived this step (kNone: nothing new).
+// COMMAND_ACK of the outstanding DO_SET_MODE, as it arrived this step (kNone: none arrived).
 enum class CommandResult : uint8_t {
     kNone = 0,
     kAccepted,

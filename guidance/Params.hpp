@@ -82,7 +82,7 @@ struct LimitParams {
 struct ModeParams {
     float stream_rate_hz = 20.0f;
     float preroll_s = 0.3f;
-    float t_d_s = 0.2f;  // paper T_D: a manoeuvre is held this long before a new one replaces it
+    float t_d_s = 0.2f;  // paper T_D: a manoeuvre is held this long before the next replaces it
     float retry_initial_s = 0.5f;
     float retry_max_s = 4.0f;
     float mode_confirm_s = 1.5f;  // heartbeat may lag an accepted mode change this long

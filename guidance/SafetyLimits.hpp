@@ -26,7 +26,7 @@ class SafetyLimits {
 public:
     explicit SafetyLimits(const LimitParams& p) noexcept : m_p(p) {}
 
-    // Start a new stream from the vehicle's current velocity (no step at engagement).
+    // Start a fresh stream from the vehicle's current velocity (no step at engagement).
     void reset(const Vec3f& v_start_ned_mps) noexcept;
     // dt_s: time since the previous setpoint of this stream.
     Setpoint apply(const Setpoint& in, const Vec3f& p_ned_m, float dt_s, uint8_t& flags) noexcept;
