@@ -70,12 +70,17 @@ check: deps
 	step "the checkers fail on violations" bash test/checks/self_test.sh $(CXX) $(NM) $(BUILD)/checks; \
 	echo "check: $$pass passed, $$fail failed"; [ $$fail -eq 0 ]
 
+# The executive measured for real: the host build of kestrel against kestrel-sim --realtime over
+# UDP (PX4 SITL's ports), so every task does its actual work, on the monotonic clock.
 TIMING_SECONDS ?= 30
+TIMING_SCENARIO ?= sim/scenarios/headon_08mps.yaml
 timing-report: deps
-	@$(MAKE) --no-print-directory $(BUILD)/kestrel
-	@mkdir -p docs/timing
-	$(BUILD)/kestrel --mavlink fake --camera fake --duration-s $(TIMING_SECONDS) \
-	  --timing-report docs/timing/report.md --timing 2>/dev/null
+	@$(MAKE) --no-print-directory build/host/kestrel build/host/kestrel-sim
+	@mkdir -p docs/timing build/timing-run
+	@build/host/kestrel --mavlink udpin:14540 --detections udpin:14600 --duration-s $(TIMING_SECONDS) \
+	  --timing-report docs/timing/report.md --timing 2>build/timing-run/kestrel.log & pid=$$!; \
+	  sleep 0.3; build/host/kestrel-sim --realtime --scenario $(TIMING_SCENARIO) --out build/timing-run --no-video \
+	  >build/timing-run/sim.log; wait $$pid
 	/usr/bin/python3 tools/timing/plot_jitter.py docs/timing/report.md.jitter.csv docs/timing/jitter.png
 	@rm -f docs/timing/report.md.jitter.csv
 	@echo "timing-report: docs/timing/report.md and docs/timing/jitter.png"

@@ -95,14 +95,27 @@ void enterRealtime() {
     }
 }
 
-bool writeReport(const fw::Executive& e, const char* path, double seconds) {
+const char* linkName(fw::LinkKind k) {
+    switch (k) {
+        case fw::LinkKind::kFake: return "an unconnected in-memory link";
+        case fw::LinkKind::kSerial: return "a serial autopilot link";
+        case fw::LinkKind::kUdpClient:
+        case fw::LinkKind::kUdpServer: return "a UDP autopilot link";
+    }
+    return "?";
+}
+
+bool writeReport(const fw::Executive& e, const fw::Options& opt, double seconds) {
+    const char* path = opt.timing_report;
     FILE* md = std::fopen(path, "w");
     if (md == nullptr) {
         std::fprintf(stderr, "kestrel: cannot write %s: %s\n", path, std::strerror(errno));
         return false;
     }
-    char label[128];
-    std::snprintf(label, sizeof label, "kestrel on fake HAL for %.1f s of the monotonic clock", seconds);
+    char label[192];
+    std::snprintf(label, sizeof label, "kestrel (host build) on %s%s for %.1f s of the monotonic clock",
+                  linkName(opt.mavlink.kind), opt.detections.kind == fw::LinkKind::kUdpServer ? " with UDP detections" : "",
+                  seconds);
     fw::writeTimingMarkdown(e, label, printLine, md);
     std::fclose(md);
     char csv_path[512];
@@ -173,7 +186,7 @@ int main(int argc, char** argv) {
                         static_cast<unsigned long long>(pools[i].refused));
         }
     }
-    if (opt.timing_report != nullptr && !writeReport(app.executive(), opt.timing_report, seconds)) return kExitDevice;
+    if (opt.timing_report != nullptr && !writeReport(app.executive(), opt, seconds)) return kExitDevice;
     kestrel_main::closeLog();
     return kExitOk;
 }
