@@ -31,6 +31,7 @@ Status Engine::init(const Model& model, common::ByteSpan arena, const kernels::K
     error.clear();
     m_model = &model;
     m_kernels = &kernels;
+    m_arena = nullptr;
     m_busy = false;
     BufferLifetime life[kMaxTensors];
     life[model.inputTensor].firstUse = 0;
@@ -46,7 +47,7 @@ Status Engine::init(const Model& model, common::ByteSpan arena, const kernels::K
     life[model.inputTensor].lastUse = static_cast<int32_t>(model.numLayers);
     life[model.boxTensor].lastUse = static_cast<int32_t>(model.numLayers);
     life[model.scoreTensor].lastUse = static_cast<int32_t>(model.numLayers);
-    m_arenaNeeded = planArena(life, model.numTensors, m_offsets);
+    m_arenaNeeded = planPacking(planArena(life, model.numTensors, m_offsets));
 
     const uintptr_t base = reinterpret_cast<uintptr_t>(arena.data());
     const size_t skip = (kArenaAlignment - base % kArenaAlignment) % kArenaAlignment;
@@ -58,8 +59,30 @@ Status Engine::init(const Model& model, common::ByteSpan arena, const kernels::K
         return Status::kFull;
     }
     m_arena = reinterpret_cast<int8_t*>(arena.data() + skip);
+    for (size_t i = 0; i < model.numLayers; ++i)
+        if (m_packed[i] != kNotPacked)
+            m_kernels->convPack(convArgs(model.layers[i]), reinterpret_cast<uint8_t*>(m_arena + m_packed[i]));
     planTiles(tileMacs);
     return Status::kOk;
+}
+
+// Packed weights sit after the activations, 64-aligned within the arena (kernels load them
+// unaligned: the arena itself is only 16-aligned); they are constant once packed.
+uint32_t Engine::planPacking(uint32_t activationBytes) noexcept {
+    uint64_t end = activationBytes;
+    m_packedBytes = 0;
+    for (size_t i = 0; i < m_model->numLayers; ++i) {
+        m_packed[i] = kNotPacked;
+        const LayerInfo& l = m_model->layers[i];
+        if (l.op != OpType::kConv2d || m_kernels->convPackedBytes == nullptr) continue;
+        const size_t bytes = m_kernels->convPackedBytes(convArgs(l));
+        if (bytes == 0) continue;
+        end = (end + 63u) & ~uint64_t{63};
+        m_packed[i] = static_cast<uint32_t>(end);
+        end += bytes;
+        m_packedBytes += static_cast<uint32_t>(bytes);
+    }
+    return end > UINT32_MAX - 64u ? UINT32_MAX - 64u : static_cast<uint32_t>(end);
 }
 
 void Engine::planTiles(uint32_t tileMacs) noexcept {
@@ -140,14 +163,15 @@ void Engine::runTile(const LayerInfo& l, uint32_t rowBegin, uint32_t rowEnd) noe
     }
 }
 
-void Engine::runConv(const LayerInfo& l, uint32_t rowBegin, uint32_t rowEnd) noexcept {
+kernels::ConvArgs Engine::convArgs(const LayerInfo& l) const noexcept {
     const TensorInfo& in = m_model->tensors[l.inputs[0]];
     const TensorInfo& out = m_model->tensors[l.output];
+    const size_t index = static_cast<size_t>(&l - m_model->layers);
     kernels::ConvArgs a;
-    a.input = data(l.inputs[0]);
+    a.input = m_arena == nullptr ? nullptr : data(l.inputs[0]);
     a.inShape = in.shape;
     a.inZeroPoint = in.zeroPoint;
-    a.output = data(l.output);
+    a.output = m_arena == nullptr ? nullptr : data(l.output);
     a.outShape = out.shape;
     a.outZeroPoint = out.zeroPoint;
     a.weights = l.weights;
@@ -160,6 +184,13 @@ void Engine::runConv(const LayerInfo& l, uint32_t rowBegin, uint32_t rowEnd) noe
     a.padLeft = samePaddingBefore(in.shape.w, out.shape.w, l.kernel, l.stride);
     a.actMin = l.actMin;
     a.actMax = l.actMax;
+    if (m_arena != nullptr && m_packed[index] != kNotPacked)
+        a.packed = reinterpret_cast<const uint8_t*>(m_arena + m_packed[index]);
+    return a;
+}
+
+void Engine::runConv(const LayerInfo& l, uint32_t rowBegin, uint32_t rowEnd) noexcept {
+    const kernels::ConvArgs a = convArgs(l);
     if (l.op == OpType::kConv2d)
         m_kernels->conv(a, rowBegin, rowEnd);
     else

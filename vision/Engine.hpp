@@ -29,7 +29,9 @@ class Engine {
 public:
     static constexpr uint32_t kDefaultTileMacs = 1u << 20;
 
-    // Refuses (kFull) an arena that does not fit, naming the bytes needed and available.
+    // Plans activations, then places the kernel set's repacked weights (if it packs any) after
+    // them in the same arena and packs them. Refuses (kFull) an arena that does not fit,
+    // naming the bytes needed and available.
     [[nodiscard]] common::Status init(const Model& model, common::ByteSpan arena,
                                       const kernels::KernelSet& kernels, ErrorText& error,
                                       uint32_t tileMacs = kDefaultTileMacs) noexcept;
@@ -47,6 +49,7 @@ public:
     const int8_t* tensorData(uint16_t tensor) const noexcept;
     const Model& model() const noexcept { return *m_model; }
     uint32_t arenaBytesNeeded() const noexcept { return m_arenaNeeded; }
+    uint32_t packedWeightBytes() const noexcept { return m_packedBytes; }
     uint32_t tileCount() const noexcept { return m_tileCount; }
     uint64_t largestTileMacs() const noexcept { return m_largestTileMacs; }
     uint32_t tilesLastStep() const noexcept { return m_tilesLastStep; }
@@ -60,13 +63,18 @@ private:
     void runAdd(const LayerInfo& layer, uint32_t rowBegin, uint32_t rowEnd) noexcept;
     void runConcat(const LayerInfo& layer) noexcept;
     void planTiles(uint32_t tileMacs) noexcept;
+    uint32_t planPacking(uint32_t activationBytes) noexcept;
+    kernels::ConvArgs convArgs(const LayerInfo& layer) const noexcept;
     int8_t* data(uint16_t tensor) const noexcept { return m_arena + m_offsets[tensor]; }
 
     const Model* m_model = nullptr;
     const kernels::KernelSet* m_kernels = nullptr;
     int8_t* m_arena = nullptr;
     uint32_t m_arenaNeeded = 0;
+    uint32_t m_packedBytes = 0;
     uint32_t m_offsets[kMaxTensors] = {};
+    static constexpr uint32_t kNotPacked = UINT32_MAX;
+    uint32_t m_packed[kMaxLayers] = {};  // arena offset of a layer's packed weights
     uint16_t m_rowsPerTile[kMaxLayers] = {};
     uint32_t m_tileCount = 0;
     uint64_t m_largestTileMacs = 0;

@@ -27,6 +27,9 @@ struct ConvArgs {
     uint16_t padLeft = 0;
     int32_t actMin = -128;
     int32_t actMax = 127;
+    // Weights rearranged by the kernel set's pack() at init (64-byte aligned), or null: the
+    // kernel then rearranges per call on its stack. Same bits either way.
+    const uint8_t* packed = nullptr;
 };
 
 // TFLite int8 add: both inputs scaled to a common 2^leftShift fixed point, summed, requantised.
@@ -52,6 +55,9 @@ struct AddArgs {
 using ConvFn = void (*)(const ConvArgs& args, uint32_t rowBegin, uint32_t rowEnd);
 // Computes elements [begin, end).
 using AddFn = void (*)(const AddArgs& args, size_t begin, size_t end);
+// Bytes pack() needs for a convolution of these shapes (0: it uses the weights as they are).
+using PackSizeFn = size_t (*)(const ConvArgs& args);
+using PackFn = void (*)(const ConvArgs& args, uint8_t* destination);
 
 // One implementation of the arithmetic kernels; every set gives the reference set's bits.
 struct KernelSet {
@@ -59,6 +65,8 @@ struct KernelSet {
     ConvFn conv = nullptr;
     ConvFn depthwise = nullptr;
     AddFn add = nullptr;
+    PackSizeFn convPackedBytes = nullptr;  // null: conv never uses packed weights
+    PackFn convPack = nullptr;
 };
 
 }  // namespace vision::kernels

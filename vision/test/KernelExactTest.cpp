@@ -2,6 +2,7 @@
 // Every optimised kernel set this machine runs must give the reference set's bits: on random
 // shapes (odd channel counts reach every tail path), random zero points, clamps and multipliers
 // (left shifts and saturation included), row sub-ranges, and on a whole small model.
+#include <algorithm>
 #include <cstring>
 #include <vector>
 
@@ -69,8 +70,10 @@ ConvCase randomConv(Rng& r, bool depthwise, int32_t maxC, int32_t maxHw) {
     return c;
 }
 
-// Runs `fn` and the reference over the whole output and over a random row sub-range.
-void expectSameConv(ConvFn fn, ConvFn ref, ConvCase& c, Rng& r, const char* name) {
+// Runs `fn` and the reference over a random row sub-range; when the set repacks weights, the
+// kernel runs both with its packed weights and with its per-call staging.
+void expectSameConv(const KernelSet* set, ConvFn fn, ConvFn ref, ConvCase& c, Rng& r,
+                    const char* name) {
     const size_t n = c.args.outShape.elements();
     std::vector<int8_t> want(n, 0x55), got(n, 0x55);
     const uint32_t rows = c.args.outShape.h;
@@ -81,6 +84,15 @@ void expectSameConv(ConvFn fn, ConvFn ref, ConvCase& c, Rng& r, const char* name
     a.output = want.data();
     ref(a, begin, end);
     a.output = got.data();
+    fn(a, begin, end);
+    CHECK_TEXT(want == got, name);
+    if (set == nullptr || set->convPackedBytes == nullptr) return;
+    const size_t bytes = set->convPackedBytes(a);
+    if (bytes == 0) return;
+    std::vector<uint8_t> packed(bytes + 1);
+    set->convPack(a, packed.data() + 1);  // deliberately misaligned: kernels load unaligned
+    a.packed = packed.data() + 1;
+    std::fill(got.begin(), got.end(), int8_t{0x55});
     fn(a, begin, end);
     CHECK_TEXT(want == got, name);
 }
@@ -97,7 +109,26 @@ void checkConvSet(const KernelSet& set) {
     Rng r{2024};
     for (int i = 0; i < 300; ++i) {
         ConvCase c = randomConv(r, false, i < 200 ? 40 : 140, i < 200 ? 9 : 5);
-        expectSameConv(set.conv, convReference, c, r, set.name);
+        expectSameConv(&set, set.conv, convReference, c, r, set.name);
+    }
+}
+
+// Long dot products (1x1 over ~2000 channels) reach the kernels' fallbacks for big patches.
+void checkLongConvSet(const KernelSet& set) {
+    Rng r{4242};
+    for (int i = 0; i < 12; ++i) {
+        ConvCase c = randomConv(r, false, 20, 3);
+        ConvArgs& a = c.args;
+        a.kernel = 1;
+        a.padTop = a.padLeft = 0;
+        a.inShape.c = static_cast<uint16_t>(r.range(900, 2200));
+        c.in.resize(a.inShape.elements());
+        for (auto& v : c.in) v = static_cast<int8_t>(r.range(-128, 127));
+        c.w.resize(size_t{a.inShape.c} * a.outShape.c);
+        for (auto& v : c.w) v = static_cast<int8_t>(r.range(-128, 127));
+        a.input = c.in.data();
+        a.weights = c.w.data();
+        expectSameConv(&set, set.conv, convReference, c, r, set.name);
     }
 }
 
@@ -105,7 +136,7 @@ void checkDepthwiseSet(const KernelSet& set) {
     Rng r{77};
     for (int i = 0; i < 300; ++i) {
         ConvCase c = randomConv(r, true, i < 200 ? 40 : 300, 9);
-        expectSameConv(set.depthwise, depthwiseReference, c, r, set.name);
+        expectSameConv(nullptr, set.depthwise, depthwiseReference, c, r, set.name);
     }
 }
 
@@ -167,6 +198,7 @@ void checkSmallModel(const KernelSet& set) {
 TEST_GROUP(KernelExact){};
 
 TEST(KernelExact, ConvMatchesReferenceOnRandomShapes) { forEachOptimisedSet(checkConvSet); }
+TEST(KernelExact, ConvMatchesReferenceOnLongDotProducts) { forEachOptimisedSet(checkLongConvSet); }
 TEST(KernelExact, DepthwiseMatchesReferenceOnRandomShapes) { forEachOptimisedSet(checkDepthwiseSet); }
 TEST(KernelExact, AddMatchesReferenceOnRandomShapes) { forEachOptimisedSet(checkAddSet); }
 TEST(KernelExact, SmallModelMatchesReference) { forEachOptimisedSet(checkSmallModel); }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// AVX2 convolution: 4 output pixels x 2 output channels per step. Inputs minus their zero point
+// AVX2 convolution for long dot products (those ConvLanesAvx2.cpp cannot stage on its stack):
+// 4 output pixels x 2 output channels per step, reduced horizontally. Inputs minus their zero point
 // and weights are widened to int16 and multiplied pairwise into int32 (vpmaddwd), which is
 // exact, so the integer sums equal the reference's whatever the order; requantisation is the
 // lane-wise twin of QuantMath.hpp. Built with -mavx2 -mfma; dispatched only on AVX2 CPUs.
@@ -103,7 +104,7 @@ PairQuant pairQuant(const ConvArgs& a, uint32_t oc, uint32_t oc1) noexcept {
 
 }  // namespace
 
-void convAvx2(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
+void convAvx2Long(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
     const uint32_t k = a.kernel, inC = a.inShape.c, outW = a.outShape.w, outC = a.outShape.c;
     const uint32_t len = k * k * inC;
     const bool inPlace = k == 1;

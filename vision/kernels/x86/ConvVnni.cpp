@@ -53,35 +53,49 @@ int32_t sumBytes(const int8_t* q, uint32_t len) noexcept {
     return _mm512_reduce_add_epi32(acc);
 }
 
-// One block of up to 16 output channels, ready for the pixel loop.
-struct Block {
-    alignas(64) uint8_t packed[kMaxDot / 4 * 64];
-    int32_t offset[kLanes];  // bias - zp * sum(w), per channel
+// One block of 16 output channels as staged: int32 offset[16] (bias - zp * sum(w)), then
+// unsigned bytes w + 128 as [k/4][16][4].
+constexpr size_t kOffsetBytes = kLanes * sizeof(int32_t);
+size_t blockBytes(uint32_t len) noexcept { return kOffsetBytes + size_t{(len + 3) / 4} * 64; }
+
+void packBlock(const ConvArgs& a, uint32_t oc0, uint32_t len, uint8_t* dst) noexcept {
+    const uint32_t outC = a.outShape.c;
+    const uint32_t channels = outC - oc0 < kLanes ? outC - oc0 : kLanes;
+    uint8_t* packed = dst + kOffsetBytes;
+    std::memset(packed, 0, blockBytes(len) - kOffsetBytes);
+    int32_t offset[kLanes];
+    for (uint32_t o = 0; o < kLanes; ++o) {
+        const uint32_t oc = oc0 + (o < channels ? o : channels - 1);
+        const int8_t* w = a.weights + size_t{oc} * len;
+        int32_t sum = 0;
+        for (uint32_t k = 0; k < len; ++k) {
+            packed[(k / 4) * 64 + o * 4 + k % 4] = static_cast<uint8_t>(w[k] + 128);
+            sum += w[k];
+        }
+        offset[o] = a.bias[oc] - a.inZeroPoint * sum;
+    }
+    std::memcpy(dst, offset, sizeof offset);
+}
+
+struct BlockQuant {
     avx2::Requant low, high;
     uint32_t channels;
 };
 
-void packBlock(const ConvArgs& a, uint32_t oc0, uint32_t len, Block& b) noexcept {
+BlockQuant blockQuant(const ConvArgs& a, uint32_t oc0) noexcept {
     const uint32_t outC = a.outShape.c;
-    b.channels = outC - oc0 < kLanes ? outC - oc0 : kLanes;
-    const uint32_t groups = (len + 3) / 4;
-    std::memset(b.packed, 0, size_t{groups} * 64);
+    BlockQuant q;
+    q.channels = outC - oc0 < kLanes ? outC - oc0 : kLanes;
     alignas(32) int32_t mult[kLanes], shift[kLanes];
     for (uint32_t o = 0; o < kLanes; ++o) {
-        const uint32_t oc = oc0 + (o < b.channels ? o : b.channels - 1);
-        const int8_t* w = a.weights + size_t{oc} * len;
-        int32_t sum = 0;
-        for (uint32_t k = 0; k < len; ++k) {
-            b.packed[(k / 4) * 64 + o * 4 + k % 4] = static_cast<uint8_t>(w[k] + 128);
-            sum += w[k];
-        }
-        b.offset[o] = a.bias[oc] - a.inZeroPoint * sum;
+        const uint32_t oc = oc0 + (o < q.channels ? o : q.channels - 1);
         mult[o] = a.multiplier[oc];
         shift[o] = a.shift[oc];
     }
     const auto v = [](const int32_t* p) { return _mm256_load_si256(reinterpret_cast<const __m256i*>(p)); };
-    b.low = avx2::makeRequant(v(mult), v(shift), a.outZeroPoint, a.actMin, a.actMax);
-    b.high = avx2::makeRequant(v(mult + 8), v(shift + 8), a.outZeroPoint, a.actMin, a.actMax);
+    q.low = avx2::makeRequant(v(mult), v(shift), a.outZeroPoint, a.actMin, a.actMax);
+    q.high = avx2::makeRequant(v(mult + 8), v(shift + 8), a.outZeroPoint, a.actMin, a.actMax);
+    return q;
 }
 
 int32_t load4(const int8_t* p, uint32_t available) noexcept {
@@ -91,15 +105,16 @@ int32_t load4(const int8_t* p, uint32_t available) noexcept {
 }
 
 // Eight pixels (patch starts) through one block; writes count <= 8 pixels' channels.
-void runPixels(const Block& b, const int8_t* const* patch, uint32_t count, uint32_t len,
-               int8_t* out, uint32_t outC) noexcept {
-    const __m512i offset = _mm512_loadu_si512(b.offset);
+void runPixels(const uint8_t* block, const BlockQuant& b, const int8_t* const* patch,
+               uint32_t count, uint32_t len, int8_t* out, uint32_t outC) noexcept {
+    const __m512i offset = _mm512_loadu_si512(block);
+    const uint8_t* packed = block + kOffsetBytes;
     __m512i acc[kPixels];
     for (uint32_t p = 0; p < kPixels; ++p)
         acc[p] = _mm512_sub_epi32(offset, _mm512_set1_epi32(128 * sumBytes(patch[p], len)));
     const uint32_t full = len / 4;
     for (uint32_t g = 0; g < full; ++g) {
-        const __m512i w = _mm512_load_si512(b.packed + size_t{g} * 64);
+        const __m512i w = _mm512_loadu_si512(packed + size_t{g} * 64);
         for (uint32_t p = 0; p < kPixels; ++p) {
             int32_t x;
             std::memcpy(&x, patch[p] + 4 * g, 4);
@@ -107,7 +122,7 @@ void runPixels(const Block& b, const int8_t* const* patch, uint32_t count, uint3
         }
     }
     if (full * 4 < len) {
-        const __m512i w = _mm512_load_si512(b.packed + size_t{full} * 64);
+        const __m512i w = _mm512_loadu_si512(packed + size_t{full} * 64);
         for (uint32_t p = 0; p < kPixels; ++p)
             acc[p] = _mm512_dpbusd_epi32(acc[p], w, _mm512_set1_epi32(load4(patch[p] + 4 * full, len - 4 * full)));
     }
@@ -122,24 +137,42 @@ void runPixels(const Block& b, const int8_t* const* patch, uint32_t count, uint3
 
 }  // namespace
 
+size_t convPackedBytesVnni(const ConvArgs& a) noexcept {
+    const uint32_t len = uint32_t{a.kernel} * a.kernel * a.inShape.c;
+    if (len > kMaxDot || (a.kernel != 1 && len > kMaxGather)) return convPackedBytesAvx2(a);
+    return size_t{(a.outShape.c + kLanes - 1u) / kLanes} * blockBytes(len);
+}
+
+void convPackVnni(const ConvArgs& a, uint8_t* dst) noexcept {
+    const uint32_t len = uint32_t{a.kernel} * a.kernel * a.inShape.c;
+    if (len > kMaxDot || (a.kernel != 1 && len > kMaxGather)) return convPackAvx2(a, dst);
+    for (uint32_t oc = 0; oc < a.outShape.c; oc += kLanes, dst += blockBytes(len))
+        packBlock(a, oc, len, dst);
+}
+
 void convVnni(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
     const uint32_t k = a.kernel, inC = a.inShape.c, outW = a.outShape.w, outC = a.outShape.c;
     const uint32_t len = k * k * inC;
     if (len > kMaxDot || (k != 1 && len > kMaxGather)) {
-        convAvx2(a, rowBegin, rowEnd);
+        convAvx2(a, rowBegin, rowEnd);  // packed (if at all) by convPackAvx2, see above
         return;
     }
     alignas(64) int8_t scratch[kPixels][kMaxGather];
-    Block block;
+    alignas(64) uint8_t stage[kOffsetBytes + kMaxDot / 4 * 64];
     const uint32_t first = rowBegin * outW, last = rowEnd * outW;
     for (uint32_t oc = 0; oc < outC; oc += kLanes) {
-        packBlock(a, oc, len, block);
+        const uint8_t* block = stage;
+        if (a.packed != nullptr)
+            block = a.packed + size_t{oc / kLanes} * blockBytes(len);
+        else
+            packBlock(a, oc, len, stage);
+        const BlockQuant q = blockQuant(a, oc);
         for (uint32_t pix = first; pix < last; pix += kPixels) {
             const uint32_t count = last - pix < kPixels ? last - pix : kPixels;
             const int8_t* patch[kPixels];
             for (uint32_t j = 0; j < kPixels; ++j) {
-                const uint32_t q = pix + (j < count ? j : count - 1);  // repeat the last pixel
-                const uint32_t oy = q / outW, ox = q % outW;
+                const uint32_t p = pix + (j < count ? j : count - 1);  // repeat the last pixel
+                const uint32_t oy = p / outW, ox = p % outW;
                 if (k == 1) {
                     patch[j] = a.input + (size_t{oy} * a.stride * a.inShape.w + size_t{ox} * a.stride) * inC;
                 } else {
@@ -147,13 +180,14 @@ void convVnni(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
                     patch[j] = scratch[j];
                 }
             }
-            runPixels(block, patch, count, len, a.output + size_t{pix} * outC + oc, outC);
+            runPixels(block, q, patch, count, len, a.output + size_t{pix} * outC + oc, outC);
         }
     }
 }
 
 const KernelSet& vnniKernels() noexcept {
-    static constexpr KernelSet kSet{"avx512-vnni", convVnni, depthwiseAvx2, addAvx2};
+    static constexpr KernelSet kSet{"avx512-vnni", convVnni, depthwiseAvx2, addAvx2,
+                                    convPackedBytesVnni, convPackVnni};
     return kSet;
 }
 

@@ -108,7 +108,8 @@ void addAvx2(const AddArgs& a, size_t begin, size_t end) noexcept {
 }
 
 const KernelSet& avx2Kernels() noexcept {
-    static constexpr KernelSet kSet{"avx2", convAvx2, depthwiseAvx2, addAvx2};
+    static constexpr KernelSet kSet{"avx2", convAvx2, depthwiseAvx2, addAvx2, convPackedBytesAvx2,
+                                    convPackAvx2};
     return kSet;
 }
 

@@ -7,6 +7,9 @@ namespace vision::kernels {
 // Built with -mavx2 -mfma; call only where the CPU has AVX2 (see Dispatch.cpp).
 const KernelSet& avx2Kernels() noexcept;
 void convAvx2(const ConvArgs& args, uint32_t rowBegin, uint32_t rowEnd) noexcept;
+size_t convPackedBytesAvx2(const ConvArgs& args) noexcept;
+void convPackAvx2(const ConvArgs& args, uint8_t* destination) noexcept;
+void convAvx2Long(const ConvArgs& args, uint32_t rowBegin, uint32_t rowEnd) noexcept;
 void depthwiseAvx2(const ConvArgs& args, uint32_t rowBegin, uint32_t rowEnd) noexcept;
 void addAvx2(const AddArgs& args, size_t begin, size_t end) noexcept;
 
@@ -14,5 +17,7 @@ void addAvx2(const AddArgs& args, size_t begin, size_t end) noexcept;
 // depthwise and add are the AVX2 ones (memory-bound; VNNI adds nothing there).
 const KernelSet& vnniKernels() noexcept;
 void convVnni(const ConvArgs& args, uint32_t rowBegin, uint32_t rowEnd) noexcept;
+size_t convPackedBytesVnni(const ConvArgs& args) noexcept;
+void convPackVnni(const ConvArgs& args, uint8_t* destination) noexcept;
 
 }  // namespace vision::kernels
