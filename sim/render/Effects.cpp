@@ -102,7 +102,8 @@ void Effects::motionBlur(cv::Mat& bgr, const Eigen::Vector2f& streak_px) {
     }
     m_kernel /= cv::sum(m_kernel)[0];
     cv::filter2D(bgr, m_scratch, -1, m_kernel, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT);
-    std::swap(bgr, m_scratch);
+    // Copied back, not swapped: the caller's buffer must stay the caller's.
+    m_scratch.copyTo(bgr);
 }
 
 void Effects::gainAndVignette(cv::Mat& bgr, float g) {

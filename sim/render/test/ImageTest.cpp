@@ -200,3 +200,18 @@ TEST(Image, SkyIsAboveTheGroundBelow) {
     CHECK(sky.isApprox(Appearance::plain().sky_horizon_rgb, 1e-4f));
     CHECK(ground.y() < sky.y());
 }
+
+TEST(Image, RendersIntoTheCallersBufferFrameAfterFrame) {
+    // GIVEN a caller-owned frame of the camera's size, and every effect on (blur included)
+    Appearance look;
+    Renderer r(cam, look);
+    img.create(cam.height_px, cam.width_px, CV_8UC3);
+    const uint8_t* buffer = img.data;
+    auto pose = northPose();
+    pose.w_cam_radps = Vector3f(1.0f, 2.0f, 0.0f);
+    // WHEN two frames are rendered
+    r.render(pose, empty, 0.0, img, truth);
+    r.render(pose, empty, 1.0 / 30.0, img, truth);
+    // THEN both landed in that buffer (nothing of the renderer's is handed out)
+    POINTERS_EQUAL(buffer, img.data);
+}
