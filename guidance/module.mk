@@ -1,6 +1,6 @@
 # guidance/: frames, target positioning, the tracker, the guidance laws (paper and corrected),
 # safety limits and the mode manager. Pure logic on Eigen fixed-size types; no HAL, no MAVLink.
-CORE_SRCS += guidance/Params.cpp guidance/Frames.cpp guidance/CameraModel.cpp \
+CORE_SRCS += guidance/ParamTable.cpp guidance/Frames.cpp guidance/CameraModel.cpp \
   guidance/TargetPositioning.cpp guidance/Tracker.cpp guidance/GuidanceLaw.cpp \
   guidance/SafetyLimits.cpp guidance/ModeTypes.cpp guidance/ModeManager.cpp \
   guidance/ModeManagerStates.cpp guidance/Pipeline.cpp
