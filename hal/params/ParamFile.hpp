@@ -14,7 +14,9 @@
 //   # Vehicle-Id Component-Id Name Value Type
 //   1<TAB>191<TAB>KST_K1<TAB>1.5<TAB>9            (Type is the MAV_PARAM_TYPE number)
 // Loading goes through the server's checked set path; a bad line is reported by number and its
-// parameter keeps its current value. Saving is atomic: temporary file, fsync, rename.
+// parameter keeps its current value. Rows of other components (a whole-vehicle file) are skipped;
+// the vehicle id column is not checked, as QGroundControl also loads a file saved from another
+// system id. Saving is atomic: temporary file, fsync, rename.
 namespace hal::params {
 
 struct ParamFileError {

@@ -214,3 +214,19 @@ TEST(ParamFile, ReplacingKeepsTheFilesPermissionsAndANewFileIs0644) {
     LONGS_EQUAL(0640, modeOf(path));
     CHECK(slurp(path).find("KST_K1") != std::string::npos);
 }
+
+TEST(ParamFile, JunkNeverCrashesAndIsReportedLineByLine) {
+    std::string text = "1\t191\tKST_K1\t1e999\t9\n";       // 1 overflows
+    text += "1\t191\tKST_K1\tnan\t9\n";                     // 2 not finite
+    text += std::string("\x01\xff\0\t\t\t\t", 8) + "\n";    // 3 binary, five empty-ish fields
+    text += std::string(100000, 'A') + "\n";                // 4 one huge field
+    text += "1\t191\t" + std::string(40, 'K') + "\t1\t9\n"; // 5 name longer than 16
+    text += "1\t191\tKST_K1\t 2\t9\n";                      // 6 padded number
+    text += "1\t191\tKST_K1\t3\t9";                         // 7 good, no final newline
+    const auto r = loadText(text);
+    LONGS_EQUAL(6, r.errors.size());
+    for (size_t i = 0; i < 6; ++i) LONGS_EQUAL(i + 1, r.errors[i].line);
+    STRCMP_EQUAL("KST_K1 refused: not a finite number", r.errors[1].message.c_str());
+    LONGS_EQUAL(1, r.applied);
+    DOUBLES_EQUAL(3.0, fx.t.k1, 0);
+}
