@@ -39,6 +39,27 @@ void Mesh::addBox(const Vector3f& centre, const Vector3f& half, const Vector3f& 
     }
 }
 
+void Mesh::addTaperedBox(const Vector3f& centre, float x0, float x1, const Eigen::Vector2f& back_yz,
+                         const Eigen::Vector2f& front_yz, const Vector3f& rgb) {
+    // Corner k: bit 0 = front, bit 1 = right (+y), bit 2 = down (+z).
+    Vector3f c[8];
+    for (int k = 0; k < 8; ++k) {
+        const Eigen::Vector2f& h = (k & 1) ? front_yz : back_yz;
+        c[k] = centre + Vector3f((k & 1) ? x1 : x0, (k & 2) ? h.x() : -h.x(), (k & 4) ? h.y() : -h.y());
+    }
+    const int quads[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+    const Vector3f mid = centre + Vector3f(0.5f * (x0 + x1), 0.0f, 0.0f);
+    for (const auto& q : quads) {
+        Face f;
+        f.v = {c[q[0]], c[q[1]], c[q[2]], c[q[3]]};
+        Vector3f n = (f.v[1] - f.v[0]).cross(f.v[2] - f.v[0]).normalized();
+        if (n.dot(f.v[0] - mid) < 0.0f) n = -n;  // outward whatever the winding
+        f.n_body = n;
+        f.rgb = rgb;
+        faces.push_back(std::move(f));
+    }
+}
+
 void Mesh::addCylinder(const Vector3f& centre, float radius, float half_height, int sides, const Vector3f& rgb) {
     Face top, bottom;
     for (int k = 0; k < sides; ++k) {
@@ -118,8 +139,12 @@ Mesh makeQuadcopterMesh(float span_m, const Vector3f& body_rgb) {
 Mesh makeBirdMesh(float wingspan_m, float wing_angle_rad, const Vector3f& body_rgb) {
     const float w = wingspan_m;
     Mesh m;
-    m.addBox(Vector3f(0, 0, 0), Vector3f(0.15f, 0.045f, 0.045f) * w, body_rgb);
-    m.addBox(Vector3f(0.18f * w, 0, -0.015f * w), Vector3f(0.04f, 0.03f, 0.03f) * w, body_rgb * 0.8f);
+    // Chest tapering to the neck, belly tapering to the tail, a small head.
+    m.addTaperedBox(Vector3f::Zero(), -0.02f * w, 0.13f * w, Eigen::Vector2f(0.05f, 0.05f) * w,
+                    Eigen::Vector2f(0.03f, 0.03f) * w, body_rgb);
+    m.addTaperedBox(Vector3f::Zero(), -0.16f * w, -0.02f * w, Eigen::Vector2f(0.025f, 0.015f) * w,
+                    Eigen::Vector2f(0.05f, 0.05f) * w, body_rgb);
+    m.addBox(Vector3f(0.16f * w, 0, -0.015f * w), Vector3f(0.035f, 0.025f, 0.025f) * w, body_rgb * 0.8f);
     m.addPanel({Vector3f(-0.14f * w, -0.03f * w, 0), Vector3f(-0.3f * w, -0.08f * w, 0),
                 Vector3f(-0.3f * w, 0.08f * w, 0), Vector3f(-0.14f * w, 0.03f * w, 0)}, body_rgb * 0.9f);
     const float inner = wing_angle_rad;

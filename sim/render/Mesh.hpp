@@ -22,6 +22,10 @@ struct Mesh {
 
     void addBox(const Eigen::Vector3f& centre, const Eigen::Vector3f& half, const Eigen::Vector3f& rgb,
                 const Eigen::Matrix3f& rot = Eigen::Matrix3f::Identity());
+    // Box along body x from x0 to x1 whose half width / half height go from back_yz (at x0) to
+    // front_yz (at x1): a tapered body.
+    void addTaperedBox(const Eigen::Vector3f& centre, float x0, float x1, const Eigen::Vector2f& back_yz,
+                       const Eigen::Vector2f& front_yz, const Eigen::Vector3f& rgb);
     // Prism about the body z axis (a motor, a hub) with `sides` facets.
     void addCylinder(const Eigen::Vector3f& centre, float radius, float half_height, int sides,
                      const Eigen::Vector3f& rgb);

@@ -61,6 +61,18 @@ TEST(Mesh, BoxNormalsPointOutward) {
     }
 }
 
+TEST(Mesh, TaperedBoxNormalsPointOutward) {
+    Mesh m;
+    m.addTaperedBox(Vector3f(1, 0, 0), -0.2f, 0.3f, Eigen::Vector2f(0.1f, 0.05f), Eigen::Vector2f(0.02f, 0.03f),
+                    Vector3f::Constant(0.5f));
+    LONGS_EQUAL(6, m.faces.size());
+    const Vector3f inside(1.05f, 0.0f, 0.0f);
+    for (const auto& f : m.faces) {
+        DOUBLES_EQUAL(1.0, f.n_body.norm(), 1e-5);
+        for (const auto& v : f.v) CHECK(f.n_body.dot(v - inside) > 0.0f);
+    }
+}
+
 TEST(Mesh, BirdSpansItsWingspanWithWingsLevelAndLessWhenRaised) {
     Vector3f lo, hi;
     extents(sim::render::makeBirdMesh(0.8f, 0.0f, Vector3f::Constant(0.2f)), lo, hi);
