@@ -67,9 +67,94 @@ void depthwise16(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch, int8_t*
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out), bytes);
 }
 
+// 3x3 fast path state for one block of 16 channels: weights widened once, requantisation
+// built once, so the pixel loop only loads inputs.
+struct Block3x3 {
+    __m256i w[9];
+    __m256i biasLo, biasHi;
+    avx2::Requant q0, q1;
+};
+
+Block3x3 block3x3(const ConvArgs& a, uint32_t ch) noexcept {
+    Block3x3 b;
+    const uint32_t c = a.inShape.c;
+    for (uint32_t t = 0; t < 9; ++t) b.w[t] = load16x16(a.weights + size_t{t} * c + ch);
+    b.biasLo = load32(a.bias + ch);
+    b.biasHi = load32(a.bias + ch + 8);
+    b.q0 = avx2::makeRequant(load32(a.multiplier + ch), load32(a.shift + ch), a.outZeroPoint,
+                             a.actMin, a.actMax);
+    b.q1 = avx2::makeRequant(load32(a.multiplier + ch + 8), load32(a.shift + ch + 8),
+                             a.outZeroPoint, a.actMin, a.actMax);
+    return b;
+}
+
+void store16(const Block3x3& b, __m256i lo, __m256i hi, int8_t* out) noexcept {
+    const __m256i r0 = avx2::requantize(lo, b.q0), r1 = avx2::requantize(hi, b.q1);
+    const __m256i words = _mm256_permute4x64_epi64(_mm256_packs_epi32(r0, r1), 0xD8);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out),
+                     _mm_packs_epi16(_mm256_castsi256_si128(words), _mm256_extracti128_si256(words, 1)));
+}
+
+// A pixel whose 3x3 window lies inside the input: no bounds checks. `in` points at the
+// window's top-left pixel, channel ch.
+void interior3x3(const Block3x3& b, const int8_t* in, size_t rowBytes, size_t c, __m256i zp,
+                 int8_t* out) noexcept {
+    __m256i lo = b.biasLo, hi = b.biasHi;
+    for (uint32_t ky = 0; ky < 3; ++ky) {
+        for (uint32_t kx = 0; kx < 3; ++kx) {
+            const __m256i q = _mm256_sub_epi16(load16x16(in + ky * rowBytes + kx * c), zp);
+            const __m256i prod = _mm256_mullo_epi16(q, b.w[ky * 3 + kx]);
+            lo = _mm256_add_epi32(lo, _mm256_cvtepi16_epi32(_mm256_castsi256_si128(prod)));
+            hi = _mm256_add_epi32(hi, _mm256_cvtepi16_epi32(_mm256_extracti128_si256(prod, 1)));
+        }
+    }
+    store16(b, lo, hi, out);
+}
+
+// 3x3 depthwise, channel blocks outermost; border pixels take the checked path.
+void depthwise3x3(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd, uint32_t blocks) noexcept {
+    const uint32_t outW = a.outShape.w, c = a.outShape.c;
+    const int32_t inH = a.inShape.h, inW = a.inShape.w;
+    const size_t rowBytes = size_t{a.inShape.w} * c;
+    const __m256i zp = _mm256_set1_epi16(static_cast<int16_t>(a.inZeroPoint));
+    for (uint32_t blk = 0; blk < blocks; ++blk) {
+        const uint32_t ch = blk * 16;
+        const Block3x3 b = block3x3(a, ch);
+        for (uint32_t oy = rowBegin; oy < rowEnd; ++oy) {
+            const int32_t y0 = static_cast<int32_t>(oy) * a.stride - a.padTop;
+            for (uint32_t ox = 0; ox < outW; ++ox) {
+                const int32_t x0 = static_cast<int32_t>(ox) * a.stride - a.padLeft;
+                int8_t* out = a.output + (size_t{oy} * outW + ox) * c + ch;
+                if (y0 >= 0 && y0 + 2 < inH && x0 >= 0 && x0 + 2 < inW)
+                    interior3x3(b, a.input + static_cast<size_t>(y0) * rowBytes + static_cast<size_t>(x0) * c + ch,
+                                rowBytes, c, zp, out);
+                else
+                    depthwise16(a, y0, x0, ch, out);
+            }
+        }
+    }
+}
+
 }  // namespace
 
 void depthwiseAvx2(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
+    if (a.kernel == 3 && a.outShape.c >= 16) {
+        const uint32_t blocks = a.outShape.c / 16u;
+        depthwise3x3(a, rowBegin, rowEnd, blocks);
+        if (blocks * 16u == a.outShape.c) return;
+        // The remaining channels (< 16) take the general loop below, channels from 16 * blocks.
+        const uint32_t outW = a.outShape.w, c = a.outShape.c;
+        for (uint32_t oy = rowBegin; oy < rowEnd; ++oy)
+            for (uint32_t ox = 0; ox < outW; ++ox) {
+                const int32_t y0 = static_cast<int32_t>(oy) * a.stride - a.padTop;
+                const int32_t x0 = static_cast<int32_t>(ox) * a.stride - a.padLeft;
+                int8_t* out = a.output + (static_cast<size_t>(oy) * outW + ox) * c;
+                for (uint32_t ch = blocks * 16u; ch < c; ++ch)
+                    out[ch] = requantize(scalarDepthwise(a, y0, x0, ch), a.multiplier[ch],
+                                         a.shift[ch], a.outZeroPoint, a.actMin, a.actMax);
+            }
+        return;
+    }
     const uint32_t outW = a.outShape.w, c = a.outShape.c;
     for (uint32_t oy = rowBegin; oy < rowEnd; ++oy) {
         for (uint32_t ox = 0; ox < outW; ++ox) {
