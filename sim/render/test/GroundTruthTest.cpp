@@ -45,6 +45,7 @@ TEST(GroundTruth, QuadAt10mHasTheSpanTimesFocalOverRangeWidth) {
 }
 
 TEST(GroundTruth, BoxShrinksAsOneOverRange) {
+    // GIVEN the same quad at 5, 10, 20 and 40 m THEN width x range stays the same (within 3 %)
     const float w5 = renderOne(Vector3f(5, 0, -20)).w_px;
     const float w10 = renderOne(Vector3f(10, 0, -20)).w_px;
     const float w20 = renderOne(Vector3f(20, 0, -20)).w_px;
@@ -55,6 +56,7 @@ TEST(GroundTruth, BoxShrinksAsOneOverRange) {
 }
 
 TEST(GroundTruth, SizeClassesScaleTheBox) {
+    // GIVEN a small and a large quad at 10 m THEN their widths are in the ratio of their spans
     const float small = renderOne(Vector3f(10, 0, -20), SizeClass::kSmall).w_px;
     const float large = renderOne(Vector3f(10, 0, -20), SizeClass::kLarge).w_px;
     DOUBLES_EQUAL(0.6 / 0.25, large / small, 0.1);
@@ -87,6 +89,7 @@ TEST(GroundTruth, EnemyAtTheFrameEdgeIsClippedButVisible) {
 }
 
 TEST(GroundTruth, EnemyOutsideTheFieldOfViewIsNotVisible) {
+    // GIVEN an enemy 50 deg to the right (the half field is 31 deg) THEN it is in front but not visible
     const GroundTruth g = renderOne(Vector3f(10, 12, -20));  // 50 deg right
     CHECK(g.in_front);
     CHECK_FALSE(g.visible);
@@ -116,6 +119,8 @@ TEST(GroundTruth, EnemyStraddlingTheNearPlaneIsClipped) {
 }
 
 TEST(GroundTruth, EnemyIsPaintedInsideItsBox) {
+    // GIVEN a quad at 8 m WHEN the frame is compared with an empty one THEN the changed pixels
+    // fill the reported box
     const GroundTruth g = renderOne(Vector3f(8, 0, -20));
     const cv::Mat with = img.clone();
     renderer.render(northPose(), sim::world::World{}, 0.0, img, truth);
@@ -132,6 +137,8 @@ TEST(GroundTruth, EnemyIsPaintedInsideItsBox) {
 }
 
 TEST(GroundTruth, BirdsAreReportedAfterEnemiesWithTheirOwnKind) {
+    // GIVEN an enemy at 30 m and a bird nearer, to the left THEN the truth lists the enemy first,
+    // then the bird, visible and left of centre
     sim::world::World w = oneEnemy(Vector3f(30, 0, -20));
     sim::world::Bird::Spec spec;
     spec.p0_ned = Vector3f(15, -1, -21);
@@ -146,6 +153,8 @@ TEST(GroundTruth, BirdsAreReportedAfterEnemiesWithTheirOwnKind) {
 }
 
 TEST(GroundTruth, YoloLineIsNormalisedCentreAndSizeAndOnlyForVisibleEnemies) {
+    // GIVEN a 32 x 24 px box at (64, 48) in a 640 x 480 frame THEN its line is centre and size over
+    // the frame size; birds and invisible enemies get none
     GroundTruth g;
     g.visible = true;
     g.x_px = 64.0f;

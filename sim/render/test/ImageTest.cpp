@@ -54,6 +54,8 @@ TEST_GROUP(Image) {
 };
 
 TEST(Image, SameSeedsGiveIdenticalBytesAndOtherSeedsDoNot) {
+    // GIVEN a scene with every effect on WHEN it is rendered twice THEN the bytes match, and any
+    // other seed or frame time changes them
     const Appearance look;  // every effect on
     const uint64_t a = renderHash(look);
     CHECK_EQUAL(a, renderHash(look));
@@ -71,6 +73,7 @@ TEST(Image, SameSeedsGiveIdenticalBytesAndOtherSeedsDoNot) {
 }
 
 TEST(Image, RandomisedLooksRepeatForASeedAndDifferAcrossSeeds) {
+    // GIVEN randomised looks from seeds 77, 77 and 78 THEN the first two render the same frame
     const Appearance a = Appearance::randomised(77);
     const Appearance b = Appearance::randomised(77);
     const Appearance c = Appearance::randomised(78);
@@ -81,6 +84,8 @@ TEST(Image, RandomisedLooksRepeatForASeedAndDifferAcrossSeeds) {
 }
 
 TEST(Image, SensorNoiseHasTheConfiguredSigma) {
+    // GIVEN a flat sky without and with 4-level noise THEN the first is flat and the second has
+    // sigma 4 about the same mean
     Appearance look = Appearance::plain();
     double mean0 = 0.0, sd0 = 0.0, mean = 0.0, sd = 0.0;
     renderWith(look, northPose());
@@ -94,6 +99,7 @@ TEST(Image, SensorNoiseHasTheConfiguredSigma) {
 }
 
 TEST(Image, ExposureGainScalesBrightness) {
+    // GIVEN a mid-grey sky WHEN exposure goes up 1 EV THEN the sky is twice as bright
     Appearance look = Appearance::plain();
     look.sky_zenith_rgb = look.sky_horizon_rgb = Vector3f::Constant(0.3f);
     double base = 0.0, bright = 0.0, sd = 0.0;
@@ -106,6 +112,7 @@ TEST(Image, ExposureGainScalesBrightness) {
 }
 
 TEST(Image, AutoExposureDarkensABrightScene) {
+    // GIVEN a camera looking up at a bright sky WHEN auto exposure is on THEN the frame is darker
     Appearance look = Appearance::plain();
     look.sky_zenith_rgb = look.sky_horizon_rgb = Vector3f::Constant(0.9f);
     double fixed = 0.0, automatic = 0.0, sd = 0.0;
@@ -119,6 +126,7 @@ TEST(Image, AutoExposureDarkensABrightScene) {
 }
 
 TEST(Image, VignettingDarkensTheCorners) {
+    // GIVEN a flat sky with vignetting 0.4 THEN the corner is darker than the centre
     Appearance look = Appearance::plain();
     look.vignetting = 0.4f;
     renderWith(look, northPose(0.0f, 0.6f));
@@ -149,6 +157,8 @@ TEST(Image, PitchRateSmearsTheHorizon) {
 }
 
 TEST(Image, JpegRoundTripChangesPixelsRepeatably) {
+    // GIVEN a noiseless frame WHEN it goes through JPEG at quality 30 THEN it changes, the same
+    // way every time
     Appearance look;
     look.noise_sigma = 0.0f;
     look.jpeg_quality = 0;
@@ -193,6 +203,7 @@ TEST(Image, GroundTextureIsFixedToTheWorld) {
 }
 
 TEST(Image, SkyIsAboveTheGroundBelow) {
+    // GIVEN the plain look THEN a ray 11 deg up sees the sky colour and one 11 deg down the darker ground
     const Background bg(cam, Appearance::plain());
     const Vector3f p(0, 0, -20);
     const Vector3f sky = bg.shade(p, Vector3f(1, 0, -0.2f).normalized());

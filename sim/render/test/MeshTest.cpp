@@ -27,6 +27,7 @@ void extents(const Mesh& m, Vector3f& lo, Vector3f& hi) {
 TEST_GROUP(Mesh) {};
 
 TEST(Mesh, QuadcopterSpansItsSizeAcrossAndAlong) {
+    // GIVEN a 0.35 m quad mesh THEN it spans 0.35 m along x and y, is flat, rotors up, legs down
     Vector3f lo, hi;
     extents(sim::render::makeQuadcopterMesh(0.35f, Vector3f::Constant(0.1f)), lo, hi);
     DOUBLES_EQUAL(0.35, hi.y() - lo.y(), 0.35 * 0.02);  // rotor tip to rotor tip
@@ -37,6 +38,7 @@ TEST(Mesh, QuadcopterSpansItsSizeAcrossAndAlong) {
 }
 
 TEST(Mesh, QuadcopterHasTranslucentRotorDiscsAndClosedParts) {
+    // GIVEN a quad mesh THEN it has four two-sided translucent rotor discs and unit normals
     const Mesh m = sim::render::makeQuadcopterMesh(0.6f, Vector3f::Constant(0.1f));
     int discs = 0;
     for (const auto& f : m.faces) {
@@ -50,6 +52,7 @@ TEST(Mesh, QuadcopterHasTranslucentRotorDiscsAndClosedParts) {
 }
 
 TEST(Mesh, BoxNormalsPointOutward) {
+    // GIVEN a box THEN each face's normal points away from the box centre
     Mesh m;
     m.addBox(Vector3f(1, 2, 3), Vector3f(0.5f, 0.2f, 0.1f), Vector3f::Constant(0.5f));
     LONGS_EQUAL(6, m.faces.size());
@@ -62,6 +65,7 @@ TEST(Mesh, BoxNormalsPointOutward) {
 }
 
 TEST(Mesh, TaperedBoxNormalsPointOutward) {
+    // GIVEN a tapered box THEN every vertex of each face lies on the outer side of a point inside
     Mesh m;
     m.addTaperedBox(Vector3f(1, 0, 0), -0.2f, 0.3f, Eigen::Vector2f(0.1f, 0.05f), Eigen::Vector2f(0.02f, 0.03f),
                     Vector3f::Constant(0.5f));
@@ -74,6 +78,7 @@ TEST(Mesh, TaperedBoxNormalsPointOutward) {
 }
 
 TEST(Mesh, BirdSpansItsWingspanWithWingsLevelAndLessWhenRaised) {
+    // GIVEN a 0.8 m bird THEN level wings span 0.8 m and raised wings less, tips up
     Vector3f lo, hi;
     extents(sim::render::makeBirdMesh(0.8f, 0.0f, Vector3f::Constant(0.2f)), lo, hi);
     DOUBLES_EQUAL(0.8, hi.y() - lo.y(), 1e-3);

@@ -28,6 +28,7 @@ TEST_GROUP(Projection) {
 };
 
 TEST(Projection, PiCameraV2GeometryAt640x480) {
+    // GIVEN the Pi Camera V2 at 640 x 480 THEN fx, fy come from the half fields 31.1 and 24.4 deg
     DOUBLES_EQUAL(320.0 / std::tan(degToRad(31.1f)), cam.fx_px, 1e-3);
     DOUBLES_EQUAL(240.0 / std::tan(degToRad(24.4f)), cam.fy_px, 1e-3);
     DOUBLES_EQUAL(320.0, cam.cx_px, 1e-6);
@@ -40,6 +41,7 @@ TEST(Projection, PiCameraV2GeometryAt640x480) {
 }
 
 TEST(Projection, PointStraightAheadProjectsToThePrincipalPoint) {
+    // GIVEN a level north-facing camera and a point due north at its height THEN it projects to (cx, cy)
     const auto pose = northPose();
     const Vector2f uv = projectWorld(cam, pose, Vector3f(30, 0, -20));
     DOUBLES_EQUAL(cam.cx_px, uv.x(), 1e-3);
@@ -47,6 +49,7 @@ TEST(Projection, PointStraightAheadProjectsToThePrincipalPoint) {
 }
 
 TEST(Projection, PointToTheBodysRightProjectsRightAndAPointAboveProjectsUp) {
+    // GIVEN points 10 m ahead, 2 m right / 1 m up THEN they land fx * 0.2 right / fy * 0.1 up of centre
     const auto pose = northPose();
     const Vector2f right = projectWorld(cam, pose, Vector3f(10, 2, -20));  // east of a north-facing body
     DOUBLES_EQUAL(cam.cx_px + cam.fx_px * 0.2, right.x(), 1e-3);
@@ -56,12 +59,14 @@ TEST(Projection, PointToTheBodysRightProjectsRightAndAPointAboveProjectsUp) {
 }
 
 TEST(Projection, CameraPitchedUpSeesTheBodyAxisBelowCentre) {
+    // GIVEN a camera mounted 10 deg up THEN a point on the body's axis is fy * tan(10 deg) below centre
     const auto pose = northPose(0.0f, 0.0f, degToRad(10.0f));
     const Vector2f uv = projectWorld(cam, pose, Vector3f(30, 0, -20));
     DOUBLES_EQUAL(cam.cy_px + cam.fy_px * std::tan(degToRad(10.0f)), uv.y(), 1e-2);
 }
 
 TEST(Projection, RayAndProjectAreInverse) {
+    // GIVEN an image point THEN projecting any point on its ray returns it
     const Vector3f r = cam.ray(100.25f, 400.5f);
     const Vector2f uv = cam.project(r * 7.0f);
     DOUBLES_EQUAL(100.25, uv.x(), 1e-3);
@@ -82,11 +87,14 @@ TEST_GROUP(Horizon) {
 };
 
 TEST(Horizon, LevelFlightPutsTheHorizonOnTheCentreRow) {
+    // GIVEN level flight at zero mount pitch THEN the horizon crosses every column at cy (+-1 px)
     DOUBLES_EQUAL(cam.cy_px, horizonAt(northPose(), 320), 1.0);
     DOUBLES_EQUAL(cam.cy_px, horizonAt(northPose(), 40), 1.0);
 }
 
 TEST(Horizon, NoseDownMovesTheHorizonUpAndNoseUpMovesItDown) {
+    // GIVEN the body pitched 10 deg down, then up, then the mount pitched up THEN the horizon moves
+    // by fy * tan(10 deg), up for nose-down
     const float shift = cam.fy_px * std::tan(degToRad(10.0f));
     DOUBLES_EQUAL(cam.cy_px - shift, horizonAt(northPose(0.0f, degToRad(-10.0f)), 320), 1.5);
     DOUBLES_EQUAL(cam.cy_px + shift, horizonAt(northPose(0.0f, degToRad(10.0f)), 320), 1.5);

@@ -14,6 +14,7 @@ using sim::world::Trajectory;
 TEST_GROUP(EnemyUav) {};
 
 TEST(EnemyUav, SizeClassesHaveTheirSpans) {
+    // GIVEN each size class THEN its span is the 0.25 / 0.35 / 0.6 m
     DOUBLES_EQUAL(0.25, sim::world::spanOf(SizeClass::kSmall), 1e-6);
     DOUBLES_EQUAL(0.35, sim::world::spanOf(SizeClass::kMedium), 1e-6);
     DOUBLES_EQUAL(0.6, sim::world::spanOf(SizeClass::kLarge), 1e-6);
@@ -55,6 +56,7 @@ TEST(EnemyUav, TurningBanksIntoTheTurn) {
 }
 
 TEST(EnemyUav, FixedAttitudeOverridesTheFlightAttitude) {
+    // GIVEN a hovering enemy with a fixed attitude set THEN state() reports that attitude
     EnemyUav e(SizeClass::kMedium, Trajectory::hover(Vector3f(0, 0, -10)));
     e.has_fixed_attitude = true;
     e.fixed_q_body_to_ned = sim::world::quatFromEuler(0.3f, 0.2f, 0.1f);

@@ -45,6 +45,7 @@ TEST(Frames, BodyRatesAreExpressedInTheCameraFrame) {
 TEST_GROUP(Bird) {};
 
 TEST(Bird, SameSeedSamePathDifferentSeedDifferentPath) {
+    // GIVEN two birds from one seed and one from another THEN the first two match exactly
     Bird::Spec spec;
     spec.p0_ned = Vector3f(3, 4, -15);
     spec.seed = 7;
@@ -58,6 +59,8 @@ TEST(Bird, SameSeedSamePathDifferentSeedDifferentPath) {
 }
 
 TEST(Bird, WandersButKeepsItsMeanCourseAndFacesWhereItFlies) {
+    // GIVEN a bird with a 6 m/s mean course north WHEN 30 s have passed THEN it is near 180 m north,
+    // facing along its velocity
     Bird::Spec spec;
     spec.v_mean_ned = Vector3f(6, 0, 0);
     spec.wander_m = 5.0f;
@@ -73,6 +76,7 @@ TEST(Bird, WandersButKeepsItsMeanCourseAndFacesWhereItFlies) {
 }
 
 TEST(Bird, FlapsWithinItsLimits) {
+    // GIVEN 20 s of flight THEN the wings beat up past 0.5 rad and down past -0.3 rad, never beyond 0.7
     const Bird bird(Bird::Spec{});
     float lo = 1.0f, hi = -1.0f;
     for (int i = 0; i < 2000; ++i) {
@@ -86,6 +90,7 @@ TEST(Bird, FlapsWithinItsLimits) {
 }
 
 TEST(Bird, AddBirdsIsRepeatable) {
+    // GIVEN two worlds given the same flock seed THEN their birds fly the same paths
     sim::world::World w1, w2;
     w1.addBirds(42, 5, Vector3f::Zero(), 100.0f);
     w2.addBirds(42, 5, Vector3f::Zero(), 100.0f);

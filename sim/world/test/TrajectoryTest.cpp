@@ -130,6 +130,8 @@ TEST(Trajectory, WeaveSwingsSidewaysAboutTheMeanTrack) {
 }
 
 TEST(Trajectory, HoverBobsAboutItsPoint) {
+    // GIVEN a still hover and a 0.5 m / 4 s bob THEN the first never moves and the second is
+    // 0.5 m up, at rest, a quarter period in
     const Trajectory still = Trajectory::hover(Vector3f(5, 6, -7));
     DOUBLES_EQUAL(0.0, (still.position(12.3) - Vector3f(5, 6, -7)).norm(), 1e-6);
     const Trajectory bob = Trajectory::hover(Vector3f(5, 6, -7), 0.5f, 4.0f);
