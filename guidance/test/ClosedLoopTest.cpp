@@ -126,6 +126,22 @@ TEST(ClosedLoop, OffsetAndVerticalEncountersAlsoClear) {
     }
 }
 
+TEST(ClosedLoop, HeadOnAtAnyHeadingClears) {
+    // GIVEN the head-on encounter flown toward east, south-west and north-west
+    const float headings_deg[] = {90.0f, -135.0f, 300.0f};
+    for (float h_deg : headings_deg) {
+        const float h = degToRad(h_deg);
+        const Vec3f fwd(std::cos(h), std::sin(h), 0.0f);
+        const Vec3f alt(0.0f, 0.0f, -20.0f);
+        const Body ally{alt, fwd * 5.0f, h};
+        const Body enemy{alt + fwd * 20.0f, fwd * -7.0f, h + kPi};
+        // WHEN avoided (the corrected law works in NED: no heading enters its geometry)
+        const LoopResult r = runAvoid(ally, enemy, 5.0f);
+        // THEN it clears by 3 m whatever the heading
+        CHECK(r.min_separation_m >= 3.0f);
+    }
+}
+
 TEST(ClosedLoop, WithoutTheLawTheHeadOnCollides) {
     // GIVEN the same head-on encounter and a law that only holds velocity (control case)
     Body ally{Vec3f(0.0f, 0.0f, -20.0f), Vec3f(5.0f, 0.0f, 0.0f), 0.0f};
