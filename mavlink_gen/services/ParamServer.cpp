@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "mavlink_gen/services/ParamServer.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include "mavlink_gen/services/StatusText.hpp"
@@ -38,7 +39,9 @@ common::Status ParamServer::init() noexcept {
     if (m_table.size() > kMaxParams) return common::Status::kInvalid;
     for (size_t i = 0; i < m_table.size(); ++i) {
         const ParamDesc& d = m_table[i];
-        if (d.name == nullptr || d.ptr == nullptr) return common::Status::kInvalid;
+        if (d.name == nullptr) return common::Status::kInvalid;
+        const bool accessor = d.storage == ParamDesc::Storage::kAccessor;
+        if (accessor ? (d.get == nullptr || d.set == nullptr) : d.ptr == nullptr) return common::Status::kInvalid;
         const size_t len = idLength(d.name, kIdLen + 1);
         if (len == 0 || len > kIdLen) return common::Status::kInvalid;
         if (!(d.min <= d.default_value && d.default_value <= d.max)) return common::Status::kInvalid;
@@ -67,6 +70,7 @@ double ParamServer::value(size_t index) const noexcept {
         case ParamDesc::Storage::kInt32: return static_cast<double>(*static_cast<const int32_t*>(d.ptr));
         case ParamDesc::Storage::kUint8: return static_cast<double>(*static_cast<const uint8_t*>(d.ptr));
         case ParamDesc::Storage::kBool: return *static_cast<const bool*>(d.ptr) ? 1.0 : 0.0;
+        case ParamDesc::Storage::kAccessor: return static_cast<double>(d.get(d.ptr, d.key));
     }
     return 0.0;
 }
@@ -78,6 +82,7 @@ void ParamServer::store(size_t index, double v) noexcept {
         case ParamDesc::Storage::kInt32: *static_cast<int32_t*>(d.ptr) = static_cast<int32_t>(v); break;
         case ParamDesc::Storage::kUint8: *static_cast<uint8_t*>(d.ptr) = static_cast<uint8_t>(v); break;
         case ParamDesc::Storage::kBool: *static_cast<bool*>(d.ptr) = v != 0.0; break;
+        case ParamDesc::Storage::kAccessor: d.set(d.ptr, d.key, static_cast<float>(v)); break;
     }
 }
 
@@ -120,6 +125,7 @@ SetResult ParamServer::setValue(size_t index, double v, const char** why) noexce
             const float f = static_cast<float>(v);
             if (!finite(static_cast<double>(f))) r = SetResult::kNotFinite;
             else if (f < d.min || f > d.max) r = SetResult::kOutOfRange;
+            else if (d.integral && std::floor(f) != f) r = SetResult::kNotInteger;
             else v = static_cast<double>(f);
         } else if (v < static_cast<double>(kInt32Min) || v > static_cast<double>(kInt32Max)) {
             r = SetResult::kOutOfRange;

@@ -21,16 +21,25 @@ namespace mavlink_gen::services {
 // MAV_PARAM_TYPE values the server supports.
 enum class ParamType : uint8_t { kUint8 = 1, kInt32 = 6, kReal32 = 9 };
 
-// One tunable. Build with realParam / int32Param / uint8Param / boolParam.
+// Access through functions instead of a pointer (a table such as guidance::paramInfo() that
+// reaches each value by index): get/set receive the descriptor's ctx and key.
+using ParamGetFn = float (*)(const void* ctx, size_t key);
+using ParamSetFn = void (*)(void* ctx, size_t key, float value);
+
+// One tunable. Build with realParam / int32Param / uint8Param / boolParam / accessorParam.
 struct ParamDesc {
-    enum class Storage : uint8_t { kFloat, kInt32, kUint8, kBool };
+    enum class Storage : uint8_t { kFloat, kInt32, kUint8, kBool, kAccessor };
     const char* name = nullptr;  // at most 16 characters (MAVLink param_id)
     ParamType type = ParamType::kReal32;
     Storage storage = Storage::kFloat;
-    void* ptr = nullptr;         // float*, int32_t*, uint8_t* or bool* per storage
+    void* ptr = nullptr;         // float*, int32_t*, uint8_t* or bool* per storage; ctx for kAccessor
     float min = 0.0f;            // inclusive range; integers are compared exactly
     float max = 0.0f;
     float default_value = 0.0f;
+    bool integral = false;       // REAL32 that must hold a whole number (a count, a flag, an enum)
+    ParamGetFn get = nullptr;    // kAccessor only
+    ParamSetFn set = nullptr;
+    size_t key = 0;
 };
 
 inline ParamDesc realParam(const char* name, float* p, float min, float max, float def) noexcept {
@@ -50,6 +59,13 @@ inline ParamDesc boolParam(const char* name, bool* p, bool def) noexcept {
     return ParamDesc{name, ParamType::kUint8, ParamDesc::Storage::kBool, p, 0.0f, 1.0f, def ? 1.0f : 0.0f};
 }
 
+// A REAL32 value reached through get/set(ctx, key); integral: only whole numbers are accepted.
+inline ParamDesc accessorParam(const char* name, void* ctx, size_t key, ParamGetFn get, ParamSetFn set, float min,
+                               float max, float def, bool integral = false) noexcept {
+    return ParamDesc{name, ParamType::kReal32, ParamDesc::Storage::kAccessor, ctx, min, max, def, integral,
+                     get, set, key};
+}
+
 // Why a set did not take. kOk also covers "same value again".
 enum class SetResult : uint8_t { kOk, kUnknownName, kTypeMismatch, kNotFinite, kNotInteger, kOutOfRange, kRejected };
 const char* setResultText(SetResult r) noexcept;
@@ -67,7 +83,7 @@ protected:
 
 class ParamServer {
 public:
-    static constexpr size_t kMaxParams = 64;       // param_index is 16-bit; this is our table cap
+    static constexpr size_t kMaxParams = 256;      // a sanity cap on the caller's table (param_index is 16-bit)
     static constexpr uint64_t kListIntervalUs = 2000;  // one PARAM_VALUE per 2 ms while listing
     static constexpr uint8_t kListBurst = 4;       // at most this many per update() call
     static constexpr size_t kIdLen = 16;

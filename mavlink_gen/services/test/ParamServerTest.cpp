@@ -226,3 +226,41 @@ TEST(ParamServer, SetValueChecksIntegersAndRanges) {
     LONGS_EQUAL(3, fx.server.find("KST_SPEED_MAX_XY_AND_MORE", 16));
     LONGS_EQUAL(-1, fx.server.find("KST_K", 16));
 }
+
+namespace {
+struct Indexed {
+    float v[2] = {0, 0};
+};
+float getIndexed(const void* ctx, size_t key) { return static_cast<const Indexed*>(ctx)->v[key]; }
+void setIndexed(void* ctx, size_t key, float value) { static_cast<Indexed*>(ctx)->v[key] = value; }
+}  // namespace
+
+TEST(ParamServer, AccessorParametersGoThroughTheirFunctions) {
+    // GIVEN a table reached by index, as guidance::paramInfo() is, one value a whole number
+    Indexed store;
+    ParamDesc table[] = {
+        mavlink_gen::services::accessorParam("KST_GAIN", &store, 0, getIndexed, setIndexed, 0, 5, 1.25f),
+        mavlink_gen::services::accessorParam("KST_CONFIRM_M", &store, 1, getIndexed, setIndexed, 1, 10, 3, true),
+    };
+    ParamServer server{1, 191, common::Span<const ParamDesc>(table)};
+    CHECK(server.init() == common::Status::kOk);
+    DOUBLES_EQUAL(1.25, store.v[0], 0);
+    DOUBLES_EQUAL(3.0, store.v[1], 0);
+    // WHEN sets arrive as REAL32
+    const char* why = nullptr;
+    CHECK(server.setWire(0, 2.5f, 9) == SetResult::kOk);
+    CHECK(server.setWire(1, 4.5f, 9, &why) == SetResult::kNotInteger);
+    CHECK(server.setWire(1, 4.0f, 9) == SetResult::kOk);
+    // THEN the storage behind the functions changed, and the whole-number rule held
+    DOUBLES_EQUAL(2.5, store.v[0], 0);
+    DOUBLES_EQUAL(4.0, store.v[1], 0);
+    STRCMP_EQUAL("not an integer", why);
+    LONGS_EQUAL(9, server.paramValue(1).param_type);
+    DOUBLES_EQUAL(4.0, server.paramValue(1).param_value, 0);  // REAL32: the float itself
+}
+
+TEST(ParamServer, AccessorWithoutFunctionsIsABadTable) {
+    ParamDesc table[] = {mavlink_gen::services::accessorParam("KST_X", nullptr, 0, nullptr, nullptr, 0, 1, 0)};
+    ParamServer server{1, 191, common::Span<const ParamDesc>(table)};
+    CHECK(server.init() == common::Status::kInvalid);
+}
