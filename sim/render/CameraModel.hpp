@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "sim/world/Frames.hpp"
+
 namespace sim::render {
 
 // Pinhole camera in the camera frame (x right, y down, z forward). Image coordinates are
@@ -45,6 +47,15 @@ struct CameraModel {
     // Camera-frame direction (not normalised, z = 1) through image point (u, v).
     Eigen::Vector3f ray(float u_px, float v_px) const {
         return Eigen::Vector3f((u_px - cx_px) / fx_px, (v_px - cy_px) / fy_px, 1.0f);
+    }
+    // The world point range_m from the camera that images at (u, v): where to put an object so
+    // that it appears there (dataset scenes).
+    Eigen::Vector3f pointAt(const world::CameraPose& pose, float u_px, float v_px, float range_m) const {
+        return pose.p_ned + pose.r_cam_to_ned * (ray(u_px, v_px).normalized() * range_m);
+    }
+    // Image point of a world point (valid when it lies in front of the camera).
+    Eigen::Vector2f projectWorld(const world::CameraPose& pose, const Eigen::Vector3f& p_ned) const {
+        return project(pose.r_cam_to_ned.transpose() * (p_ned - pose.p_ned));
     }
 };
 

@@ -73,6 +73,19 @@ TEST(Projection, RayAndProjectAreInverse) {
     DOUBLES_EQUAL(400.5, uv.y(), 1e-3);
 }
 
+TEST(Projection, PointAtPlacesAnObjectAtAPixelAndRange) {
+    // GIVEN a tilted, rolled camera somewhere
+    const auto pose = sim::world::cameraPoseFromVehicle(Vector3f(5, -3, -12), sim::world::quatFromEuler(0.2f, -0.1f, 2.0f),
+                                                        degToRad(8.0f));
+    // WHEN a point is placed at pixel (100, 400), 17 m away
+    const Vector3f p = cam.pointAt(pose, 100.0f, 400.0f, 17.0f);
+    // THEN it is 17 m away and projects back to that pixel
+    DOUBLES_EQUAL(17.0, (p - pose.p_ned).norm(), 1e-4);
+    const Vector2f uv = cam.projectWorld(pose, p);
+    DOUBLES_EQUAL(100.0, uv.x(), 1e-2);
+    DOUBLES_EQUAL(400.0, uv.y(), 1e-2);
+}
+
 TEST_GROUP(Horizon) {
     CameraModel cam = CameraModel::piCameraV2();
     Renderer renderer{cam, Appearance::plain()};
