@@ -22,6 +22,7 @@ include mk/flags.mk
 CORE_SRCS :=
 BACKEND_SRCS :=
 SIM_SRCS :=
+OPENCV_SRCS :=
 TEST_SUITES :=
 PROGRAMS :=
 GENERATED :=

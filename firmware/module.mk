@@ -16,3 +16,9 @@ CORE_SRCS += firmware/TimingReport.cpp
 # The composition root is an edge: it opens POSIX devices and may allocate before App::init().
 PROGRAMS += kestrel
 kestrel_SRCS := firmware/main/main.cpp firmware/main/Options.cpp firmware/main/LogFile.cpp
+ifeq ($(TARGET),host)
+kestrel_SRCS += firmware/main/VideoCameraOpenCv.cpp
+kestrel_LDLIBS := -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc -lopencv_core
+else
+kestrel_SRCS += firmware/main/VideoCameraNone.cpp
+endif

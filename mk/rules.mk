@@ -37,6 +37,8 @@ SIM_LIB := $(BUILD)/libkestrel_sim.a
 SIM_CFLAGS := -isystem /usr/include/opencv4
 SIM_LDLIBS := -lopencv_imgcodecs -lopencv_imgproc -lopencv_videoio -lopencv_core -lyaml-cpp
 $(SIM_OBJS): FLAGS = $(BACKEND_FLAGS) $(SIM_CFLAGS)
+# Backends on OpenCV (host only) list themselves in OPENCV_SRCS as well as BACKEND_SRCS.
+$(call obj,$(OPENCV_SRCS)): FLAGS = $(BACKEND_FLAGS) $(SIM_CFLAGS)
 
 $(SIM_LIB): $(SIM_OBJS)
 	@mkdir -p $(@D)

@@ -18,6 +18,7 @@
 #include "firmware/TimingReport.hpp"
 #include "firmware/main/LogFile.hpp"
 #include "firmware/main/Options.hpp"
+#include "firmware/main/VideoCamera.hpp"
 #include "hal/fake/BytePipe.hpp"
 #include "hal/fake/PatternCamera.hpp"
 #include "hal/linux/MonotonicClock.hpp"
@@ -75,11 +76,15 @@ hal::Camera* openCamera(const fw::Options& o) {
             if (g_v4l2Camera.open(o.camera_path, hal::linux::V4l2Config{}) == common::Status::kOk) return &g_v4l2Camera;
             std::fprintf(stderr, "kestrel: cannot open camera %s: %s\n", o.camera_path, g_v4l2Camera.lastError());
             return nullptr;
-        case fw::CameraKind::kVideo:
+        case fw::CameraKind::kVideo: {
+            char error[256];
+            if (hal::Camera* c = kestrel_main::openVideoCamera(g_clock, o.camera_path, error, sizeof error)) return c;
+            std::fprintf(stderr, "kestrel: cannot open camera: %s\n", error);
+            return nullptr;
+        }
         case fw::CameraKind::kSim: break;
     }
-    std::fprintf(stderr, "kestrel: camera backend '%s' is not part of this build yet (use --camera fake or v4l2:DEV)\n",
-                 o.camera == fw::CameraKind::kSim ? "sim" : "video");
+    std::fprintf(stderr, "kestrel: the 'sim' camera backend is not part of this build yet (use fake, v4l2:DEV or video:FILE)\n");
     return nullptr;
 }
 
