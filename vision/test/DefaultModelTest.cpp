@@ -102,3 +102,23 @@ TEST(DefaultModel, ReferenceOutputsArePinnedSoEveryTargetGivesTheSameBits) {
         if (!seen[box[i] + 128]) seen[box[i] + 128] = true, ++distinct;
     CHECK(distinct > 50);
 }
+
+TEST(DefaultModel, PackedWeightsCountInTheArenaAndAShortArenaIsRefused) {
+    ErrorText e;
+    CHECK(g_ref.init(g_model, common::ByteSpan(g_arenaRef, kArenaBytes),
+                     kernels::referenceKernels(), e) == common::Status::kOk);
+    const uint32_t activations = g_ref.arenaBytesNeeded();
+    LONGS_EQUAL(0, g_ref.packedWeightBytes());
+    const kernels::KernelSet* sets[4];
+    const size_t n = kernels::availableKernels(sets, 4);
+    for (size_t i = 1; i < n; ++i) {
+        CHECK(g_opt.init(g_model, common::ByteSpan(g_arenaOpt, kArenaBytes), *sets[i], e) ==
+              common::Status::kOk);
+        const uint32_t needed = g_opt.arenaBytesNeeded();
+        CHECK(needed >= activations + g_opt.packedWeightBytes());
+        // WHEN the arena lacks one byte of the packed weights THEN init refuses it
+        CHECK(g_opt.init(g_model, common::ByteSpan(g_arenaOpt, needed - 1), *sets[i], e) ==
+              common::Status::kFull);
+        CHECK(std::strstr(e.text(), "arena too small") != nullptr);
+    }
+}
