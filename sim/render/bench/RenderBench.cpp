@@ -2,10 +2,13 @@
 // Renders 200 frames of a 640x480 Pi Camera V2 view (sky, clouds, ground, one enemy, three
 // birds, every camera effect on) on one thread and prints the median and worst frame time, as
 // wall time and as the thread's CPU time.
+// Usage: kestrel-render-bench [BACKGROUND_DOWNSCALE [plain]]
 #include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -27,7 +30,7 @@ double threadCpu_ms() {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
     cv::setNumThreads(1);
     constexpr int kFrames = 200;
     sw::World world;
@@ -38,7 +41,17 @@ int main() {
     spec.time_to_impact_s = 8.0f;
     world.enemies.emplace_back(sw::SizeClass::kMedium, sw::Trajectory::collisionCourse(spec));
     world.addBirds(3, 3, Vector3f(40, 0, 0), 60.0f);
-    sr::Renderer renderer(sr::CameraModel::piCameraV2(), sr::Appearance{});
+    // Optional: background downscale (default 2) and "plain" for no camera effects at all.
+    const int downscale = argc > 1 ? std::max(1, std::atoi(argv[1])) : 2;
+    const bool plain = argc > 2 && std::strcmp(argv[2], "plain") == 0;
+    sr::Appearance look;
+    if (plain) {
+        look.motion_blur = false;
+        look.vignetting = 0.0f;
+        look.noise_sigma = 0.0f;
+        look.jpeg_quality = 0;
+    }
+    sr::Renderer renderer(sr::CameraModel::piCameraV2(), look, downscale);
     cv::Mat img;
     std::vector<sr::GroundTruth> truth;
     std::vector<double> ms, cpu_ms;
@@ -55,8 +68,8 @@ int main() {
     }
     std::sort(ms.begin(), ms.end());
     std::sort(cpu_ms.begin(), cpu_ms.end());
-    std::printf("render 640x480: median %.2f ms, p90 %.2f ms, max %.2f ms over %d frames (wall)\n", ms[kFrames / 2],
-                ms[kFrames * 9 / 10], ms.back(), kFrames);
+    std::printf("render 640x480 (background 1/%d%s): median %.2f ms, p90 %.2f ms, max %.2f ms over %d frames (wall)\n",
+                downscale, plain ? ", no effects" : "", ms[kFrames / 2], ms[kFrames * 9 / 10], ms.back(), kFrames);
     std::printf("render 640x480: median %.2f ms, p90 %.2f ms (thread CPU time)\n", cpu_ms[kFrames / 2],
                 cpu_ms[kFrames * 9 / 10]);
     return 0;
