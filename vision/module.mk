@@ -20,7 +20,7 @@ ifeq ($(TARGET),host)
   $(VISION_VNNI_OBJS): CORE_FLAGS += -mavx2 -mfma -mavx512f -mavx512bw -mavx512vnni
 else
   VISION_SRCS += vision/kernels/arm/Dispatch.cpp vision/kernels/arm/ConvNeon.cpp \
-    vision/kernels/arm/DepthwiseNeon.cpp
+    vision/kernels/arm/DepthwiseNeon.cpp vision/kernels/arm/ConvLanesNeon.cpp
 endif
 CORE_SRCS += $(VISION_SRCS)
 

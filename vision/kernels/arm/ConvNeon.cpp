@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// NEON convolution: 4 output pixels x 2 output channels per step, inputs minus zero point and
+// NEON convolution for long dot products (those ConvLanesNeon.cpp cannot stage on its stack):
+// 4 output pixels x 2 output channels per step, inputs minus zero point and
 // weights widened to int16 and multiply-accumulated into int32 (vmlal), exact, then the
 // lane-wise requantisation of RequantNeon.hpp. Same structure as the AVX2 file.
 #include <cstring>
@@ -106,7 +107,7 @@ void patchesFor(const ConvArgs& a, uint32_t pix, uint32_t count, int8_t (*scratc
 
 }  // namespace
 
-void convNeon(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
+void convNeonLong(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
     const uint32_t k = a.kernel, outW = a.outShape.w, outC = a.outShape.c;
     const uint32_t len = k * k * a.inShape.c;
     if (k != 1 && len > kMaxPatch) {

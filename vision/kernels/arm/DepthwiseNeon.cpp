@@ -95,7 +95,8 @@ void addNeon(const AddArgs& a, size_t begin, size_t end) noexcept {
 }
 
 const KernelSet& neonKernels() noexcept {
-    static constexpr KernelSet kSet{"neon", convNeon, depthwiseNeon, addNeon};
+    static constexpr KernelSet kSet{"neon", convNeon, depthwiseNeon, addNeon, convPackedBytesNeon,
+                                    convPackNeon};
     return kSet;
 }
 
