@@ -52,7 +52,8 @@ Status Engine::init(const Model& model, common::ByteSpan arena, const kernels::K
     const uintptr_t base = reinterpret_cast<uintptr_t>(arena.data());
     const size_t skip = (kArenaAlignment - base % kArenaAlignment) % kArenaAlignment;
     const size_t available = arena.size() > skip ? arena.size() - skip : 0;
-    if (arena.data() == nullptr || m_arenaNeeded > available) {
+    // Offsets are 32-bit: a plan beyond 4 GiB is refused like any other that does not fit.
+    if (arena.data() == nullptr || m_arenaNeeded > available || m_arenaNeeded > UINT32_MAX) {
         error.add("tensor arena too small: model needs ").addNumber(m_arenaNeeded);
         error.add(" bytes, arena has ").addNumber(available).add(" (16-aligned)");
         m_model = nullptr;
@@ -68,7 +69,7 @@ Status Engine::init(const Model& model, common::ByteSpan arena, const kernels::K
 
 // Packed weights sit after the activations, 64-aligned within the arena (kernels load them
 // unaligned: the arena itself is only 16-aligned); they are constant once packed.
-uint32_t Engine::planPacking(uint32_t activationBytes) noexcept {
+uint64_t Engine::planPacking(uint64_t activationBytes) noexcept {
     uint64_t end = activationBytes;
     m_packedBytes = 0;
     for (size_t i = 0; i < m_model->numLayers; ++i) {
@@ -82,7 +83,7 @@ uint32_t Engine::planPacking(uint32_t activationBytes) noexcept {
         end += bytes;
         m_packedBytes += static_cast<uint32_t>(bytes);
     }
-    return end > UINT32_MAX - 64u ? UINT32_MAX - 64u : static_cast<uint32_t>(end);
+    return end;
 }
 
 void Engine::planTiles(uint32_t tileMacs) noexcept {

@@ -48,7 +48,7 @@ public:
     // A tensor's bytes in the arena (the outputs are valid once a run is done).
     const int8_t* tensorData(uint16_t tensor) const noexcept;
     const Model& model() const noexcept { return *m_model; }
-    uint32_t arenaBytesNeeded() const noexcept { return m_arenaNeeded; }
+    uint64_t arenaBytesNeeded() const noexcept { return m_arenaNeeded; }
     uint32_t packedWeightBytes() const noexcept { return m_packedBytes; }
     uint32_t tileCount() const noexcept { return m_tileCount; }
     uint64_t largestTileMacs() const noexcept { return m_largestTileMacs; }
@@ -63,14 +63,14 @@ private:
     void runAdd(const LayerInfo& layer, uint32_t rowBegin, uint32_t rowEnd) noexcept;
     void runConcat(const LayerInfo& layer) noexcept;
     void planTiles(uint32_t tileMacs) noexcept;
-    uint32_t planPacking(uint32_t activationBytes) noexcept;
+    uint64_t planPacking(uint64_t activationBytes) noexcept;
     kernels::ConvArgs convArgs(const LayerInfo& layer) const noexcept;
     int8_t* data(uint16_t tensor) const noexcept { return m_arena + m_offsets[tensor]; }
 
     const Model* m_model = nullptr;
     const kernels::KernelSet* m_kernels = nullptr;
     int8_t* m_arena = nullptr;
-    uint32_t m_arenaNeeded = 0;
+    uint64_t m_arenaNeeded = 0;
     uint32_t m_packedBytes = 0;
     uint32_t m_offsets[kMaxTensors] = {};
     static constexpr uint32_t kNotPacked = UINT32_MAX;

@@ -10,6 +10,9 @@ constexpr size_t kMaxLayers = 256;
 constexpr size_t kMaxLayerInputs = 8;
 constexpr size_t kMaxClasses = 8;
 constexpr size_t kClassNameBytes = 16;
+// Per tensor; with kMaxTensors this keeps every size and arena offset sum inside 64-bit and
+// every single tensor's byte count inside 32-bit arithmetic.
+constexpr uint64_t kMaxTensorElements = uint64_t{1} << 24;
 
 enum class OpType : uint8_t {
     kConv2d = 1,           // KxK, stride 1 or 2, SAME padding, OHWI per-channel weights

@@ -46,8 +46,10 @@ Status readTensors(const uint8_t* blob, uint32_t offset, Model& m, ErrorText& e)
         t.scale = rdf32(r + 8);
         t.zeroPoint = static_cast<int32_t>(rd32(r + 12));
         const bool scaleOk = std::isfinite(t.scale) && t.scale > 0.0f;
-        if (t.shape.elements() == 0 || !scaleOk || t.zeroPoint < -128 || t.zeroPoint > 127) {
-            e.add("tensor ").addNumber(i).add(": empty shape, bad scale or zero point");
+        const uint64_t elements = uint64_t{t.shape.h} * t.shape.w * t.shape.c;
+        if (elements == 0 || elements > kMaxTensorElements || !scaleOk || t.zeroPoint < -128 ||
+            t.zeroPoint > 127) {
+            e.add("tensor ").addNumber(i).add(": empty or over 16 Mi elements, bad scale or zero point");
             return Status::kInvalid;
         }
     }
@@ -111,6 +113,59 @@ Status checkHeader(const uint8_t* b, size_t size, ErrorText& e) noexcept {
     return Status::kOk;
 }
 
+
+// Table offsets from the header, checked before any table is read.
+struct Tables {
+    uint32_t tensors = 0, layers = 0, anchors = 0, classes = 0, declaredMacs = 0;
+};
+
+Status readCounts(const uint8_t* b, size_t body, Model& m, Tables& t, ErrorText& e) noexcept {
+    m.version = rd16(b + 4);
+    m.numTensors = rd16(b + 12);
+    m.numLayers = rd16(b + 14);
+    m.inputTensor = rd16(b + 16);
+    m.boxTensor = rd16(b + 18);
+    m.scoreTensor = rd16(b + 20);
+    m.numClasses = rd16(b + 22);
+    m.numAnchors = rd32(b + 24);
+    t = Tables{rd32(b + 28), rd32(b + 32), rd32(b + 36), rd32(b + 40), rd32(b + 68)};
+    for (size_t k = 0; k < 4; ++k) m.variance[k] = rdf32(b + 44 + 4 * k);
+    m.inputMean = rdf32(b + 60);
+    m.inputStd = rdf32(b + 64);
+    if (m.numTensors == 0 || m.numTensors > kMaxTensors || m.numLayers == 0 ||
+        m.numLayers > kMaxLayers) {
+        e.add("tensor/layer count out of range (").addNumber(m.numTensors).add(", ");
+        e.addNumber(m.numLayers).add("; limits 256)");
+        return Status::kInvalid;
+    }
+    if (m.numClasses < 2 || m.numClasses > kMaxClasses) return fail(e, "class count not 2..8");
+    if (!tableFits(t.tensors, m.numTensors, format::kTensorRecordBytes, body) ||
+        !tableFits(t.layers, m.numLayers, format::kLayerRecordBytes, body) ||
+        !tableFits(t.anchors, m.numAnchors, format::kAnchorRecordBytes, body) ||
+        !tableFits(t.classes, m.numClasses, format::kClassRecordBytes, body))
+        return fail(e, "a table lies outside the blob or is misaligned");
+    for (size_t k = 0; k < 4; ++k)
+        if (!std::isfinite(m.variance[k]) || m.variance[k] <= 0.0f)
+            return fail(e, "box variances must be positive");
+    if (!std::isfinite(m.inputMean) || !std::isfinite(m.inputStd) || m.inputStd <= 0.0f)
+        return fail(e, "input normalisation must be finite with std > 0");
+    return Status::kOk;
+}
+
+Status checkHeads(const Model& m, const bool* produced, ErrorText& e) noexcept {
+    if (!produced[m.boxTensor] || !produced[m.scoreTensor] || m.boxTensor == m.inputTensor ||
+        m.scoreTensor == m.inputTensor)
+        return fail(e, "box or score tensor is never computed");
+    const TensorInfo& box = m.tensors[m.boxTensor];
+    const TensorInfo& score = m.tensors[m.scoreTensor];
+    const uint64_t anchors = m.numAnchors;
+    if (anchors == 0 || box.shape.c != 4 || box.shape.elements() != anchors * 4u)
+        return fail(e, "box tensor is not [anchors, 1, 4]");
+    if (score.shape.c != m.numClasses || score.shape.elements() != anchors * m.numClasses)
+        return fail(e, "score tensor is not [anchors, 1, classes]");
+    return Status::kOk;
+}
+
 }  // namespace
 
 Status loadModel(common::ConstByteSpan blob, Model& m, ErrorText& e) noexcept {
@@ -122,46 +177,12 @@ Status loadModel(common::ConstByteSpan blob, Model& m, ErrorText& e) noexcept {
     const Status hs = checkHeader(b, size, e);
     if (hs != Status::kOk) return hs;
     const size_t body = size - format::kCrcBytes;
-
     m = Model{};
-    m.version = rd16(b + 4);
-    m.numTensors = rd16(b + 12);
-    m.numLayers = rd16(b + 14);
-    m.inputTensor = rd16(b + 16);
-    m.boxTensor = rd16(b + 18);
-    m.scoreTensor = rd16(b + 20);
-    m.numClasses = rd16(b + 22);
-    m.numAnchors = rd32(b + 24);
-    const uint32_t tensorOff = rd32(b + 28);
-    const uint32_t layerOff = rd32(b + 32);
-    const uint32_t anchorOff = rd32(b + 36);
-    const uint32_t classOff = rd32(b + 40);
-    for (size_t k = 0; k < 4; ++k) m.variance[k] = rdf32(b + 44 + 4 * k);
-    m.inputMean = rdf32(b + 60);
-    m.inputStd = rdf32(b + 64);
-    const uint32_t declaredMacs = rd32(b + 68);
-
-    if (m.numTensors == 0 || m.numTensors > kMaxTensors || m.numLayers == 0 ||
-        m.numLayers > kMaxLayers) {
-        e.add("tensor/layer count out of range (").addNumber(m.numTensors).add(", ");
-        e.addNumber(m.numLayers).add("; limits 256)");
-        return Status::kInvalid;
-    }
-    if (m.numClasses < 2 || m.numClasses > kMaxClasses) return fail(e, "class count not 2..8");
-    if (!tableFits(tensorOff, m.numTensors, format::kTensorRecordBytes, body) ||
-        !tableFits(layerOff, m.numLayers, format::kLayerRecordBytes, body) ||
-        !tableFits(anchorOff, m.numAnchors, format::kAnchorRecordBytes, body) ||
-        !tableFits(classOff, m.numClasses, format::kClassRecordBytes, body))
-        return fail(e, "a table lies outside the blob or is misaligned");
-    for (size_t k = 0; k < 4; ++k)
-        if (!std::isfinite(m.variance[k]) || m.variance[k] <= 0.0f)
-            return fail(e, "box variances must be positive");
-    if (!std::isfinite(m.inputMean) || !std::isfinite(m.inputStd) || m.inputStd <= 0.0f)
-        return fail(e, "input normalisation must be finite with std > 0");
-    if (readTensors(b, tensorOff, m, e) != Status::kOk) return Status::kInvalid;
-    if (readClasses(b, classOff, m) != Status::kOk) return fail(e, "bad class record");
-    m.anchors = reinterpret_cast<const float*>(b + anchorOff);
-
+    Tables t;
+    if (readCounts(b, body, m, t, e) != Status::kOk) return Status::kInvalid;
+    if (readTensors(b, t.tensors, m, e) != Status::kOk) return Status::kInvalid;
+    if (readClasses(b, t.classes, m) != Status::kOk) return fail(e, "bad class record");
+    m.anchors = reinterpret_cast<const float*>(b + t.anchors);
     if (m.inputTensor >= m.numTensors || m.boxTensor >= m.numTensors ||
         m.scoreTensor >= m.numTensors)
         return fail(e, "input/box/score tensor index out of range");
@@ -173,22 +194,14 @@ Status loadModel(common::ConstByteSpan blob, Model& m, ErrorText& e) noexcept {
     produced[m.inputTensor] = true;
     for (size_t i = 0; i < m.numLayers; ++i) {
         detail::LayerOffsets offsets;
-        readLayer(b + layerOff + i * format::kLayerRecordBytes, m.layers[i], offsets);
+        readLayer(b + t.layers + i * format::kLayerRecordBytes, m.layers[i], offsets);
         if (!detail::validateLayer(m, i, offsets, blob.first(body), produced, e))
             return Status::kInvalid;
         m.macs += layerMacs(m, m.layers[i]);
     }
-    if (!produced[m.boxTensor] || !produced[m.scoreTensor] || m.boxTensor == m.inputTensor ||
-        m.scoreTensor == m.inputTensor)
-        return fail(e, "box or score tensor is never computed");
-    const TensorInfo& box = m.tensors[m.boxTensor];
-    const TensorInfo& score = m.tensors[m.scoreTensor];
-    if (m.numAnchors == 0 || box.shape.c != 4 || box.shape.elements() != m.numAnchors * 4u)
-        return fail(e, "box tensor is not [anchors, 1, 4]");
-    if (score.shape.c != m.numClasses || score.shape.elements() != m.numAnchors * m.numClasses)
-        return fail(e, "score tensor is not [anchors, 1, classes]");
-    if (m.macs != declaredMacs) {
-        e.add("declared MACs ").addNumber(declaredMacs).add(" differ from the layers' ");
+    if (checkHeads(m, produced, e) != Status::kOk) return Status::kInvalid;
+    if (m.macs != t.declaredMacs) {
+        e.add("declared MACs ").addNumber(t.declaredMacs).add(" differ from the layers' ");
         e.addNumber(m.macs);
         return Status::kInvalid;
     }

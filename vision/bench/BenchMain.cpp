@@ -49,9 +49,10 @@ int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup) {
     const double median = ms[ms.size() / 2];
     const double p90 = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
     const double gmacs = static_cast<double>(g_model.macs) / (median * 1e6);
-    std::printf("%-12s median %8.2f ms   p90 %8.2f ms   %6.2f GMAC/s   (%d runs; arena %u B "
+    std::printf("%-12s median %8.2f ms   p90 %8.2f ms   %6.2f GMAC/s   (%d runs; arena %llu B "
                 "incl. %u B packed weights)\n",
-                set.name, median, p90, gmacs, runs, g_engine.arenaBytesNeeded(),
+                set.name, median, p90, gmacs, runs,
+                static_cast<unsigned long long>(g_engine.arenaBytesNeeded()),
                 g_engine.packedWeightBytes());
     return 0;
 }
@@ -156,8 +157,8 @@ int main(int argc, char** argv) {
     }
     std::printf("model: default (random weights), %u layers, %u anchors, %.1f MMAC/frame\n",
                 g_model.numLayers, g_model.numAnchors, static_cast<double>(g_model.macs) / 1e6);
-    std::printf("memory: activations %u B + weights blob %zu B; best set here: %s\n",
-                g_engine.arenaBytesNeeded(), vision::defaultModelBlob().size(),
+    std::printf("memory: activations %llu B + weights blob %zu B; best set here: %s\n",
+                static_cast<unsigned long long>(g_engine.arenaBytesNeeded()), vision::defaultModelBlob().size(),
                 vision::kernels::bestKernels().name);
     std::printf("timing: one thread, whole inference (runToEnd), std::chrono::steady_clock\n");
     const vision::kernels::KernelSet* sets[4];

@@ -157,3 +157,14 @@ TEST(ModelLoader, ConcatThatDoesNotAddUpIsRefused) {
     CHECK_EQUAL(Status::kInvalid, load(b.build(), e));
     CHECK(mentions(e, "layer 4"));
 }
+
+TEST(ModelLoader, TensorsOver16MiElementsAreRefused) {
+    // GIVEN a data-movement tensor (no MACs to give it away) of 65535 x 65535 x 8 elements,
+    // whose byte count would wrap 32-bit arithmetic
+    BlobBuilder b = BlobBuilder::smallSsd();
+    b.tensors()[5].h = 65535;
+    b.tensors()[5].w = 65535;
+    ErrorText e;
+    CHECK_EQUAL(Status::kInvalid, load(b.build(), e));
+    CHECK(mentions(e, "tensor 5"));
+}
