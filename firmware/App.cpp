@@ -10,25 +10,45 @@ namespace fw {
 App::App(const AppHal& hal, const AppConfig& config) noexcept
     : m_hal(hal),
       m_config(config),
+      m_params(config.guidance),
       m_autopilot(config.autopilot_sysid, 1),
       m_vehicle(config.autopilot_sysid),
       m_commands(config.autopilot_sysid, mavlink_gen::services::kOwnCompId),
       m_outbox(config.autopilot_sysid, mavlink_gen::services::kOwnCompId),
-      m_mavRx(hal.clock, hal.autopilot, RxServices{m_autopilot, m_vehicle, m_commands}),
+      m_paramServer(config.autopilot_sysid, mavlink_gen::services::kOwnCompId, m_paramTable.bind(m_params),
+                    GuidanceParamTable::accept, &m_params),
+      m_paramTx(m_outbox, m_texts),
+      m_mavRx(hal.clock, hal.autopilot, RxServices{m_autopilot, m_vehicle, m_commands, m_paramServer, m_paramTx}),
       m_camera(hal.camera, m_frame),
       m_detect(hal.clock, m_camera, m_frame, cfg::kDetectSliceUs),
       m_detectionsIn(hal.clock, hal.detections, m_detections),
-      m_gnc(hal.clock, config.guidance, GncTask::Links{m_autopilot, m_vehicle, m_commands, m_outbox, m_detections}),
+      m_gnc(hal.clock, config.guidance,
+            GncTask::Links{m_autopilot, m_vehicle, m_commands, m_outbox, m_detections, m_params, m_paramServer}),
       m_heartbeat(m_outbox, m_autopilot.status().link_ok),
-      m_mavTx(hal.clock, hal.autopilot, m_outbox, m_commands),
+      m_mavTx(hal.clock, hal.autopilot, m_outbox, MavTxTask::Services{m_commands, m_paramServer, m_paramTx, m_texts}),
       m_health(*this),
       m_executive(hal.clock, kSchedule, kSlotCount, m_runnables, cfg::kMinorFramePeriodUs, kMajorFrame) {
     m_frame.data = m_frameBytes;
     m_frame.capacity = sizeof m_frameBytes;
 }
 
+common::Status App::initParams() noexcept {
+    if (m_paramsReady) return common::Status::kOk;
+    // init() writes each row's default; the configured values are what this App starts from.
+    const guidance::Params configured = m_params;
+    if (m_paramServer.init() != common::Status::kOk) {
+        logLine(Severity::kCritical, "app: the parameter table is unusable");
+        return common::Status::kInvalid;
+    }
+    m_params = configured;
+    m_paramServer.markSaved(m_paramServer.changeCount());
+    m_paramsReady = true;
+    return common::Status::kOk;
+}
+
 common::Status App::init() noexcept {
-    const guidance::ParamCheck check = guidance::validate(m_config.guidance);
+    if (initParams() != common::Status::kOk) return common::Status::kInvalid;
+    const guidance::ParamCheck check = guidance::validate(m_params);
     if (!check.ok) {
         logLine(Severity::kCritical, "app: parameter %s out of range; refusing to run", check.bad_name);
         return common::Status::kInvalid;
@@ -68,6 +88,7 @@ size_t App::pools(PoolReport (&out)[kPoolCount]) const noexcept {
     out[3] = {"tracks", guidance::kTrackCapacity, m_gnc.pipeline().tracker().confirmedCount(),
               m_gnc.pipeline().tracker().rejectedFull()};
     out[4] = {"frame_buffer", m_frame.capacity, m_frame.bytes(), 0};
+    out[5] = {"statustext_queue", mavlink_gen::services::StatusTextQueue::kCapacity, m_texts.pending(), m_texts.dropped()};
     return kPoolCount;
 }
 

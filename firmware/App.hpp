@@ -10,6 +10,8 @@
 #include "firmware/link/MavRxTask.hpp"
 #include "firmware/link/MavTxTask.hpp"
 #include "firmware/link/Outbox.hpp"
+#include "firmware/link/ParamTx.hpp"
+#include "firmware/params/GuidanceParamTable.hpp"
 #include "firmware/tasks/CameraTask.hpp"
 #include "firmware/tasks/DetectTask.hpp"
 #include "firmware/tasks/GncTask.hpp"
@@ -19,6 +21,8 @@
 #include "hal/Clock.hpp"
 #include "hal/SerialPort.hpp"
 #include "hal/UdpSocket.hpp"
+#include "mavlink_gen/services/ParamServer.hpp"
+#include "mavlink_gen/services/StatusText.hpp"
 
 namespace fw {
 
@@ -49,13 +53,21 @@ class App {
 public:
     App(const AppHal& hal, const AppConfig& config) noexcept;
 
+    // Sets up the parameter server on the configured values, so a composition root can load a
+    // parameter file through it (checked, like a ground station's PARAM_SET) before init().
+    [[nodiscard]] common::Status initParams() noexcept;
     // Validates the configuration and wires the schedule; kInvalid (logged, naming the bad
-    // value) leaves the App refusing to run.
+    // value) leaves the App refusing to run. Calls initParams() if the root did not.
     [[nodiscard]] common::Status init() noexcept;
     // One minor frame of the executive (sleeps to its deadline first).
     void runFrame() noexcept;
     // Net state from a parameter or a command; releasing the net turns tracking into avoidance.
-    void setNet(bool has_net) noexcept { m_gnc.setNet(has_net); }
+    void setNet(bool has_net) noexcept {
+        m_params.has_net = has_net;
+        m_gnc.setNet(has_net);
+    }
+    mavlink_gen::services::ParamServer& paramServer() noexcept { return m_paramServer; }
+    const mavlink_gen::services::ParamServer& paramServer() const noexcept { return m_paramServer; }
 
     const Executive& executive() const noexcept { return m_executive; }
     const MavRxTask& mavRx() const noexcept { return m_mavRx; }
@@ -69,12 +81,14 @@ public:
     const mavlink_gen::services::AutopilotTracker& autopilot() const noexcept { return m_autopilot; }
     const mavlink_gen::services::CommandClient& commands() const noexcept { return m_commands; }
 
-    static constexpr size_t kPoolCount = 5;
+    static constexpr size_t kPoolCount = 6;
     size_t pools(PoolReport (&out)[kPoolCount]) const noexcept;
 
 private:
     AppHal m_hal;
     AppConfig m_config;
+    guidance::Params m_params;  // the live tunables: the parameter server edits them
+    GuidanceParamTable m_paramTable;
     alignas(16) uint8_t m_frameBytes[cfg::kFrameBufferBytes]{};
     hal::FrameBuffer m_frame;
     // Link services and the queues between tasks.
@@ -82,6 +96,9 @@ private:
     mavlink_gen::services::VehicleState m_vehicle;
     mavlink_gen::services::CommandClient m_commands;
     Outbox m_outbox;
+    mavlink_gen::services::StatusTextQueue m_texts;
+    mavlink_gen::services::ParamServer m_paramServer;
+    ParamTx m_paramTx;
     DetectionBuffer m_detections;
     // Tasks, in schedule order.
     MavRxTask m_mavRx;
@@ -95,6 +112,7 @@ private:
     Runnable* m_runnables[8]{};
     Executive m_executive;
     bool m_ready = false;
+    bool m_paramsReady = false;
 };
 
 }  // namespace fw

@@ -2,7 +2,7 @@
 CORE_SRCS += firmware/Executive.cpp firmware/Log.cpp firmware/App.cpp \
   firmware/tasks/CameraTask.cpp firmware/tasks/FrameScanJob.cpp firmware/tasks/GncTask.cpp \
   firmware/link/Outbox.cpp firmware/link/MavRxTask.cpp firmware/link/HeartbeatTask.cpp \
-  firmware/detect/DetectionDatagram.cpp firmware/detect/DetectionInTask.cpp
+  firmware/detect/DetectionDatagram.cpp firmware/detect/DetectionInTask.cpp firmware/params/GuidanceParamTable.cpp
 
 TEST_SUITES += executive_tests
 executive_tests_SRCS := test/TestMain.cpp firmware/test/ExecutiveTest.cpp \
@@ -22,3 +22,7 @@ kestrel_LDLIBS := -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc -lopencv_
 else
 kestrel_SRCS += firmware/main/VideoCameraNone.cpp
 endif
+
+# The App as a ground station's parameter peer (host: the whole firmware on fake HAL).
+TEST_SUITES += app_tests
+app_tests_SRCS := test/TestMain.cpp firmware/test/AppParamTest.cpp

@@ -26,6 +26,7 @@ void MavRxTask::onFrame(const mavlink_gen::FrameView& f) noexcept {
     bool used = m_services.autopilot.onFrame(f, m_now_us);
     used = m_services.vehicle.onFrame(f, m_now_us) || used;
     used = m_services.commands.onFrame(f, m_now_us) || used;
+    used = m_services.params.onFrame(f, m_now_us, m_services.param_tx) || used;
     if (used) ++m_handled;
 }
 

@@ -8,6 +8,7 @@
 #include "mavlink_gen/Parser.hpp"
 #include "mavlink_gen/services/AutopilotTracker.hpp"
 #include "mavlink_gen/services/CommandClient.hpp"
+#include "mavlink_gen/services/ParamServer.hpp"
 #include "mavlink_gen/services/VehicleState.hpp"
 
 namespace fw {
@@ -17,6 +18,8 @@ struct RxServices {
     mavlink_gen::services::AutopilotTracker& autopilot;
     mavlink_gen::services::VehicleState& vehicle;
     mavlink_gen::services::CommandClient& commands;
+    mavlink_gen::services::ParamServer& params;
+    mavlink_gen::services::ParamTransport& param_tx;
 };
 
 // Every minor frame: drain the autopilot port into the MAVLink parser and hand each frame to

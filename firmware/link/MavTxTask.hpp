@@ -7,17 +7,29 @@
 #include "hal/Clock.hpp"
 #include "hal/SerialPort.hpp"
 #include "mavlink_gen/services/CommandClient.hpp"
+#include "mavlink_gen/services/ParamServer.hpp"
+#include "mavlink_gen/services/StatusText.hpp"
 
 namespace fw {
 
-// Every minor frame: command retries and timeouts, then the outbox onto the port.
+// Every minor frame: command retries and timeouts, the parameter stream, queued STATUSTEXT
+// chunks, then the outbox onto the port.
 class MavTxTask final : public Runnable {
 public:
-    MavTxTask(hal::Clock& clock, hal::SerialPort& port, Outbox& outbox,
-              mavlink_gen::services::CommandClient& commands) noexcept
-        : m_clock(clock), m_port(port), m_outbox(outbox), m_commands(commands) {}
+    struct Services {
+        mavlink_gen::services::CommandClient& commands;
+        mavlink_gen::services::ParamServer& params;
+        mavlink_gen::services::ParamTransport& param_tx;
+        mavlink_gen::services::StatusTextQueue& texts;
+    };
+    MavTxTask(hal::Clock& clock, hal::SerialPort& port, Outbox& outbox, const Services& services) noexcept
+        : m_clock(clock), m_port(port), m_outbox(outbox), m_services(services) {}
     void run(const Tick&) noexcept override {
-        m_commands.update(m_clock.nowUs(), m_outbox);
+        const uint64_t now = m_clock.nowUs();
+        m_services.commands.update(now, m_outbox);
+        m_services.params.update(now, m_services.param_tx);
+        mavlink_gen::Statustext st;
+        while (m_outbox.queuedBytes() < Outbox::kCapacityBytes / 2 && m_services.texts.pop(st)) (void)m_outbox.post(st);
         (void)m_outbox.drain(m_port);
     }
 
@@ -25,7 +37,7 @@ private:
     hal::Clock& m_clock;
     hal::SerialPort& m_port;
     Outbox& m_outbox;
-    mavlink_gen::services::CommandClient& m_commands;
+    Services m_services;
 };
 
 // 1 Hz: kestrel's own HEARTBEAT (MAV_TYPE_ONBOARD_CONTROLLER, component 191), so PX4 and a

@@ -19,6 +19,8 @@
 #include "firmware/main/LogFile.hpp"
 #include "firmware/main/Options.hpp"
 #include "firmware/main/VideoCamera.hpp"
+#include "hal/params/ParamFile.hpp"
+#include "hal/params/ParamSaveStatic.hpp"
 #include "hal/fake/BytePipe.hpp"
 #include "hal/fake/PatternCamera.hpp"
 #include "hal/linux/MonotonicClock.hpp"
@@ -132,6 +134,51 @@ bool writeReport(const fw::Executive& e, const fw::Options& opt, double seconds)
     return true;
 }
 
+// --params FILE: loaded through the server's checked set path before init; a bad line keeps
+// that parameter's default and is reported by number. A missing file is created on first save.
+bool loadParams(fw::App& app, const char* path) {
+    const hal::params::ParamLoadResult r = hal::params::loadParamFile(path, app.paramServer());
+    if (!r.opened) {
+        fw::logLine(fw::Severity::kNotice, "params: %s not found; defaults in force, saved there on change", path);
+        return true;
+    }
+    for (const auto& e : r.errors) fw::logLine(fw::Severity::kWarning, "params: %s", hal::params::describe(e, path).c_str());
+    fw::logLine(fw::Severity::kInfo, "params: %zu values from %s (%zu lines refused)", r.applied, path, r.errors.size());
+    return true;
+}
+
+// Saves the parameters after a ground station changed them, once the changes have settled for
+// a second (a QGroundControl "load from file" sets dozens in a burst). The writer uses fixed
+// buffers, so saving in flight allocates nothing.
+struct ParamSaver {
+    const char* path;
+    uint32_t seen = 0;
+    uint64_t changed_us = 0;
+    void poll(mavlink_gen::services::ParamServer& server, uint64_t now_us) {
+        if (path == nullptr || !server.dirty()) return;
+        if (server.changeCount() != seen) {
+            seen = server.changeCount();
+            changed_us = now_us;
+            return;
+        }
+        if (now_us - changed_us >= 1000000) save(server);
+    }
+    void flush(mavlink_gen::services::ParamServer& server) {
+        if (path != nullptr && server.dirty()) save(server);
+    }
+    void save(mavlink_gen::services::ParamServer& server) {
+        char error[256];
+        const uint32_t count = server.changeCount();
+        if (hal::params::saveParamFileStatic(path, server, error, sizeof error)) {
+            server.markSaved(count);
+            fw::logLine(fw::Severity::kInfo, "params: saved to %s", path);
+        } else {
+            fw::logLine(fw::Severity::kError, "params: %s", error);
+            changed_us += 5000000;  // try again in a while, not every frame
+        }
+    }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -154,10 +201,6 @@ int main(int argc, char** argv) {
     if (opt.accel == fw::AccelKind::kNcs2) {
         fw::logLine(fw::Severity::kWarning, "accel: no NCS2 backend in this build; using the int8 CPU path");
     }
-    if (opt.params_file != nullptr) {
-        fw::logLine(fw::Severity::kWarning, "params: %s not loaded: the parameter server is not in this build yet",
-                    opt.params_file);
-    }
 
     fw::AppConfig config;  // guidance defaults: corrected profile, no net, 5 m/s limit
     hal::UdpSocket* detections = nullptr;
@@ -169,6 +212,8 @@ int main(int argc, char** argv) {
         detections = &g_detections;
     }
     static fw::App app(fw::AppHal{g_clock, *link, *camera, detections}, config);
+    if (app.initParams() != common::Status::kOk) return kExitInit;
+    if (opt.params_file != nullptr && !loadParams(app, opt.params_file)) return kExitInit;
     if (app.init() != common::Status::kOk) return kExitInit;
     // Linux's default 50 us timer slack would show up as start jitter on every frame.
     prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
@@ -178,7 +223,12 @@ int main(int argc, char** argv) {
 
     const uint64_t start_us = g_clock.nowUs();
     const uint64_t run_us = static_cast<uint64_t>(opt.duration_s * 1e6);
-    while (!g_stop && (run_us == 0 || g_clock.nowUs() - start_us < run_us)) app.runFrame();
+    ParamSaver saver{opt.params_file};
+    while (!g_stop && (run_us == 0 || g_clock.nowUs() - start_us < run_us)) {
+        app.runFrame();
+        saver.poll(app.paramServer(), g_clock.nowUs());
+    }
+    saver.flush(app.paramServer());
 
     const double seconds = static_cast<double>(g_clock.nowUs() - start_us) / 1e6;
     if (opt.print_timing) fw::writeTimingTable(app.executive(), printLine, stdout);

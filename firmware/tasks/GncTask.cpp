@@ -63,7 +63,29 @@ void GncTask::emitEvents(const guidance::ModeOutput& out) noexcept {
     }
 }
 
+// A changed parameter set reaches the pipeline only while kestrel is not commanding: rebuilding
+// the tracker and mode manager mid-manoeuvre would drop the target. The net state is the
+// exception — releasing the net must turn tracking into avoidance at once.
+void GncTask::applyParams() noexcept {
+    const uint32_t changes = m_links.param_server.changeCount();
+    if (changes == m_seenChanges) return;
+    m_pipeline.setNet(m_links.params.has_net);
+    const guidance::GncState s = m_pipeline.modes().state();
+    if (s != guidance::GncState::kMission && s != guidance::GncState::kFailsafe) {
+        if (!m_deferNoted) logLine(Severity::kNotice, "gnc: parameter change applies after this encounter");
+        m_deferNoted = true;
+        return;
+    }
+    const bool net = m_pipeline.modes().hasNet();
+    m_pipeline = guidance::Pipeline(m_links.params);
+    m_pipeline.setNet(net);
+    m_seenChanges = changes;
+    m_deferNoted = false;
+    ++m_applied;
+}
+
 void GncTask::run(const Tick&) noexcept {
+    applyParams();
     const uint64_t now = m_clock.nowUs();
     const guidance::VehicleState veh = vehicleNow(now);
     if (m_links.detections.take(m_frame)) {

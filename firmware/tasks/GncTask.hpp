@@ -9,6 +9,7 @@
 #include "hal/Clock.hpp"
 #include "mavlink_gen/services/AutopilotTracker.hpp"
 #include "mavlink_gen/services/CommandClient.hpp"
+#include "mavlink_gen/services/ParamServer.hpp"
 #include "mavlink_gen/services/VehicleState.hpp"
 
 namespace fw {
@@ -24,6 +25,8 @@ public:
         mavlink_gen::services::CommandClient& commands;
         Outbox& outbox;
         DetectionBuffer& detections;
+        const guidance::Params& params;         // the live values the parameter server edits
+        const mavlink_gen::services::ParamServer& param_server;  // changeCount() counts accepted sets
     };
 
     GncTask(hal::Clock& clock, const guidance::Params& params, const Links& links) noexcept
@@ -31,6 +34,7 @@ public:
     void run(const Tick& tick) noexcept override;
 
     void setNet(bool has_net) noexcept { m_pipeline.setNet(has_net); }
+    uint32_t paramsApplied() const noexcept { return m_applied; }
     const guidance::Pipeline& pipeline() const noexcept { return m_pipeline; }
     uint32_t setpointsSent() const noexcept { return m_setpoints; }
     uint32_t modeRequests() const noexcept { return m_requests; }
@@ -43,6 +47,7 @@ private:
     guidance::AutopilotState autopilotNow(const guidance::VehicleState& veh) const noexcept;
     guidance::CommandResult takeModeResult() noexcept;
     void emitEvents(const guidance::ModeOutput& out) noexcept;
+    void applyParams() noexcept;
 
     hal::Clock& m_clock;
     guidance::Pipeline m_pipeline;
@@ -52,6 +57,9 @@ private:
     uint32_t m_requests = 0;
     uint32_t m_requestsRefused = 0;
     float m_maxSpeed_mps = 0.0f;
+    uint32_t m_seenChanges = 0;
+    uint32_t m_applied = 0;
+    bool m_deferNoted = false;
 };
 
 }  // namespace fw

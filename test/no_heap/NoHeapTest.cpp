@@ -5,11 +5,13 @@
 #include <cstdlib>
 
 #include "firmware/App.hpp"
+#include "guidance/ParamTable.hpp"
 #include "firmware/Log.hpp"
 #include "hal/fake/BytePipe.hpp"
 #include "hal/fake/DatagramPipe.hpp"
 #include "hal/fake/PatternCamera.hpp"
 #include "hal/fake/SteppedClock.hpp"
+#include "hal/params/ParamSaveStatic.hpp"
 #include "test/no_heap/FaultyDevices.hpp"
 #include "test/no_heap/HeapGuard.hpp"
 #include "test/no_heap/ScriptedAutopilot.hpp"
@@ -57,6 +59,8 @@ TEST(NoHeap, GuardSeesMallocAndNew) {
 TEST(NoHeap, TenThousandCyclesAfterInitAllocateNothing) {
     fw::setLogSink(countingSink, nullptr);
     CHECK(g_rig.app.init() == common::Status::kOk);
+    bool saved = false;
+    char save_error[256] = "";
     // WHEN the guard is armed and 10,000 minor frames run against a scripted autopilot and
     // detector (telemetry, heartbeats, mode acks, a target that comes and goes)
     heap_guard::arm();
@@ -64,6 +68,10 @@ TEST(NoHeap, TenThousandCyclesAfterInitAllocateNothing) {
     for (int cycle = 0; cycle < 10000; ++cycle) {
         g_rig.px4.step(g_rig.clock.nowUs(), g_rig.link.endB(), g_rig.detections.sender());
         g_rig.app.runFrame();
+        if (cycle == 5000) {  // persisting a ground station's change, as kestrel does in flight
+            saved = hal::params::saveParamFileStatic("/tmp/kestrel-no-heap.params", g_rig.app.paramServer(),
+                                                     save_error, sizeof save_error);
+        }
     }
     Eigen::internal::set_is_malloc_allowed(true);
     heap_guard::disarm();
@@ -83,6 +91,9 @@ TEST(NoHeap, TenThousandCyclesAfterInitAllocateNothing) {
     CHECK(app.gnc().modeRequests() >= 2);
     CHECK(g_rig.px4.modeCommands() >= 2);
     CHECK(g_rig.px4.setpoints() > 100);
+    CHECK(g_rig.px4.paramValues() > guidance::paramCount());  // the listing and the set's echo
+    CHECK(g_rig.app.paramServer().changeCount() >= 1);
+    CHECK_TEXT(saved, save_error);
     CHECK(app.camera().frames() > 1000);
     CHECK(app.camera().errors() > 0);
     CHECK(app.detect().job().completed() > 1000);

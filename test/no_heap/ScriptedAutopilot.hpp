@@ -50,6 +50,25 @@ public:
         mavlink_gen::ExtendedSysState ext;
         ext.landed_state = 2;
         send(ext, link);
+        // A ground station on the same link: lists kestrel's parameters, then changes one.
+        if (!m_listed && now_us >= 20000000) {
+            m_listed = true;
+            mavlink_gen::ParamRequestList req;
+            req.target_system = 1;
+            req.target_component = 191;
+            send(req, link);
+        }
+        if (!m_set && now_us >= 30000000) {
+            m_set = true;
+            mavlink_gen::ParamSet set;
+            set.target_system = 1;
+            set.target_component = 191;
+            const char id[] = "K1";
+            for (size_t i = 0; i < sizeof id; ++i) set.param_id[i] = id[i];
+            set.param_value = 2.0f;
+            set.param_type = 9;
+            send(set, link);
+        }
         // Detections at 10 Hz: a target for 6 s of every 12 s, closing in from 30 m.
         if (now_us >= m_nextDetection_us) {
             m_nextDetection_us = now_us + 100000;
@@ -68,6 +87,7 @@ public:
     }
     uint32_t modeCommands() const { return m_modeCommands; }
     uint32_t setpoints() const { return m_setpoints; }
+    uint32_t paramValues() const { return m_paramValues; }
 
 private:
     template <typename M>
@@ -79,6 +99,7 @@ private:
     }
     void onFrame(const mavlink_gen::FrameView& f) noexcept override {
         if (f.msgid == mavlink_gen::SetPositionTargetLocalNed::kMsgId) ++m_setpoints;
+        if (f.msgid == mavlink_gen::ParamValue::kMsgId) ++m_paramValues;
         if (f.msgid != mavlink_gen::CommandLong::kMsgId) return;
         mavlink_gen::CommandLong c;
         unpack(f.payload.data(), f.payload.size(), c);
@@ -103,6 +124,9 @@ private:
     uint32_t m_detSeq = 0;
     uint32_t m_modeCommands = 0;
     uint32_t m_setpoints = 0;
+    uint32_t m_paramValues = 0;
+    bool m_listed = false;
+    bool m_set = false;
     mavlink_gen::CommandAck m_ack;
     bool m_haveAck = false;
 };
