@@ -15,17 +15,18 @@ App::App(const AppHal& hal, const AppConfig& config) noexcept
       m_vehicle(config.autopilot_sysid),
       m_commands(config.autopilot_sysid, mavlink_gen::services::kOwnCompId),
       m_outbox(config.autopilot_sysid, mavlink_gen::services::kOwnCompId),
+      m_links(hal.autopilot, hal.ground_station),
       m_paramServer(config.autopilot_sysid, mavlink_gen::services::kOwnCompId, m_paramTable.bind(m_params),
                     GuidanceParamTable::accept, &m_params),
       m_paramTx(m_outbox, m_texts),
-      m_mavRx(hal.clock, hal.autopilot, RxServices{m_autopilot, m_vehicle, m_commands, m_paramServer, m_paramTx}),
+      m_mavRx(hal.clock, m_links, RxServices{m_autopilot, m_vehicle, m_commands, m_paramServer, m_paramTx}),
       m_camera(hal.camera, m_frame),
       m_detect(hal.clock, m_camera, m_frame, cfg::kDetectSliceUs),
       m_detectionsIn(hal.clock, hal.detections, m_detections),
       m_gnc(hal.clock, config.guidance,
             GncTask::Links{m_autopilot, m_vehicle, m_commands, m_outbox, m_detections, m_params, m_paramServer}),
       m_heartbeat(m_outbox, m_autopilot.status().link_ok),
-      m_mavTx(hal.clock, hal.autopilot, m_outbox, MavTxTask::Services{m_commands, m_paramServer, m_paramTx, m_texts}),
+      m_mavTx(hal.clock, m_links, m_outbox, MavTxTask::Services{m_commands, m_paramServer, m_paramTx, m_texts}),
       m_health(*this),
       m_executive(hal.clock, kSchedule, kSlotCount, m_runnables, cfg::kMinorFramePeriodUs, kMajorFrame) {
     m_frame.data = m_frameBytes;
@@ -53,6 +54,11 @@ common::Status App::init() noexcept {
         logLine(Severity::kCritical, "app: parameter %s out of range; refusing to run", check.bad_name);
         return common::Status::kInvalid;
     }
+    if (!m_links.bind(m_config.autopilot_sysid, mavlink_gen::services::kOwnCompId, m_mavRx)) {
+        logLine(Severity::kCritical, "app: the MAVLink router has no room for the links");
+        return common::Status::kInvalid;
+    }
+    m_links.router().setTap(m_hal.tap);
     m_runnables[kSlotMavRx] = &m_mavRx;
     m_runnables[kSlotCamera] = &m_camera;
     m_runnables[kSlotDetect] = &m_detect;
@@ -89,6 +95,12 @@ size_t App::pools(PoolReport (&out)[kPoolCount]) const noexcept {
               m_gnc.pipeline().tracker().rejectedFull()};
     out[4] = {"frame_buffer", m_frame.capacity, m_frame.bytes(), 0};
     out[5] = {"statustext_queue", mavlink_gen::services::StatusTextQueue::kCapacity, m_texts.pending(), m_texts.dropped()};
+    const FrameQueue& ap = m_links.txQueue(LinkSet::kAutopilot);
+    out[6] = {"tx_autopilot", FrameQueue::kCapacityBytes, ap.highWater(), ap.framesDropped()};
+    const bool gcs = m_links.byteLinks() > 1;
+    const FrameQueue& gq = m_links.txQueue(gcs ? LinkSet::kGroundStation : LinkSet::kAutopilot);
+    out[7] = {gcs ? "tx_ground_station" : "tx_ground_station (unused)", FrameQueue::kCapacityBytes,
+              gcs ? gq.highWater() : 0, gcs ? gq.framesDropped() : 0};
     return kPoolCount;
 }
 

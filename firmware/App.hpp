@@ -7,6 +7,7 @@
 #include "firmware/Executive.hpp"
 #include "firmware/config/AppCfg.hpp"
 #include "firmware/detect/DetectionInTask.hpp"
+#include "firmware/link/LinkSet.hpp"
 #include "firmware/link/MavRxTask.hpp"
 #include "firmware/link/MavTxTask.hpp"
 #include "firmware/link/Outbox.hpp"
@@ -32,6 +33,8 @@ struct AppHal {
     hal::SerialPort& autopilot;
     hal::Camera& camera;
     hal::UdpSocket* detections = nullptr;  // external detector (the paper's UDP link), optional
+    hal::SerialPort* ground_station = nullptr;  // a second MAVLink link (QGroundControl), optional
+    mavlink_gen::services::FrameTap* tap = nullptr;  // sees every frame on every link (.tlog), optional
 };
 
 struct AppConfig {
@@ -78,10 +81,11 @@ public:
     const HealthTask& health() const noexcept { return m_health; }
     const HeartbeatTask& heartbeat() const noexcept { return m_heartbeat; }
     const Outbox& outbox() const noexcept { return m_outbox; }
+    const LinkSet& links() const noexcept { return m_links; }
     const mavlink_gen::services::AutopilotTracker& autopilot() const noexcept { return m_autopilot; }
     const mavlink_gen::services::CommandClient& commands() const noexcept { return m_commands; }
 
-    static constexpr size_t kPoolCount = 6;
+    static constexpr size_t kPoolCount = 8;
     size_t pools(PoolReport (&out)[kPoolCount]) const noexcept;
 
 private:
@@ -96,6 +100,7 @@ private:
     mavlink_gen::services::VehicleState m_vehicle;
     mavlink_gen::services::CommandClient m_commands;
     Outbox m_outbox;
+    LinkSet m_links;
     mavlink_gen::services::StatusTextQueue m_texts;
     mavlink_gen::services::ParamServer m_paramServer;
     ParamTx m_paramTx;

@@ -5,20 +5,25 @@
 
 namespace fw {
 
-void MavRxTask::run(const Tick&) noexcept {
-    m_now_us = m_clock.nowUs();
+void MavRxTask::readLink(size_t i) noexcept {
     size_t n = 0;
-    const common::Status s = m_port.read(common::ByteSpan(m_chunk), n);
+    const common::Status s = m_links.port(i).read(common::ByteSpan(m_chunk), n);
     if (s != common::Status::kOk && s != common::Status::kWouldBlock) {
         ++m_readErrors;
-        if (!m_inOutage) logLine(Severity::kError, "mavlink rx: %s", common::statusName(s));
-        m_inOutage = true;
-    } else {
-        if (m_inOutage && s == common::Status::kOk) logLine(Severity::kNotice, "mavlink rx: port readable again");
-        if (s == common::Status::kOk) m_inOutage = false;
-        m_bytesIn += n;
-        m_parser.push(common::ConstByteSpan(m_chunk, n), *this);
+        if (!m_inOutage[i]) logLine(Severity::kError, "mavlink rx (link %u): %s", static_cast<unsigned>(i), common::statusName(s));
+        m_inOutage[i] = true;
+        return;
     }
+    if (s != common::Status::kOk) return;
+    if (m_inOutage[i]) logLine(Severity::kNotice, "mavlink rx (link %u): readable again", static_cast<unsigned>(i));
+    m_inOutage[i] = false;
+    m_bytesIn += n;
+    m_links.router().input(m_links.routerLink(i), common::ConstByteSpan(m_chunk, n), m_now_us);
+}
+
+void MavRxTask::run(const Tick&) noexcept {
+    m_now_us = m_clock.nowUs();
+    for (size_t i = 0; i < m_links.byteLinks(); ++i) readLink(i);
     m_services.autopilot.update(m_now_us);
 }
 

@@ -4,6 +4,7 @@
 
 #include "firmware/Runnable.hpp"
 #include "hal/Clock.hpp"
+#include "firmware/link/LinkSet.hpp"
 #include "hal/SerialPort.hpp"
 #include "mavlink_gen/Parser.hpp"
 #include "mavlink_gen/services/AutopilotTracker.hpp"
@@ -22,34 +23,39 @@ struct RxServices {
     mavlink_gen::services::ParamTransport& param_tx;
 };
 
-// Every minor frame: drain the autopilot port into the MAVLink parser and hand each frame to
-// the link services. A port error is counted and reported once per outage.
-class MavRxTask final : public Runnable, private mavlink_gen::FrameSink {
+// Every minor frame: drain every link's port into the router, which forwards frames between
+// the autopilot and the ground station and hands kestrel's (and broadcasts) to the link
+// services here. A port error is counted and reported once per outage of that port.
+class MavRxTask final : public Runnable, public mavlink_gen::FrameSink {
 public:
     static constexpr size_t kChunkBytes = 2048;  // ~22 ms of 921600 baud per read
 
-    MavRxTask(hal::Clock& clock, hal::SerialPort& port, const RxServices& services) noexcept
-        : m_clock(clock), m_port(port), m_services(services) {}
+    MavRxTask(hal::Clock& clock, LinkSet& links, const RxServices& services) noexcept
+        : m_clock(clock), m_links(links), m_services(services) {}
     void run(const Tick& tick) noexcept override;
+    // Frames the router delivers to kestrel.
+    void onFrame(const mavlink_gen::FrameView& f) noexcept override;
 
-    const mavlink_gen::Parser& parser() const noexcept { return m_parser; }
+    // The autopilot link's parser (its counters: frames, CRC errors, gaps).
+    const mavlink_gen::Parser& parser() const noexcept {
+        return m_links.router().parser(m_links.routerLink(LinkSet::kAutopilot));
+    }
     uint64_t bytesIn() const noexcept { return m_bytesIn; }
     uint64_t readErrors() const noexcept { return m_readErrors; }
     uint64_t framesHandled() const noexcept { return m_handled; }
 
 private:
-    void onFrame(const mavlink_gen::FrameView& f) noexcept override;
+    void readLink(size_t i) noexcept;
 
     hal::Clock& m_clock;
-    hal::SerialPort& m_port;
+    LinkSet& m_links;
     RxServices m_services;
-    mavlink_gen::Parser m_parser;
     uint8_t m_chunk[kChunkBytes]{};
     uint64_t m_now_us = 0;
     uint64_t m_bytesIn = 0;
     uint64_t m_readErrors = 0;
     uint64_t m_handled = 0;
-    bool m_inOutage = false;
+    bool m_inOutage[LinkSet::kMaxByteLinks] = {};
 };
 
 }  // namespace fw

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "firmware/Runnable.hpp"
+#include "firmware/link/LinkSet.hpp"
 #include "firmware/link/Outbox.hpp"
 #include "hal/Clock.hpp"
 #include "hal/SerialPort.hpp"
@@ -22,20 +23,24 @@ public:
         mavlink_gen::services::ParamTransport& param_tx;
         mavlink_gen::services::StatusTextQueue& texts;
     };
-    MavTxTask(hal::Clock& clock, hal::SerialPort& port, Outbox& outbox, const Services& services) noexcept
-        : m_clock(clock), m_port(port), m_outbox(outbox), m_services(services) {}
+    MavTxTask(hal::Clock& clock, LinkSet& links, Outbox& outbox, const Services& services) noexcept
+        : m_clock(clock), m_links(links), m_outbox(outbox), m_services(services) {}
     void run(const Tick&) noexcept override {
         const uint64_t now = m_clock.nowUs();
         m_services.commands.update(now, m_outbox);
         m_services.params.update(now, m_services.param_tx);
         mavlink_gen::Statustext st;
         while (m_outbox.queuedBytes() < Outbox::kCapacityBytes / 2 && m_services.texts.pop(st)) (void)m_outbox.post(st);
-        (void)m_outbox.drain(m_port);
+        // kestrel's frames into the router (which queues them for the links they are for), then
+        // every link's queue onto its port.
+        m_links.localPort().setTime(now);
+        (void)m_outbox.drain(m_links.localPort());
+        for (size_t i = 0; i < m_links.byteLinks(); ++i) (void)m_links.txQueue(i).drain(m_links.port(i));
     }
 
 private:
     hal::Clock& m_clock;
-    hal::SerialPort& m_port;
+    LinkSet& m_links;
     Outbox& m_outbox;
     Services m_services;
 };

@@ -3,18 +3,18 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "hal/SerialPort.hpp"
+#include "firmware/link/FrameQueue.hpp"
 #include "mavlink_gen/Encoder.hpp"
 #include "mavlink_gen/services/CommandClient.hpp"
 
 namespace fw {
 
-// Every frame kestrel sends waits here until the serial port takes it. A frame is queued whole
-// or not at all (a full queue drops and counts it), so the autopilot never sees half a frame
-// from us; drain() writes as much as the port accepts and keeps the rest for the next cycle.
+// Every frame kestrel itself sends: framed with its own identity and sequence numbers, queued
+// whole (a full queue drops and counts the frame), and handed on by drain() — to the router,
+// which forwards it to the links it is for, or straight to a port.
 class Outbox final : public mavlink_gen::services::CommandTransport {
 public:
-    static constexpr size_t kCapacityBytes = 4096;
+    static constexpr size_t kCapacityBytes = FrameQueue::kCapacityBytes;
 
     Outbox(uint8_t sysid, uint8_t compid) noexcept : m_framer(sysid, compid) {}
 
@@ -22,31 +22,21 @@ public:
     bool post(const M& msg) noexcept {
         uint8_t frame[mavlink_gen::kMaxFrameLen];
         const size_t n = m_framer.write(common::ByteSpan(frame, sizeof frame), msg);
-        return append(frame, n);
+        return m_queue.write(common::ConstByteSpan(frame, n));
     }
     void sendCommand(const mavlink_gen::CommandLong& cmd) noexcept override { (void)post(cmd); }
+    common::Status drain(hal::SerialPort& port) noexcept { return m_queue.drain(port); }
 
-    // kOk (maybe partially drained), or the port's error (counted; bytes stay queued).
-    common::Status drain(hal::SerialPort& port) noexcept;
-
-    size_t queuedBytes() const noexcept { return m_len; }
-    size_t highWater() const noexcept { return m_highWater; }
-    uint32_t framesPosted() const noexcept { return m_posted; }
-    uint32_t framesDropped() const noexcept { return m_dropped; }
-    uint32_t writeErrors() const noexcept { return m_writeErrors; }
-    uint64_t bytesWritten() const noexcept { return m_written; }
+    size_t queuedBytes() const noexcept { return m_queue.queuedBytes(); }
+    size_t highWater() const noexcept { return m_queue.highWater(); }
+    uint32_t framesPosted() const noexcept { return m_queue.framesQueued(); }
+    uint32_t framesDropped() const noexcept { return m_queue.framesDropped(); }
+    uint32_t writeErrors() const noexcept { return m_queue.writeErrors(); }
+    uint64_t bytesWritten() const noexcept { return m_queue.bytesWritten(); }
 
 private:
-    bool append(const uint8_t* frame, size_t n) noexcept;
-
     mavlink_gen::Framer m_framer;
-    uint8_t m_buf[kCapacityBytes]{};
-    size_t m_len = 0;
-    size_t m_highWater = 0;
-    uint32_t m_posted = 0;
-    uint32_t m_dropped = 0;
-    uint32_t m_writeErrors = 0;
-    uint64_t m_written = 0;
+    FrameQueue m_queue;
 };
 
 }  // namespace fw

@@ -14,10 +14,13 @@ const char kUsage[] =
     "  --camera v4l2:DEV | video:FILE | sim | fake\n"
     "                       camera source (default fake; the Pi Camera V2 is v4l2:/dev/video0)\n"
     "  --accel int8 | ncs2  detector engine (default int8 on the CPU)\n"
+    "  --gcs udp:HOST:PORT | udpin:PORT\n"
+    "                       a ground-station link (QGroundControl); kestrel routes between it and\n"
+    "                       the autopilot like mavlink-router\n"
     "  --detections udpin:PORT\n"
     "                       also take detections from an external detector (docs/icd-detections.md)\n"
     "  --params FILE        parameter file (QGroundControl .params format)\n"
-    "  --log DIR            directory for logs and telemetry recordings\n"
+    "  --log DIR            directory for kestrel.log and kestrel.tlog (every frame on every link)\n"
     "  --duration-s S       stop after S seconds (default: run until SIGINT/SIGTERM)\n"
     "  --timing             print the executive's timing table on exit\n"
     "  --timing-report FILE write the markdown timing report (and FILE's .jitter.csv) on exit\n"
@@ -109,7 +112,7 @@ ParseResult parseOptions(int argc, const char* const* argv, Options& o) noexcept
         if (flag("--timing")) { o.print_timing = true; continue; }
         if (flag("--budget")) { o.print_budget = true; continue; }
         if (flag("--realtime")) { o.realtime_priority = true; continue; }
-        const bool takes_value = flag("--mavlink") || flag("--detections") || flag("--camera") || flag("--accel") ||
+        const bool takes_value = flag("--mavlink") || flag("--detections") || flag("--gcs") || flag("--camera") || flag("--accel") ||
                                  flag("--params") || flag("--log") || flag("--duration-s") ||
                                  flag("--timing-report");
         if (!takes_value) {
@@ -125,6 +128,11 @@ ParseResult parseOptions(int argc, const char* const* argv, Options& o) noexcept
         if (flag("--mavlink")) good = parseLinkSpec(v, o.mavlink);
         else if (flag("--camera")) good = parseCamera(v, o);
         else if (flag("--detections")) good = parseLinkSpec(v, o.detections) && o.detections.kind == LinkKind::kUdpServer;
+        else if (flag("--gcs")) {
+            good = parseLinkSpec(v, o.gcs) &&
+                   (o.gcs.kind == LinkKind::kUdpClient || o.gcs.kind == LinkKind::kUdpServer);
+            o.has_gcs = good;
+        }
         else if (flag("--accel")) {
             good = std::strcmp(v, "int8") == 0 || std::strcmp(v, "ncs2") == 0;
             if (good) o.accel = std::strcmp(v, "ncs2") == 0 ? AccelKind::kNcs2 : AccelKind::kInt8;

@@ -20,6 +20,8 @@ struct LinkSpec {
 struct Options {
     LinkSpec mavlink;
     LinkSpec detections;                   // udpin:PORT for an external detector
+    LinkSpec gcs;                          // a ground-station link (udp:HOST:PORT or udpin:PORT), or none
+    bool has_gcs = false;
     CameraKind camera = CameraKind::kFake;
     const char* camera_path = nullptr;
     AccelKind accel = AccelKind::kInt8;

@@ -11,6 +11,8 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
+#include <string>
 
 #include "firmware/App.hpp"
 #include "firmware/DatagramStream.hpp"
@@ -20,6 +22,7 @@
 #include "firmware/main/Options.hpp"
 #include "firmware/main/VideoCamera.hpp"
 #include "hal/params/ParamFile.hpp"
+#include "hal/tlog/TlogFile.hpp"
 #include "hal/params/ParamSaveStatic.hpp"
 #include "hal/fake/BytePipe.hpp"
 #include "hal/fake/PatternCamera.hpp"
@@ -41,6 +44,9 @@ hal::linux::MonotonicClock g_clock;
 hal::linux::TermiosSerial g_serial;
 hal::linux::UdpLink g_udp;
 hal::linux::UdpLink g_detections;
+hal::linux::UdpLink g_gcsUdp;
+fw::DatagramStream g_gcsStream{g_gcsUdp};
+hal::tlog::TlogWriter g_tlog;
 fw::DatagramStream g_udpStream{g_udp};
 hal::fake::BytePipe<4096> g_fakeLink;
 hal::fake::PatternCamera g_fakeCamera{g_clock, 640, 480, 33333};
@@ -211,7 +217,30 @@ int main(int argc, char** argv) {
         }
         detections = &g_detections;
     }
-    static fw::App app(fw::AppHal{g_clock, *link, *camera, detections}, config);
+    hal::SerialPort* gcs = nullptr;
+    if (opt.has_gcs) {
+        const common::Status gs = opt.gcs.kind == fw::LinkKind::kUdpServer ? g_gcsUdp.openBound(opt.gcs.port)
+                                                                             : g_gcsUdp.openClient(opt.gcs.path_or_host, opt.gcs.port);
+        if (gs != common::Status::kOk) {
+            std::fprintf(stderr, "kestrel: cannot open the ground-station link: %s\n", g_gcsUdp.lastError());
+            return kExitDevice;
+        }
+        gcs = &g_gcsStream;
+    }
+    static hal::tlog::TlogTap* tap = nullptr;
+    if (opt.log_dir != nullptr) {
+        std::string error;
+        if (!g_tlog.open(std::string(opt.log_dir) + "/kestrel.tlog", &error)) {
+            std::fprintf(stderr, "kestrel: %s\n", error.c_str());
+            return kExitDevice;
+        }
+        timespec real{};
+        clock_gettime(CLOCK_REALTIME, &real);
+        const int64_t unix_us = static_cast<int64_t>(real.tv_sec) * 1000000 + real.tv_nsec / 1000;
+        static hal::tlog::TlogTap t(g_tlog, unix_us - static_cast<int64_t>(g_clock.nowUs()));
+        tap = &t;
+    }
+    static fw::App app(fw::AppHal{g_clock, *link, *camera, detections, gcs, tap}, config);
     if (app.initParams() != common::Status::kOk) return kExitInit;
     if (opt.params_file != nullptr && !loadParams(app, opt.params_file)) return kExitInit;
     if (app.init() != common::Status::kOk) return kExitInit;
@@ -229,6 +258,7 @@ int main(int argc, char** argv) {
         saver.poll(app.paramServer(), g_clock.nowUs());
     }
     saver.flush(app.paramServer());
+    g_tlog.close();
 
     const double seconds = static_cast<double>(g_clock.nowUs() - start_us) / 1e6;
     if (opt.print_timing) fw::writeTimingTable(app.executive(), printLine, stdout);

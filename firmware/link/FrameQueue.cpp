@@ -1,23 +1,23 @@
 // SPDX-License-Identifier: MIT
-#include "firmware/link/Outbox.hpp"
+#include "firmware/link/FrameQueue.hpp"
 
 #include <cstring>
 
 namespace fw {
 
-bool Outbox::append(const uint8_t* frame, size_t n) noexcept {
-    if (n == 0 || n > kCapacityBytes - m_len) {
+bool FrameQueue::write(common::ConstByteSpan frame) noexcept {
+    if (frame.empty() || frame.size() > kCapacityBytes - m_len) {
         ++m_dropped;
         return false;
     }
-    std::memcpy(m_buf + m_len, frame, n);
-    m_len += n;
+    std::memcpy(m_buf + m_len, frame.data(), frame.size());
+    m_len += frame.size();
     if (m_len > m_highWater) m_highWater = m_len;
-    ++m_posted;
+    ++m_queued;
     return true;
 }
 
-common::Status Outbox::drain(hal::SerialPort& port) noexcept {
+common::Status FrameQueue::drain(hal::SerialPort& port) noexcept {
     if (m_len == 0) return common::Status::kOk;
     size_t n = 0;
     const common::Status s = port.write(common::ConstByteSpan(m_buf, m_len), n);
