@@ -22,6 +22,7 @@
 #include "hal/Clock.hpp"
 #include "hal/SerialPort.hpp"
 #include "hal/UdpSocket.hpp"
+#include "mavlink_gen/Signing.hpp"
 #include "mavlink_gen/services/ParamServer.hpp"
 #include "mavlink_gen/services/StatusText.hpp"
 
@@ -37,9 +38,20 @@ struct AppHal {
     mavlink_gen::services::FrameTap* tap = nullptr;  // sees every frame on every link (.tlog), optional
 };
 
+// MAVLink 2 signing (px4-mavlink-facts §4.4): with a key, every frame kestrel sends is signed,
+// and frames for kestrel are verified; `require` refuses unsigned ones too.
+struct SigningConfig {
+    bool enabled = false;
+    mavlink_gen::SigningKey key;
+    uint8_t link_id = 1;
+    bool require = false;
+    int64_t unix_minus_monotonic_us = 0;  // the signing clock is Unix time; ours is monotonic
+};
+
 struct AppConfig {
     guidance::Params guidance;
     uint8_t autopilot_sysid = 1;  // kestrel shares the vehicle's system id, as component 191
+    SigningConfig signing;
 };
 
 // One row of `make budget`'s pool table.
@@ -99,6 +111,8 @@ private:
     mavlink_gen::services::AutopilotTracker m_autopilot;
     mavlink_gen::services::VehicleState m_vehicle;
     mavlink_gen::services::CommandClient m_commands;
+    mavlink_gen::Signer m_signer;
+    mavlink_gen::Verifier m_verifier;
     Outbox m_outbox;
     LinkSet m_links;
     mavlink_gen::services::StatusTextQueue m_texts;

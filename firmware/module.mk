@@ -25,4 +25,4 @@ endif
 
 # The App as a ground station's parameter peer (host: the whole firmware on fake HAL).
 TEST_SUITES += app_tests
-app_tests_SRCS := test/TestMain.cpp firmware/test/AppParamTest.cpp
+app_tests_SRCS := test/TestMain.cpp firmware/test/AppParamTest.cpp firmware/test/AppSigningTest.cpp

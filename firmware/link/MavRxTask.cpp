@@ -23,11 +23,22 @@ void MavRxTask::readLink(size_t i) noexcept {
 
 void MavRxTask::run(const Tick&) noexcept {
     m_now_us = m_clock.nowUs();
+    if (m_verifier != nullptr) {
+        const int64_t unix_us = static_cast<int64_t>(m_now_us) + m_unixOffset_us;
+        m_verifier->setTime(mavlink_gen::signingTimestampFromUnixUs(unix_us > 0 ? static_cast<uint64_t>(unix_us) : 0));
+    }
     for (size_t i = 0; i < m_links.byteLinks(); ++i) readLink(i);
     m_services.autopilot.update(m_now_us);
 }
 
 void MavRxTask::onFrame(const mavlink_gen::FrameView& f) noexcept {
+    if (m_verifier != nullptr) {
+        const mavlink_gen::Verdict v = m_verifier->check(f);
+        if (v != mavlink_gen::Verdict::kAcceptedSigned && v != mavlink_gen::Verdict::kAcceptedUnsigned) {
+            ++m_refused;
+            return;
+        }
+    }
     bool used = m_services.autopilot.onFrame(f, m_now_us);
     used = m_services.vehicle.onFrame(f, m_now_us) || used;
     used = m_services.commands.onFrame(f, m_now_us) || used;

@@ -7,6 +7,7 @@
 #include "firmware/link/LinkSet.hpp"
 #include "hal/SerialPort.hpp"
 #include "mavlink_gen/Parser.hpp"
+#include "mavlink_gen/Signing.hpp"
 #include "mavlink_gen/services/AutopilotTracker.hpp"
 #include "mavlink_gen/services/CommandClient.hpp"
 #include "mavlink_gen/services/ParamServer.hpp"
@@ -30,8 +31,11 @@ class MavRxTask final : public Runnable, public mavlink_gen::FrameSink {
 public:
     static constexpr size_t kChunkBytes = 2048;  // ~22 ms of 921600 baud per read
 
-    MavRxTask(hal::Clock& clock, LinkSet& links, const RxServices& services) noexcept
-        : m_clock(clock), m_links(links), m_services(services) {}
+    // With a verifier, frames for kestrel must pass it (bad signatures, replays and, when
+    // required, unsigned frames are dropped and counted by the verifier).
+    MavRxTask(hal::Clock& clock, LinkSet& links, const RxServices& services,
+              mavlink_gen::Verifier* verifier = nullptr, int64_t unix_minus_monotonic_us = 0) noexcept
+        : m_clock(clock), m_links(links), m_services(services), m_verifier(verifier), m_unixOffset_us(unix_minus_monotonic_us) {}
     void run(const Tick& tick) noexcept override;
     // Frames the router delivers to kestrel.
     void onFrame(const mavlink_gen::FrameView& f) noexcept override;
@@ -43,6 +47,7 @@ public:
     uint64_t bytesIn() const noexcept { return m_bytesIn; }
     uint64_t readErrors() const noexcept { return m_readErrors; }
     uint64_t framesHandled() const noexcept { return m_handled; }
+    uint64_t framesRefused() const noexcept { return m_refused; }
 
 private:
     void readLink(size_t i) noexcept;
@@ -50,6 +55,9 @@ private:
     hal::Clock& m_clock;
     LinkSet& m_links;
     RxServices m_services;
+    mavlink_gen::Verifier* m_verifier;
+    int64_t m_unixOffset_us;
+    uint64_t m_refused = 0;
     uint8_t m_chunk[kChunkBytes]{};
     uint64_t m_now_us = 0;
     uint64_t m_bytesIn = 0;

@@ -7,6 +7,7 @@
 #include "firmware/link/Outbox.hpp"
 #include "hal/Clock.hpp"
 #include "hal/SerialPort.hpp"
+#include "mavlink_gen/Signing.hpp"
 #include "mavlink_gen/services/CommandClient.hpp"
 #include "mavlink_gen/services/ParamServer.hpp"
 #include "mavlink_gen/services/StatusText.hpp"
@@ -23,10 +24,17 @@ public:
         mavlink_gen::services::ParamTransport& param_tx;
         mavlink_gen::services::StatusTextQueue& texts;
     };
-    MavTxTask(hal::Clock& clock, LinkSet& links, Outbox& outbox, const Services& services) noexcept
-        : m_clock(clock), m_links(links), m_outbox(outbox), m_services(services) {}
+    MavTxTask(hal::Clock& clock, LinkSet& links, Outbox& outbox, const Services& services,
+              mavlink_gen::Signer* signer = nullptr, int64_t unix_minus_monotonic_us = 0) noexcept
+        : m_clock(clock), m_links(links), m_outbox(outbox), m_services(services), m_signer(signer),
+          m_unixOffset_us(unix_minus_monotonic_us) {}
     void run(const Tick&) noexcept override {
         const uint64_t now = m_clock.nowUs();
+        if (m_signer != nullptr) {
+            // Frames are signed as they are posted during the next cycle; stamps stay increasing.
+            const int64_t unix_us = static_cast<int64_t>(now) + m_unixOffset_us;
+            m_signer->setTime(mavlink_gen::signingTimestampFromUnixUs(unix_us > 0 ? static_cast<uint64_t>(unix_us) : 0));
+        }
         m_services.commands.update(now, m_outbox);
         m_services.params.update(now, m_services.param_tx);
         mavlink_gen::Statustext st;
@@ -43,6 +51,8 @@ private:
     LinkSet& m_links;
     Outbox& m_outbox;
     Services m_services;
+    mavlink_gen::Signer* m_signer;
+    int64_t m_unixOffset_us;
 };
 
 // 1 Hz: kestrel's own HEARTBEAT (MAV_TYPE_ONBOARD_CONTROLLER, component 191), so PX4 and a

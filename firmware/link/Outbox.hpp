@@ -16,7 +16,9 @@ class Outbox final : public mavlink_gen::services::CommandTransport {
 public:
     static constexpr size_t kCapacityBytes = FrameQueue::kCapacityBytes;
 
-    Outbox(uint8_t sysid, uint8_t compid) noexcept : m_framer(sysid, compid) {}
+    // With a signer every frame is signed (the signer's clock is set by mav_tx each cycle).
+    Outbox(uint8_t sysid, uint8_t compid, mavlink_gen::Signer* signer = nullptr) noexcept
+        : m_framer(sysid, compid, signer) {}
 
     template <typename M>
     bool post(const M& msg) noexcept {

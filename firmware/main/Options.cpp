@@ -17,6 +17,8 @@ const char kUsage[] =
     "  --gcs udp:HOST:PORT | udpin:PORT\n"
     "                       a ground-station link (QGroundControl); kestrel routes between it and\n"
     "                       the autopilot like mavlink-router\n"
+    "  --signing-key FILE   sign every frame kestrel sends (MAVLink 2 signing, 32-byte key file, 0600)\n"
+    "  --signing-require    with a key: also refuse unsigned frames addressed to kestrel\n"
     "  --detections udpin:PORT\n"
     "                       also take detections from an external detector (docs/icd-detections.md)\n"
     "  --params FILE        parameter file (QGroundControl .params format)\n"
@@ -112,7 +114,8 @@ ParseResult parseOptions(int argc, const char* const* argv, Options& o) noexcept
         if (flag("--timing")) { o.print_timing = true; continue; }
         if (flag("--budget")) { o.print_budget = true; continue; }
         if (flag("--realtime")) { o.realtime_priority = true; continue; }
-        const bool takes_value = flag("--mavlink") || flag("--detections") || flag("--gcs") || flag("--camera") || flag("--accel") ||
+        if (flag("--signing-require")) { o.signing_require = true; continue; }
+        const bool takes_value = flag("--mavlink") || flag("--detections") || flag("--gcs") || flag("--signing-key") || flag("--camera") || flag("--accel") ||
                                  flag("--params") || flag("--log") || flag("--duration-s") ||
                                  flag("--timing-report");
         if (!takes_value) {
@@ -137,6 +140,7 @@ ParseResult parseOptions(int argc, const char* const* argv, Options& o) noexcept
             good = std::strcmp(v, "int8") == 0 || std::strcmp(v, "ncs2") == 0;
             if (good) o.accel = std::strcmp(v, "ncs2") == 0 ? AccelKind::kNcs2 : AccelKind::kInt8;
         } else if (flag("--params")) o.params_file = v;
+        else if (flag("--signing-key")) o.signing_key = v;
         else if (flag("--log")) o.log_dir = v;
         else if (flag("--timing-report")) o.timing_report = v;
         else if (flag("--duration-s")) good = parseDuration(v, o.duration_s);
@@ -144,6 +148,10 @@ ParseResult parseOptions(int argc, const char* const* argv, Options& o) noexcept
             fail(r, "bad value '%s' for option '%s'", v, opt);
             return r;
         }
+    }
+    if (o.signing_require && o.signing_key == nullptr) {
+        fail(r, "option '%s' needs --signing-key", "--signing-require");
+        return r;
     }
     r.ok = true;
     return r;

@@ -22,6 +22,8 @@ struct Options {
     LinkSpec detections;                   // udpin:PORT for an external detector
     LinkSpec gcs;                          // a ground-station link (udp:HOST:PORT or udpin:PORT), or none
     bool has_gcs = false;
+    const char* signing_key = nullptr;     // 32-byte key file (mode 0600 or tighter)
+    bool signing_require = false;          // refuse unsigned frames for kestrel
     CameraKind camera = CameraKind::kFake;
     const char* camera_path = nullptr;
     AccelKind accel = AccelKind::kInt8;

@@ -23,6 +23,7 @@
 #include "firmware/main/VideoCamera.hpp"
 #include "hal/params/ParamFile.hpp"
 #include "hal/tlog/TlogFile.hpp"
+#include "tools/kestrel-mavlink/KeyFile.hpp"
 #include "hal/params/ParamSaveStatic.hpp"
 #include "hal/fake/BytePipe.hpp"
 #include "hal/fake/PatternCamera.hpp"
@@ -209,6 +210,20 @@ int main(int argc, char** argv) {
     }
 
     fw::AppConfig config;  // guidance defaults: corrected profile, no net, 5 m/s limit
+    timespec real{};
+    clock_gettime(CLOCK_REALTIME, &real);
+    const int64_t unix_minus_monotonic_us =
+        static_cast<int64_t>(real.tv_sec) * 1000000 + real.tv_nsec / 1000 - static_cast<int64_t>(g_clock.nowUs());
+    if (opt.signing_key != nullptr) {
+        const kestrel_mavlink::KeyFileResult k = kestrel_mavlink::loadKeyFile(opt.signing_key, config.signing.key.bytes);
+        if (k.status != common::Status::kOk) {
+            std::fprintf(stderr, "kestrel: %s\n", k.message);
+            return kExitDevice;
+        }
+        config.signing.enabled = true;
+        config.signing.require = opt.signing_require;
+        config.signing.unix_minus_monotonic_us = unix_minus_monotonic_us;
+    }
     hal::UdpSocket* detections = nullptr;
     if (opt.detections.kind == fw::LinkKind::kUdpServer) {
         if (g_detections.openBound(opt.detections.port) != common::Status::kOk) {
@@ -234,10 +249,7 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "kestrel: %s\n", error.c_str());
             return kExitDevice;
         }
-        timespec real{};
-        clock_gettime(CLOCK_REALTIME, &real);
-        const int64_t unix_us = static_cast<int64_t>(real.tv_sec) * 1000000 + real.tv_nsec / 1000;
-        static hal::tlog::TlogTap t(g_tlog, unix_us - static_cast<int64_t>(g_clock.nowUs()));
+        static hal::tlog::TlogTap t(g_tlog, unix_minus_monotonic_us);
         tap = &t;
     }
     static fw::App app(fw::AppHal{g_clock, *link, *camera, detections, gcs, tap}, config);

@@ -89,3 +89,23 @@ TEST(Options, HelpAndFlags) {
     CHECK_TRUE(o.print_timing);
     CHECK_TRUE(o.print_budget);
 }
+
+TEST(Options, SigningKeyAndRequire) {
+    fw::Options o;
+    CHECK_TRUE(parse({"--signing-key", "/etc/kestrel/key", "--signing-require"}, o).ok);
+    STRCMP_EQUAL("/etc/kestrel/key", o.signing_key);
+    CHECK_TRUE(o.signing_require);
+    fw::Options p;
+    const auto r = parse({"--signing-require"}, p);
+    CHECK_FALSE(r.ok);
+    CHECK(std::strstr(r.error, "--signing-key") != nullptr);
+}
+
+TEST(Options, GroundStationLink) {
+    fw::Options o;
+    CHECK_TRUE(parse({"--gcs", "udp:127.0.0.1:14550"}, o).ok);
+    CHECK_TRUE(o.has_gcs);
+    LONGS_EQUAL(14550, o.gcs.port);
+    fw::Options p;
+    CHECK_FALSE(parse({"--gcs", "serial:/dev/ttyS1:57600"}, p).ok);  // UDP only
+}
