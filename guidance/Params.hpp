@@ -39,6 +39,10 @@ struct PositioningParams {
     float confidence_min = 0.7f;  // the paper's 70 % boundary
     ClassSize class_size[kClassCount] = {{0.25f, 0.25f}, {0.35f, 0.35f}, {0.6f, 0.6f}};
     float class_size_rel_sigma = 0.1f;  // spread of real airframes about the table value
+    // Tilt the targets fly with (accelerating multirotors: about 15 deg). It adds about
+    // W sin(tilt) to a box's height, so it sets how little the range trusts the height of a
+    // flat class; 0 weighs width and height by pixel noise alone.
+    float height_tilt_deg = 0.0f;
     float pixel_sigma_px = 1.5f;        // box edge noise of the detector
     float clip_margin_px = 2.0f;        // a box edge this close to the frame edge is clipped
     float paper_sigma_m = 1.0f;  // the paper gives no uncertainty; a nominal one for the filter

@@ -89,17 +89,31 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
     const ClassSize& cls = p.class_size[box.class_id];
     const float w_n = a1 - a0;
     const float h_n = b1 - b0;
-    // Fronto-parallel target of width W at depth z subtends W / z in normalised units; the
-    // area form uses both sides: z = sqrt(W H / (w h)), i.e. range ~ 1 / sqrt(area).
-    const float z = std::sqrt(cls.width_m * cls.height_m / (w_n * h_n));
+    // Fronto-parallel target of width W at depth z subtends W / z in normalised units, so
+    // width and height each give a range; the two log-ranges are weighed by inverse variance.
+    // Both sides carry sqrt(2) sigma_px of edge noise, so each one's relative error is
+    // inversely proportional to the pixels it spans. The height has a second error the width
+    // lacks: a multirotor tilts to accelerate (height_tilt_deg, 15 degrees is ordinary), which
+    // adds about W sin(tilt) to its apparent height. For the simulated quads (H = 0.28 W, 15
+    // degrees) that leaves the height 1 % of the weight; the area form sqrt(W H / (w h)) gave it half the weight and
+    // carried its noise and tilt into every range (25-35 % median error in the closed loop).
+    // The variances use the expected side lengths (from the width's range), not the measured
+    // ones, so a side inflated by noise does not pull the estimate toward itself.
+    const float z_w = cls.width_m / w_n;
+    const float z_h = cls.height_m / h_n;
+    const float s_px = 1.41421356f * p.pixel_sigma_px * z_w;
+    const float sw = s_px / (cls.width_m * cam.fx());
+    const float sh = s_px / (cls.height_m * cam.fy());
+    const float tilt = std::sin(p.height_tilt_deg * kPi / 180.0f) * cls.width_m / cls.height_m;
+    const float iw = 1.0f / (sw * sw);
+    const float ih = 1.0f / (sh * sh + tilt * tilt);
+    const float z = std::exp((iw * std::log(z_w) + ih * std::log(z_h)) / (iw + ih));
     m.p_cam_m = ray * z;
     m.range_valid = true;
     m.range_m = m.p_cam_m.norm();
-    // dz/z = -(dw/w + dh/h)/2; edge noise is sigma_px per edge, so sqrt(2) sigma_px on each
-    // side length. It grows with range twice over: z grows and 1/w grows with it.
-    const float sw = 1.41421356f * p.pixel_sigma_px / (w_n * cam.fx());
-    const float sh = 1.41421356f * p.pixel_sigma_px / (h_n * cam.fy());
-    const float rel_white = 0.5f * std::sqrt(sw * sw + sh * sh);
+    // Relative noise of the combination: it grows with range twice over, z grows and 1 / w
+    // grows with it.
+    const float rel_white = 1.0f / std::sqrt(iw + ih);
     const float sigma_z_white = rel_white * z;
     const float sigma_ang = p.pixel_sigma_px / (0.5f * (cam.fx() + cam.fy()));
     // The covariance (what the tracker weighs each frame by) holds the frame-to-frame noise

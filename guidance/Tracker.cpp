@@ -44,6 +44,24 @@ void Tracker::measurementToNed(const CameraMeasurement& m, const VehicleState& v
     r_ned = r_nc * m.cov_cam_m2 * r_nc.transpose();
 }
 
+bool Tracker::noiseAtPredictedRange(const Track& t, const VehicleState& veh, const Vec3f& z_ned,
+                                    Mat3f& r_ned) const noexcept {
+    // A stadiametric range's noise grows as z^2 along the ray and as z across it, so noise
+    // computed at the measured range makes every short (noise-shrunk) box count more than
+    // every long one, and the filter drifts short (at 35 m it sat at 15 m). Evaluated at the
+    // track's predicted range, the weight no longer depends on the noise it weighs.
+    const Vec3f cam_ned = veh.p_ned_m + veh.q_body_to_ned.toRotationMatrix() * m_camOffsetBody;
+    const float z_meas = (z_ned - cam_ned).norm();
+    const float z_pred = (t.x.head<3>() - cam_ned).norm();
+    if (!(z_meas > 0.1f) || !(z_pred > 0.1f)) return false;
+    float k = z_pred / z_meas;
+    k = k < 0.5f ? 0.5f : (k > 2.0f ? 2.0f : k);
+    const Vec3f u = (z_ned - cam_ned) / z_meas;
+    const float along = u.dot(r_ned * u);
+    r_ned = r_ned * (k * k) + u * u.transpose() * (along * (k * k * k * k - k * k));
+    return k > 1.0f;  // true: the rescaled noise is the wider one
+}
+
 bool Tracker::bearingOnlyToNed(const Track& t, const CameraMeasurement& m, const VehicleState& veh,
                                Vec3f& z_ned, Mat3f& r_ned) const noexcept {
     // A clipped box keeps its bearing: place it at the track's predicted range along the ray,
@@ -117,13 +135,20 @@ void Tracker::associate(const VehicleState& veh, common::Span<const CameraMeasur
                 if (used[j] || !meas[j].valid) continue;
                 Vec3f zj;
                 Mat3f rj;
+                Mat3f r_gate;
                 if (meas[j].range_valid) {
-                    measurementToNed(meas[j], veh, zj, rj);
+                    measurementToNed(meas[j], veh, zj, r_gate);
+                    rj = r_gate;
+                    // Gate with the wider of the two noises: a long-ranged box must not be
+                    // gated out (and start a rival track) because the track is nearer.
+                    if (noiseAtPredictedRange(m_tracks[i], veh, zj, rj)) r_gate = rj;
                 } else if (!bearingOnlyToNed(m_tracks[i], meas[j], veh, zj, rj)) {
                     continue;
+                } else {
+                    r_gate = rj;
                 }
                 float d2 = 0.0f;
-                if (mahalanobis(m_tracks[i], zj, rj, d2) && d2 <= best) {
+                if (mahalanobis(m_tracks[i], zj, r_gate, d2) && d2 <= best) {
                     best = d2;
                     bi = i;
                     bj = j;

@@ -85,6 +85,8 @@ private:
                    bool (&used)[kMaxMeasurementsPerScan]) noexcept;
     void spawn(const VehicleState& veh, const CameraMeasurement& m) noexcept;
     void manage(uint64_t time_us) noexcept;
+    bool noiseAtPredictedRange(const Track& t, const VehicleState& veh, const Vec3f& z_ned,
+                               Mat3f& r_ned) const noexcept;
     bool bearingOnlyToNed(const Track& t, const CameraMeasurement& m, const VehicleState& veh,
                           Vec3f& z_ned, Mat3f& r_ned) const noexcept;
 

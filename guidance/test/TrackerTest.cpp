@@ -84,14 +84,14 @@ TEST(Tracker, ConvergesOnConstantVelocityTargetAndBeatsSingleFrameNoise) {
     // THEN the filtered range error is well below the single-frame one and velocity converged
     const double rms_raw = std::sqrt(sq_raw / n);
     const double rms_filt = std::sqrt(sq_filt / n);
-    CHECK(rms_raw > 0.1);
-    CHECK(rms_filt < 0.7 * rms_raw);
     const double rms_v = std::sqrt(sq_v / n);
     if (std::getenv("KESTREL_TEST_REPORT") != nullptr) {
         std::printf(
             "\n  tracker range rms single-frame %.3f m, filtered %.3f m, velocity %.3f m/s\n",
             rms_raw, rms_filt, rms_v);
     }
+    CHECK(rms_raw > 0.1);
+    CHECK(rms_filt < 0.7 * rms_raw);
     CHECK(rms_v < 0.6);
     LONGS_EQUAL(1, trk.confirmedCount());
 }

@@ -35,6 +35,9 @@ public:
             const float span = c == 0 ? 0.25f : (c == 1 ? 0.35f : 0.6f);
             cfg.guidance.positioning.class_size[c] = {span, 0.28f * span};
         }
+        // The simulated enemies tilt about 20 degrees at 10 m/s: their box height is mostly
+        // tilt, so the range leans on the width (the span, at the head-on and crossing aspect).
+        cfg.guidance.positioning.height_tilt_deg = 15.0f;
         m_app = std::make_unique<fw::App>(fw::AppHal{m_clock, m_link->endA(), m_camera, &m_detections->receiver()}, cfg);
     }
     ~InProcessFirmware() override {
