@@ -4,6 +4,7 @@
 #include "firmware/Log.hpp"
 #include "firmware/Schedule.hpp"
 #include "mavlink_gen/services/Messages.hpp"
+#include "vision/DefaultModel.hpp"
 
 namespace fw {
 
@@ -25,7 +26,7 @@ App::App(const AppHal& hal, const AppConfig& config) noexcept
       m_mavRx(hal.clock, m_links, RxServices{m_autopilot, m_vehicle, m_commands, m_paramServer, m_paramTx},
               config.signing.enabled ? &m_verifier : nullptr, config.signing.unix_minus_monotonic_us),
       m_camera(hal.camera, m_frame),
-      m_detect(hal.clock, m_camera, m_frame, cfg::kDetectSliceUs),
+      m_detect(hal.clock, m_camera, m_frame, m_detections, cfg::kDetectSliceUs),
       m_detectionsIn(hal.clock, hal.detections, m_detections),
       m_gnc(hal.clock, config.guidance,
             GncTask::Links{m_autopilot, m_vehicle, m_commands, m_outbox, m_detections, m_params, m_paramServer}),
@@ -64,6 +65,12 @@ common::Status App::init() noexcept {
         return common::Status::kInvalid;
     }
     m_links.router().setTap(m_hal.tap);
+    vision::ErrorText model_error;
+    const common::ConstByteSpan blob = m_config.model_blob.empty() ? vision::defaultModelBlob() : m_config.model_blob;
+    if (m_detect.init(blob, common::ByteSpan(m_arena, sizeof m_arena), model_error) != common::Status::kOk) {
+        logLine(Severity::kCritical, "app: detector model refused: %s", model_error.text());
+        return common::Status::kInvalid;
+    }
     m_runnables[kSlotMavRx] = &m_mavRx;
     m_runnables[kSlotCamera] = &m_camera;
     m_runnables[kSlotDetect] = &m_detect;
@@ -99,6 +106,7 @@ size_t App::pools(PoolReport (&out)[kPoolCount]) const noexcept {
     out[3] = {"tracks", guidance::kTrackCapacity, m_gnc.pipeline().tracker().confirmedCount(),
               m_gnc.pipeline().tracker().rejectedFull()};
     out[4] = {"frame_buffer", m_frame.capacity, m_frame.bytes(), 0};
+    out[8] = {"inference_arena", sizeof m_arena, m_detect.ready() ? m_detect.engine().arenaBytesNeeded() : 0, 0};
     out[5] = {"statustext_queue", mavlink_gen::services::StatusTextQueue::kCapacity, m_texts.pending(), m_texts.dropped()};
     const FrameQueue& ap = m_links.txQueue(LinkSet::kAutopilot);
     out[6] = {"tx_autopilot", FrameQueue::kCapacityBytes, ap.highWater(), ap.framesDropped()};
@@ -117,7 +125,7 @@ void HealthTask::run(const Tick&) noexcept {
     const auto& ap = m_app.autopilot().status();
     logLine(Severity::kInfo,
             "health: t=%llus load=%u%% slips=%llu link=%s mode=%u/%u gnc=%s cam=%llu camerr=%llu rx=%lluB "
-            "frames=%llu crc=%u det=%u sp=%u",
+            "frames=%llu crc=%u det=%u inf=%u sp=%u",
             static_cast<unsigned long long>(elapsed / 1000000u), load_pct,
             static_cast<unsigned long long>(e.frameSlips()), ap.link_ok ? "up" : "down",
             static_cast<unsigned>(ap.main_mode), static_cast<unsigned>(ap.sub_mode),
@@ -127,7 +135,8 @@ void HealthTask::run(const Tick&) noexcept {
             static_cast<unsigned long long>(m_app.mavRx().bytesIn()),
             static_cast<unsigned long long>(m_app.mavRx().parser().stats().frames_ok),
             static_cast<unsigned>(m_app.mavRx().parser().stats().crc_errors),
-            static_cast<unsigned>(m_app.detectionsIn().accepted()), static_cast<unsigned>(m_app.gnc().setpointsSent()));
+            static_cast<unsigned>(m_app.detectionsIn().accepted()), static_cast<unsigned>(m_app.detect().inferences()),
+            static_cast<unsigned>(m_app.gnc().setpointsSent()));
 }
 
 }  // namespace fw

@@ -14,7 +14,7 @@
 #include "firmware/link/ParamTx.hpp"
 #include "firmware/params/GuidanceParamTable.hpp"
 #include "firmware/tasks/CameraTask.hpp"
-#include "firmware/tasks/DetectTask.hpp"
+#include "firmware/tasks/Int8DetectTask.hpp"
 #include "firmware/tasks/GncTask.hpp"
 #include "firmware/tasks/HealthTask.hpp"
 #include "guidance/Params.hpp"
@@ -52,6 +52,7 @@ struct AppConfig {
     guidance::Params guidance;
     uint8_t autopilot_sysid = 1;  // kestrel shares the vehicle's system id, as component 191
     SigningConfig signing;
+    common::ConstByteSpan model_blob;  // empty: the embedded default model
 };
 
 // One row of `make budget`'s pool table.
@@ -87,7 +88,7 @@ public:
     const Executive& executive() const noexcept { return m_executive; }
     const MavRxTask& mavRx() const noexcept { return m_mavRx; }
     const CameraTask& camera() const noexcept { return m_camera; }
-    const DetectTask& detect() const noexcept { return m_detect; }
+    const Int8DetectTask& detect() const noexcept { return m_detect; }
     const DetectionInTask& detectionsIn() const noexcept { return m_detectionsIn; }
     const GncTask& gnc() const noexcept { return m_gnc; }
     const HealthTask& health() const noexcept { return m_health; }
@@ -97,7 +98,7 @@ public:
     const mavlink_gen::services::AutopilotTracker& autopilot() const noexcept { return m_autopilot; }
     const mavlink_gen::services::CommandClient& commands() const noexcept { return m_commands; }
 
-    static constexpr size_t kPoolCount = 8;
+    static constexpr size_t kPoolCount = 9;
     size_t pools(PoolReport (&out)[kPoolCount]) const noexcept;
 
 private:
@@ -106,6 +107,7 @@ private:
     guidance::Params m_params;  // the live tunables: the parameter server edits them
     GuidanceParamTable m_paramTable;
     alignas(16) uint8_t m_frameBytes[cfg::kFrameBufferBytes]{};
+    alignas(16) uint8_t m_arena[cfg::kInferenceArenaBytes]{};
     hal::FrameBuffer m_frame;
     // Link services and the queues between tasks.
     mavlink_gen::services::AutopilotTracker m_autopilot;
@@ -122,7 +124,7 @@ private:
     // Tasks, in schedule order.
     MavRxTask m_mavRx;
     CameraTask m_camera;
-    DetectTask m_detect;
+    Int8DetectTask m_detect;
     DetectionInTask m_detectionsIn;
     GncTask m_gnc;
     HeartbeatTask m_heartbeat;

@@ -15,11 +15,11 @@ enum Slot : uint8_t {
 
 inline constexpr TaskRow kSchedule[] = {
     //  name        slot                div  off  budget_us
-    {"mav_rx",    kSlotMavRx,          1,   0,   800},                 // 100 Hz: UART into the parser
-    {"camera",    kSlotCamera,         3,   0,  1500},                 // 33 Hz: newest frame
-    {"detect",    kSlotDetect,         1,   0,  cfg::kDetectSliceUs},  // a detection slice every frame
-    {"det_in",    kSlotDetectionsIn,   1,   0,   300},                 // external detector datagrams
-    {"gnc",       kSlotGnc,            5,   1,  1000},                 // 20 Hz: guidance and setpoints
+    {"mav_rx",    kSlotMavRx,          1,   0,   600},                 // 100 Hz: links into the router
+    {"camera",    kSlotCamera,         3,   0,  1000},                 // 33 Hz: newest frame
+    {"detect",    kSlotDetect,         1,   0,  cfg::kDetectSliceUs + cfg::kDetectUnitAllowanceUs},  // int8 slice
+    {"det_in",    kSlotDetectionsIn,   1,   0,   200},                 // external detector datagrams
+    {"gnc",       kSlotGnc,            5,   1,   800},                 // 20 Hz: guidance and setpoints
     {"heartbeat", kSlotHeartbeat,    100,  50,   100},                 // 1 Hz
     {"mav_tx",    kSlotMavTx,          1,   0,   400},                 // retries, then the outbox out
     {"health",    kSlotHealth,       100,  99,   500},                 // 1 Hz: health line (formats and writes the log)

@@ -1,6 +1,6 @@
 # firmware/: the cyclic executive, the App that owns every component, the composition roots.
 CORE_SRCS += firmware/Executive.cpp firmware/Log.cpp firmware/App.cpp \
-  firmware/tasks/CameraTask.cpp firmware/tasks/FrameScanJob.cpp firmware/tasks/GncTask.cpp \
+  firmware/tasks/CameraTask.cpp firmware/tasks/Int8DetectTask.cpp firmware/tasks/GncTask.cpp \
   firmware/link/FrameQueue.cpp firmware/link/LinkSet.cpp firmware/link/MavRxTask.cpp firmware/link/HeartbeatTask.cpp \
   firmware/detect/DetectionDatagram.cpp firmware/detect/DetectionInTask.cpp firmware/params/GuidanceParamTable.cpp
 

@@ -2,6 +2,7 @@
 // MAVLink 2 signing in the App: what kestrel sends is signed with its key, and with signing
 // required, frames for kestrel that are unsigned or signed with another key are refused.
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "firmware/App.hpp"
@@ -79,7 +80,8 @@ struct SignedRig {
 TEST_GROUP(AppSigning){};
 
 TEST(AppSigning, EverythingKestrelSendsIsSignedWithItsKey) {
-    SignedRig rig;
+    auto owned = std::make_unique<SignedRig>();  // the App holds megabytes of buffers: not on the stack
+    SignedRig& rig = *owned;
     CHECK(rig.app->init() == common::Status::kOk);
     Peer peer(keyOf(3));
     rig.run(250, peer);  // heartbeats for 2.5 s
@@ -92,7 +94,8 @@ TEST(AppSigning, EverythingKestrelSendsIsSignedWithItsKey) {
 }
 
 TEST(AppSigning, UnsignedOrWronglySignedRequestsAreRefusedWhenRequired) {
-    SignedRig rig;
+    auto owned = std::make_unique<SignedRig>();  // the App holds megabytes of buffers: not on the stack
+    SignedRig& rig = *owned;
     CHECK(rig.app->init() == common::Status::kOk);
     Peer peer(keyOf(3));
     rig.request(nullptr);  // unsigned

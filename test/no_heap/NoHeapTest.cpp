@@ -27,7 +27,9 @@ void countingSink(fw::Severity, const char*, void*) { ++g_logLines; }
 struct Rig {
     hal::fake::SteppedClock clock{0};
     hal::fake::BytePipe<8192> link;
-    hal::fake::PatternCamera pattern{clock, 640, 480, 33333};
+    // One frame a second: each is a full int8 inference (on the stepped clock a slice does not
+    // end by time, so an inference completes within a frame or two).
+    hal::fake::PatternCamera pattern{clock, 640, 480, 1000000};
     no_heap::FlakySerial serial{link.endA(), 997, 40};
     no_heap::StallingCamera camera{pattern, clock, 500, 14000};
     hal::fake::DatagramPipe<8, 1024> detections;
@@ -94,9 +96,9 @@ TEST(NoHeap, TenThousandCyclesAfterInitAllocateNothing) {
     CHECK(g_rig.px4.paramValues() > guidance::paramCount());  // the listing and the set's echo
     CHECK(g_rig.app.paramServer().changeCount() >= 1);
     CHECK_TEXT(saved, save_error);
-    CHECK(app.camera().frames() > 1000);
+    CHECK(app.camera().frames() > 80);
     CHECK(app.camera().errors() > 0);
-    CHECK(app.detect().job().completed() > 1000);
+    CHECK(app.detect().inferences() > 80);  // full inferences under the guard
     CHECK(app.health().reports() >= 90);
     CHECK(app.executive().frameSlips() > 0);
     uint64_t overruns = 0;

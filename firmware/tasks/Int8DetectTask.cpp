@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+#include "firmware/tasks/Int8DetectTask.hpp"
+
+#include <cstring>
+
+#include "firmware/Log.hpp"
+#include "vision/ModelLoader.hpp"
+#include "vision/kernels/Reference.hpp"
+
+namespace fw {
+namespace {
+
+vision::PixelLayout layoutOf(hal::PixelFormat f) noexcept {
+    switch (f) {
+        case hal::PixelFormat::kRgb24: return vision::PixelLayout::kRgb24;
+        case hal::PixelFormat::kYuyv: return vision::PixelLayout::kYuyv;
+        case hal::PixelFormat::kGray8: return vision::PixelLayout::kGray8;
+    }
+    return vision::PixelLayout::kGray8;
+}
+
+// Model class names to the guidance class size table: "bird" is not a target; every drone
+// class ranges as the medium (0.35 m) airframe until the model carries a size per class.
+constexpr uint8_t kNotATarget = 0xFF;
+uint8_t guidanceClassOf(const vision::Model& m, uint16_t model_class) noexcept {
+    if (model_class >= vision::kMaxClasses) return kNotATarget;
+    if (std::strncmp(m.classes[model_class].name, "bird", vision::kClassNameBytes) == 0) return kNotATarget;
+    return 1;
+}
+
+}  // namespace
+
+Int8DetectTask::Int8DetectTask(hal::Clock& clock, CameraTask& camera, const hal::FrameBuffer& frame,
+                               DetectionBuffer& out, uint32_t slice_us) noexcept
+    : m_clock(clock), m_camera(camera), m_frame(frame), m_out(out), m_slice_us(slice_us) {
+    m_time.nowUs = clockNow;
+    m_time.context = &m_clock;
+}
+
+uint64_t Int8DetectTask::clockNow(void* clock) noexcept { return static_cast<hal::Clock*>(clock)->nowUs(); }
+
+common::Status Int8DetectTask::init(common::ConstByteSpan model_blob, common::ByteSpan arena,
+                                    vision::ErrorText& error) noexcept {
+    if (vision::loadModel(model_blob, m_model, error) != common::Status::kOk) return common::Status::kInvalid;
+    if (m_engine.init(m_model, arena, vision::kernels::bestKernels(), error) != common::Status::kOk) {
+        return common::Status::kInvalid;
+    }
+    if (m_pre.init(m_engine.inputInfo(), m_model.inputMean, m_model.inputStd) != common::Status::kOk) {
+        error.clear();
+        error.add("preprocessing refused the model's input shape");
+        return common::Status::kInvalid;
+    }
+    if (m_decoder.init(m_model, vision::DecoderConfig{}) != common::Status::kOk) {
+        error.clear();
+        error.add("the SSD decoder refused the model's heads");
+        return common::Status::kInvalid;
+    }
+    m_ready = true;
+    return common::Status::kOk;
+}
+
+void Int8DetectTask::begin() noexcept {
+    const vision::ImageView view{m_frame.data, m_frame.width_px, m_frame.height_px, m_frame.stride_bytes,
+                                 layoutOf(m_frame.format)};
+    m_camera.setConsumerBusy(true);
+    const common::Status s = m_pre.run(view, vision::Roi{}, m_engine.input());
+    m_camera.setConsumerBusy(false);  // the input tensor holds the frame now
+    if (s != common::Status::kOk) {
+        if (m_preprocessErrors++ == 0) logLine(Severity::kError, "detect: frame %ux%u refused by preprocessing",
+                                               static_cast<unsigned>(m_frame.width_px), static_cast<unsigned>(m_frame.height_px));
+        return;
+    }
+    m_frameWidth = m_frame.width_px;
+    m_frameHeight = m_frame.height_px;
+    m_sequence = m_frame.sequence;
+    m_engine.begin();
+    m_running = true;
+}
+
+void Int8DetectTask::finish() noexcept {
+    m_running = false;
+    ++m_inferences;
+    m_dets.clear();
+    m_decoder.decode(m_engine.tensorData(m_model.boxTensor), m_engine.tensorData(m_model.scoreTensor), m_dets);
+    DetectionFrame f;
+    f.sequence = m_sequence;
+    f.rx_us = m_clock.nowUs();
+    const float w = static_cast<float>(m_frameWidth), h = static_cast<float>(m_frameHeight);
+    for (const vision::Detection& d : m_dets) {
+        const uint8_t cls = guidanceClassOf(m_model, d.classId);
+        if (cls == kNotATarget || f.count >= kMaxBoxesPerFrame) continue;
+        const vision::PixelBox b = m_pre.toFrame(d.box);
+        f.boxes[f.count++] = {cls, d.score, b.xmin_px / w, b.ymin_px / h, b.xmax_px / w, b.ymax_px / h};
+    }
+    m_lastCount = static_cast<uint32_t>(f.count);
+    m_out.publish(f);
+}
+
+void Int8DetectTask::run(const Tick&) noexcept {
+    if (!m_ready) return;
+    if (!m_running) {
+        if (m_camera.takeNewFrame()) begin();
+        return;  // preprocessing was this frame's unit of work
+    }
+    ++m_slices;
+    if (m_engine.step(m_slice_us, m_time) == vision::StepResult::kDone) finish();
+}
+
+}  // namespace fw

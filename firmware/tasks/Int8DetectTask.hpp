@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "common/FixedVector.hpp"
+#include "firmware/Runnable.hpp"
+#include "firmware/detect/Detections.hpp"
+#include "firmware/tasks/CameraTask.hpp"
+#include "hal/Clock.hpp"
+#include "vision/Engine.hpp"
+#include "vision/ErrorText.hpp"
+#include "vision/Model.hpp"
+#include "vision/Preprocess.hpp"
+#include "vision/SsdDecoder.hpp"
+
+namespace fw {
+
+// The detection slot: each new camera frame is preprocessed into the model input (one unit),
+// then the int8 engine advances by one slice per minor frame; when it finishes, the SSD heads
+// are decoded and NMS'd, and the boxes are published like any other detector's. The camera is
+// held off the frame buffer while preprocessing reads it. Never waits, never allocates.
+class Int8DetectTask final : public Runnable {
+public:
+    Int8DetectTask(hal::Clock& clock, CameraTask& camera, const hal::FrameBuffer& frame, DetectionBuffer& out,
+                   uint32_t slice_us) noexcept;
+
+    // Loads and checks the model (the embedded default, or a blob the caller owns for the
+    // App's lifetime), plans the arena, and sets up preprocessing and decoding. kInvalid with
+    // `error` naming the problem, e.g. an arena too small, with the bytes needed and available.
+    [[nodiscard]] common::Status init(common::ConstByteSpan model_blob, common::ByteSpan arena,
+                                      vision::ErrorText& error) noexcept;
+    void run(const Tick& tick) noexcept override;
+
+    bool ready() const noexcept { return m_ready; }
+    const vision::Engine& engine() const noexcept { return m_engine; }
+    const vision::Model& model() const noexcept { return m_model; }
+    uint32_t inferences() const noexcept { return m_inferences; }
+    uint32_t slices() const noexcept { return m_slices; }
+    uint32_t lastDetections() const noexcept { return m_lastCount; }
+    uint32_t preprocessErrors() const noexcept { return m_preprocessErrors; }
+
+private:
+    void begin() noexcept;
+    void finish() noexcept;
+    static uint64_t clockNow(void* clock) noexcept;
+
+    hal::Clock& m_clock;
+    CameraTask& m_camera;
+    const hal::FrameBuffer& m_frame;
+    DetectionBuffer& m_out;
+    uint32_t m_slice_us;
+    vision::Model m_model;
+    vision::Engine m_engine;
+    vision::Preprocess m_pre;
+    vision::SsdDecoder m_decoder;
+    common::FixedVector<vision::Detection, vision::kMaxDetections> m_dets;
+    vision::TimeSource m_time;
+    uint32_t m_frameWidth = 0, m_frameHeight = 0, m_sequence = 0;
+    bool m_ready = false;
+    bool m_running = false;
+    uint32_t m_inferences = 0;
+    uint32_t m_slices = 0;
+    uint32_t m_lastCount = 0;
+    uint32_t m_preprocessErrors = 0;
+};
+
+}  // namespace fw
