@@ -139,8 +139,14 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
         // requirement 3); each axis of the image box releases its own correction.
         const Mat3f r_bn = rotationBodyToNedByHeading(heading_rad).transpose();
         Vec3f body = r_bn * corr;
-        const bool in_x = std::fabs(m.centre_x) <= p.s_x;
-        const bool in_y = std::fabs(m.centre_y) <= p.s_y;
+        // The image box alone is not enough near the net: at 5 m, 40 % of the half-frame is
+        // 1.2 m sideways and 0.9 m vertically, outside a 2 m x 1 m net. An axis is only left
+        // alone while the target is also within half the net's half-size on it.
+        const Vec3f off_body = r_bn * t.r_ned_m;
+        const bool in_x = std::fabs(m.centre_x) <= p.s_x &&
+                          std::fabs(off_body.y()) <= 0.5f * p.net_half_width_m;
+        const bool in_y = std::fabs(m.centre_y) <= p.s_y &&
+                          std::fabs(off_body.z()) <= 0.5f * p.net_half_height_m;
         if (in_x) body.y() = 0.0f;
         if (in_y) body.z() = 0.0f;
         out.dead_zone = in_x && in_y;

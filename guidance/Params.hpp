@@ -52,6 +52,9 @@ struct TrackerParams {
     float accel_psd_m2ps3 = 1.0f;  // white-acceleration spectral density of the CV model
     float gate_chi2 = 11.34f;      // chi-square(3) 99 % Mahalanobis gate
     float init_speed_sigma_mps = 8.0f;
+    // Capture to processing of a detection (exposure, inference, transport, queueing): each
+    // box is placed with the vehicle state of that time, not of its arrival.
+    float latency_s = 0.0f;
     uint8_t confirm_m = 3;  // M hits ...
     uint8_t confirm_n = 5;  // ... in the last N scans confirm a track
 };
@@ -67,6 +70,10 @@ struct LawParams {
     float avoid_closing_max_mps = 2.0f;  // own speed toward the threat is reduced to this
     float min_time_to_go_s = 0.2f;       // urgency saturates here
     float net_distance_m = 1.0f;         // net capture distance
+    // The net's capture zone, half width and half height: the dead zone is also bounded by
+    // them, so a target the image calls centred is still steered into the net.
+    float net_half_width_m = 1.0f;
+    float net_half_height_m = 0.5f;
     float approach_min_mps = 0.8f;
     float approach_max_mps = 4.0f;
 };

@@ -5,6 +5,7 @@ namespace guidance {
 
 Pipeline::Pipeline(const Params& p) noexcept
     : m_profile(p.profile),
+      m_latency_us(static_cast<uint64_t>(p.tracker.latency_s * 1e6f)),
       m_positioning(p.positioning),
       m_lawParams(p.law),
       m_speedMax_mps(p.limits.speed_max_mps),
@@ -13,7 +14,46 @@ Pipeline::Pipeline(const Params& p) noexcept
       m_tracker(p.tracker, p.camera, p.t_r_s),
       m_modes(p) {}
 
-void Pipeline::onFrame(const VehicleState& veh, common::Span<const BoxDetection> boxes) noexcept {
+void Pipeline::remember(const VehicleState& veh) noexcept {
+    if (m_historyCount > 0) {
+        const size_t last = (m_historyNext + kHistory - 1u) % kHistory;
+        if (veh.time_us <= m_history[last].time_us) return;
+    }
+    m_history[m_historyNext] = veh;
+    m_historyNext = (m_historyNext + 1u) % kHistory;
+    if (m_historyCount < kHistory) ++m_historyCount;
+}
+
+VehicleState Pipeline::stateAt(uint64_t time_us, const VehicleState& now) const noexcept {
+    // Interpolate between the two remembered states around time_us (position, velocity
+    // linearly, attitude by slerp); before the oldest, the oldest; after the newest, now.
+    VehicleState after = now;
+    for (size_t k = 0; k < m_historyCount; ++k) {
+        const VehicleState& s = m_history[(m_historyNext + kHistory - 1u - k) % kHistory];
+        if (s.time_us <= time_us) {
+            if (after.time_us <= s.time_us) return s;
+            const float a = static_cast<float>(time_us - s.time_us) /
+                            static_cast<float>(after.time_us - s.time_us);
+            VehicleState v;
+            v.time_us = time_us;
+            v.p_ned_m = s.p_ned_m + (after.p_ned_m - s.p_ned_m) * a;
+            v.v_ned_mps = s.v_ned_mps + (after.v_ned_mps - s.v_ned_mps) * a;
+            v.q_body_to_ned = s.q_body_to_ned.slerp(a, after.q_body_to_ned);
+            return v;
+        }
+        after = s;
+    }
+    return after;
+}
+
+void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetection> boxes) noexcept {
+    // The boxes show the world as it was latency_s ago: place them from where the vehicle
+    // was and how it was turned then (a 90 deg/s yaw is 4.5 deg of bearing in 50 ms).
+    remember(veh_now);
+    const VehicleState veh =
+        m_latency_us > 0 && veh_now.time_us > m_latency_us
+            ? stateAt(veh_now.time_us - m_latency_us, veh_now)
+            : veh_now;
     CameraMeasurement meas[kMaxMeasurementsPerScan];
     size_t n = 0;
     for (const BoxDetection& b : boxes) {
@@ -34,6 +74,7 @@ void Pipeline::onFrame(const VehicleState& veh, common::Span<const BoxDetection>
 
 ModeOutput Pipeline::onTick(const AutopilotState& ap, const VehicleState& veh,
                             CommandResult result) noexcept {
+    remember(veh);
     m_target = m_tracker.primary(veh);
     const bool has_net = m_modes.hasNet();
     const float heading_rad = headingOf(veh.q_body_to_ned);

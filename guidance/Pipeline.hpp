@@ -36,7 +36,15 @@ public:
     uint32_t framesSeen() const noexcept { return m_frames; }
 
 private:
+    static constexpr size_t kHistory = 8;  // vehicle states kept for latency compensation
+    void remember(const VehicleState& veh) noexcept;
+    VehicleState stateAt(uint64_t time_us, const VehicleState& now) const noexcept;
+
     Profile m_profile;
+    uint64_t m_latency_us;
+    VehicleState m_history[kHistory];
+    size_t m_historyCount = 0;
+    size_t m_historyNext = 0;
     PositioningParams m_positioning;
     LawParams m_lawParams;
     float m_speedMax_mps;

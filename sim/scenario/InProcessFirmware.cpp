@@ -38,6 +38,8 @@ public:
         // The simulated enemies tilt about 20 degrees at 10 m/s: their box height is mostly
         // tilt, so the range leans on the width (the span, at the head-on and crossing aspect).
         cfg.guidance.positioning.height_tilt_deg = 15.0f;
+        // The oracle's 50 ms, plus on average half a 20 Hz guidance tick waiting for a frame.
+        cfg.guidance.tracker.latency_s = 0.075f;
         m_app = std::make_unique<fw::App>(fw::AppHal{m_clock, m_link->endA(), m_camera, &m_detections->receiver()}, cfg);
     }
     ~InProcessFirmware() override {
