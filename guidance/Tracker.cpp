@@ -7,6 +7,7 @@ namespace guidance {
 namespace {
 
 constexpr float kUsToS = 1e-6f;
+constexpr uint64_t kLiveUs = 300000;  // updated this recently: the detector still sees it
 constexpr float kBearingOnlyRangeFrac = 0.5f;  // range spread of a clipped-box pseudo-measurement
 
 uint8_t popcount16(uint16_t v) noexcept {
@@ -261,11 +262,21 @@ TargetState Tracker::stateOf(const Track& t, const VehicleState& veh) const noex
 }
 
 TargetState Tracker::primary(const VehicleState& veh) const noexcept {
+    // The nearest confirmed track that the detector still sees; a coasting one only when none
+    // is seen. A duplicate spawned from one noisy box (and then left to coast) is often the
+    // nearer one: picked by range alone it took the vehicle off the real target and, never
+    // fresh, ended the engagement after t_R.
     TargetState best;
+    bool best_live = false;
     for (const Track& t : m_tracks) {
         if (t.status != TrackStatus::kConfirmed) continue;
+        const bool live = veh.time_us < t.last_update_us + kLiveUs;
+        if (best.valid && best_live && !live) continue;
         const TargetState s = stateOf(t, veh);
-        if (!best.valid || s.range_m < best.range_m) best = s;
+        if (!best.valid || (live && !best_live) || s.range_m < best.range_m) {
+            best = s;
+            best_live = live;
+        }
     }
     return best;
 }
