@@ -106,7 +106,8 @@ size_t App::pools(PoolReport (&out)[kPoolCount]) const noexcept {
     out[3] = {"tracks", guidance::kTrackCapacity, m_gnc.pipeline().tracker().confirmedCount(),
               m_gnc.pipeline().tracker().rejectedFull()};
     out[4] = {"frame_buffer", m_frame.capacity, m_frame.bytes(), 0};
-    out[8] = {"inference_arena", sizeof m_arena, m_detect.ready() ? m_detect.engine().arenaBytesNeeded() : 0, 0};
+    out[8] = {"inference_arena", sizeof m_arena,
+              m_detect.ready() ? static_cast<size_t>(m_detect.engine().arenaBytesNeeded()) : size_t{0}, 0};
     out[5] = {"statustext_queue", mavlink_gen::services::StatusTextQueue::kCapacity, m_texts.pending(), m_texts.dropped()};
     const FrameQueue& ap = m_links.txQueue(LinkSet::kAutopilot);
     out[6] = {"tx_autopilot", FrameQueue::kCapacityBytes, ap.highWater(), ap.framesDropped()};
