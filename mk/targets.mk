@@ -89,12 +89,13 @@ budget: deps deps-cross
 	@$(MAKE) --no-print-directory TARGET=host build/host/kestrel
 	@$(MAKE) --no-print-directory TARGET=armhf build/armhf/kestrel
 	@echo "== sections of the onboard binary (bytes)"
-	@printf '%-8s %10s %10s %10s\n' target .text .data .bss
+	@printf '%-8s %10s %10s %10s %10s\n' target .text .rodata .data .bss
 	@for t in host armhf; do \
 	  tool=size; [ $$t = armhf ] && tool=arm-linux-gnueabihf-size; \
-	  $$tool -A build/$$t/kestrel | awk -v t=$$t '$$1==".text"{x=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} \
-	    END{printf "%-8s %10d %10d %10d\n", t, x, d, b}'; \
+	  $$tool -A build/$$t/kestrel | awk -v t=$$t '$$1==".text"{x=$$2} $$1==".rodata"{r=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} \
+	    END{printf "%-8s %10d %10d %10d %10d\n", t, x, r, d, b}'; \
 	done
+	@echo "(.rodata holds the embedded default model; .bss the App: frame buffer, inference arena, queues)"
 	@$(MAKE) --no-print-directory TARGET=host build/host/kestrel-sim
 	@echo "== static pools after the default scenario (firmware in the loop)"
 	@build/host/kestrel-sim --scenario $(RUN_SCENARIO) --out build/budget --no-video --budget | sed -n '/^pool/,$$p'
