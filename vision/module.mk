@@ -29,11 +29,16 @@ CORE_SRCS += $(VISION_SRCS)
 VISION_GEN := $(BUILD)/gen/vision
 VISION_MODEL_BLOB := $(VISION_GEN)/default_model.kmodel
 VISION_MODEL_CPP := $(VISION_GEN)/DefaultModel.cpp
-$(VISION_MODEL_CPP): tools/model/make_random_model.py
+# Its float ONNX twin (same graph, dequantised weights) comes from the same run, for OpenCV DNN
+# (hal/opencv): the two files cannot drift apart.
+VISION_MODEL_ONNX := $(VISION_GEN)/default_model.onnx
+$(VISION_MODEL_CPP): tools/model/make_random_model.py tools/model/onnx_export.py \
+    tools/model/onnx_writer.py
 	@mkdir -p $(@D)
 	@echo "  GEN     $@"
-	@/usr/bin/python3 tools/model/make_random_model.py --blob $(VISION_MODEL_BLOB) --cpp $@
-$(VISION_MODEL_BLOB): $(VISION_MODEL_CPP)
+	@/usr/bin/python3 tools/model/make_random_model.py --blob $(VISION_MODEL_BLOB) --cpp $@ \
+	  --onnx $(VISION_MODEL_ONNX)
+$(VISION_MODEL_BLOB) $(VISION_MODEL_ONNX): $(VISION_MODEL_CPP)
 CORE_SRCS += $(VISION_MODEL_CPP)
 
 TEST_SUITES += vision_tests
@@ -52,6 +57,15 @@ vision_model_tests_PORTABLE := 1
 
 PROGRAMS += kestrel-bench
 kestrel-bench_SRCS := vision/bench/BenchMain.cpp
+ifeq ($(TARGET),host)
+  # On the host the bench also times OpenCV DNN FP32 on the ONNX twin (OpenCvBench.cpp).
+  kestrel-bench_SRCS += vision/bench/OpenCvBench.cpp
+  OPENCV_SRCS += vision/bench/OpenCvBench.cpp
+  $(BUILD)/obj/vision/bench/BenchMain.o: TEST_FLAGS += -DKESTREL_BENCH_OPENCV=1 \
+    -DKESTREL_DEFAULT_ONNX='"$(VISION_MODEL_ONNX)"'
+  kestrel-bench_LDLIBS := -lopencv_dnn -lopencv_core
+  $(BUILD)/kestrel-bench: $(VISION_MODEL_ONNX)
+endif
 
 # fuzz-model: libFuzzer on the blob loader (and on running what it accepts), clang only, run
 # for $(FUZZ_SECONDS) from a small valid seed. Its own recipe: the g++ pattern rule and the

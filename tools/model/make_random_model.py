@@ -6,7 +6,11 @@ model of the real architecture until the trained one lands.
 
 Deterministic: the same --seed gives the same bytes. Standard library only.
 
-  make_random_model.py --blob out.kmodel [--cpp DefaultModel.cpp] [--seed 1] [--summary]
+  make_random_model.py --blob out.kmodel [--cpp DefaultModel.cpp] [--onnx out.onnx] [--seed 1]
+                       [--summary]
+
+--onnx also writes the float ONNX twin of the same graph and weights (onnx_export.py), from the
+same run, so the blob and the ONNX cannot drift apart.
 
 Architecture (input 240 rows x 320 columns x 3, RGB):
   conv 3x3/2 -> inverted residual stages (t, c, n, s) of MobileNetV2 at width 0.5 -> 1x1 to 1280
@@ -20,6 +24,7 @@ of about 25 output steps, ReLU6 tensors use scale 6/255 with zero point -128.
 import argparse
 import hashlib
 import math
+import os
 import random
 import struct
 import sys
@@ -293,6 +298,7 @@ def main(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--blob", required=True)
     p.add_argument("--cpp")
+    p.add_argument("--onnx")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--summary", action="store_true")
     a = p.parse_args(argv)
@@ -302,6 +308,11 @@ def main(argv):
         f.write(blob)
     if a.cpp:
         write_cpp(a.cpp, blob)
+    if a.onnx:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import onnx_export
+        with open(a.onnx, "wb") as f:
+            f.write(onnx_export.export(g, inp, box, score))
     if a.summary:
         weights = sum(len(l.get("weights", b"")) for l in g.layers)
         print(f"layers {len(g.layers)}, tensors {len(g.tensors)}, anchors {len(anchors)}, "
