@@ -5,6 +5,7 @@
 #include "mavlink/Messages.hpp"
 #include "mavlink_gen/Encoder.hpp"
 #include "mavlink_gen/Parser.hpp"
+#include "mavlink_gen/services/Messages.hpp"
 #include "sim/vehicle/Px4Vehicle.hpp"
 
 namespace sim_test {
@@ -70,15 +71,10 @@ public:
         return ack;
     }
     void velocitySetpoint(float vn, float ve, float vd, float yaw, uint8_t frame = 1, uint16_t mask = 0x09C7) {
-        mavlink_gen::SetPositionTargetLocalNed s;
-        s.target_system = 1;
-        s.target_component = 1;
+        // kestrel's own setpoint message, then the frame and mask under test.
+        mavlink_gen::SetPositionTargetLocalNed s = mavlink_gen::services::velocitySetpoint(0, vn, ve, vd, yaw, 1, 1);
         s.coordinate_frame = frame;
         s.type_mask = mask;
-        s.vx = vn;
-        s.vy = ve;
-        s.vz = vd;
-        s.yaw = yaw;
         send(s);
     }
 
