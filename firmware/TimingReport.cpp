@@ -26,6 +26,16 @@ struct Printer {
 
 unsigned long long ull(uint64_t v) noexcept { return static_cast<unsigned long long>(v); }
 
+// One task's measurements in the table's column order; fmt decides console or markdown.
+void printTaskRow(const Printer& p, const char* fmt, const Executive& e, size_t i) noexcept {
+    const TaskRow& r = e.row(i);
+    const TaskStats& s = e.stats(i);
+    p(fmt, r.name, unsigned{r.divisor}, unsigned{r.offset}, static_cast<unsigned>(r.budget_us), ull(s.runs),
+      static_cast<unsigned>(s.runs == 0 ? 0 : s.min_us), static_cast<unsigned>(s.meanUs()),
+      static_cast<unsigned>(s.max_us), ull(s.overruns), ull(s.start_jitter.percentileUs(50)),
+      ull(s.start_jitter.percentileUs(99)), ull(s.start_jitter.maxUs()));
+}
+
 }  // namespace
 
 uint64_t responseTimeUs(const Executive& e, size_t i, bool use_measured) noexcept {
@@ -56,13 +66,7 @@ void writeTimingTable(const Executive& e, LineSink sink, void* context) noexcept
     p("%-11s %4s %3s %8s %9s %6s %6s %6s %8s %7s %7s %7s", "task", "div", "off", "budget_us", "runs",
       "min", "mean", "max", "overruns", "jit_p50", "jit_p99", "jit_max");
     for (size_t i = 0; i < e.taskCount(); ++i) {
-        const TaskRow& r = e.row(i);
-        const TaskStats& s = e.stats(i);
-        p("%-11s %4u %3u %8u %9llu %6u %6u %6u %8llu %7llu %7llu %7llu", r.name, unsigned{r.divisor},
-          unsigned{r.offset}, static_cast<unsigned>(r.budget_us), ull(s.runs),
-          static_cast<unsigned>(s.runs == 0 ? 0 : s.min_us), static_cast<unsigned>(s.meanUs()),
-          static_cast<unsigned>(s.max_us), ull(s.overruns), ull(s.start_jitter.percentileUs(50)),
-          ull(s.start_jitter.percentileUs(99)), ull(s.start_jitter.maxUs()));
+        printTaskRow(p, "%-11s %4u %3u %8u %9llu %6u %6u %6u %8llu %7llu %7llu %7llu", e, i);
     }
     const uint64_t elapsed = e.elapsedUs();
     p("frames=%llu slips=%llu skipped=%llu load=%.1f%% (busy %llu us of %llu us)", ull(e.framesRun()),
@@ -84,13 +88,7 @@ void writeTimingMarkdown(const Executive& e, const char* run_label, LineSink sin
     p("| task | div | off | budget | runs | min | mean | max | overruns | jitter p50 | jitter p99 | jitter max |");
     p("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for (size_t i = 0; i < e.taskCount(); ++i) {
-        const TaskRow& r = e.row(i);
-        const TaskStats& s = e.stats(i);
-        p("| %s | %u | %u | %u | %llu | %u | %u | %u | %llu | %llu | %llu | %llu |", r.name, unsigned{r.divisor},
-          unsigned{r.offset}, static_cast<unsigned>(r.budget_us), ull(s.runs),
-          static_cast<unsigned>(s.runs == 0 ? 0 : s.min_us), static_cast<unsigned>(s.meanUs()),
-          static_cast<unsigned>(s.max_us), ull(s.overruns), ull(s.start_jitter.percentileUs(50)),
-          ull(s.start_jitter.percentileUs(99)), ull(s.start_jitter.maxUs()));
+        printTaskRow(p, "| %s | %u | %u | %u | %llu | %u | %u | %u | %llu | %llu | %llu | %llu |", e, i);
     }
     p("");
     p("Frames run: %llu; frame slips: %llu; frames skipped by slips: %llu.", ull(e.framesRun()),
