@@ -7,13 +7,20 @@ namespace guidance {
 namespace {
 
 constexpr float kHeadOnMiss_m = 0.05f;  // below this the escape side is chosen, not measured
+// A predicted miss this much smaller than the radius is noise at detection ranges (the range
+// rate is the least certain state): the side is then chosen by rule, not by the estimate.
+constexpr float kAmbiguousMissFrac = 0.3f;
+constexpr float kSideFlip_m = 1.0f;  // the latched side swaps only past this much evidence
+constexpr float kHoldMissFactor = 2.0f;  // a held threat is released beyond this x radius
+constexpr float kThreatSigma = 2.0f;     // closing speed judged this many sigma faster
 
 float clampf(float v, float lo, float hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
 
 // Escape direction: away from the predicted closest-approach point, across the line of sight.
-Vec3f escapeDirection(const Vec3f& r_ca, const Vec3f& u_los, float heading_rad) noexcept {
+Vec3f escapeDirection(const Vec3f& r_ca, const Vec3f& u_los, float heading_rad,
+                      float ambiguous_m) noexcept {
     Vec3f d = -(r_ca - u_los * r_ca.dot(u_los));
-    if (d.norm() >= kHeadOnMiss_m) return d.normalized();
+    if (d.norm() >= ambiguous_m && d.norm() >= kHeadOnMiss_m) return d.normalized();
     // Dead head-on: no side is better, so break right (the rule of the air), across the LOS.
     Vec3f right(-u_los.y(), u_los.x(), 0.0f);
     if (right.norm() < 1e-3f) right = Vec3f(-std::sin(heading_rad), std::cos(heading_rad), 0.0f);
@@ -31,6 +38,50 @@ Vec3f prioritiseEscape(const Vec3f& v, const Vec3f& u_los, float budget) noexcep
     const float along_len = along.norm();
     const float room = std::sqrt(budget * budget - across_len * across_len);
     return across + (along_len > room ? along * (room / along_len) : along);
+}
+
+// The encounter as the avoid law judges it: the closing speed taken kThreatSigma standard
+// deviations faster than estimated (the range rate is the filter's least certain state at
+// detection ranges, where a 12 m/s closure first reads as 1-3 m/s), and the time to go and
+// miss that follow. The bearing rate, which the filter knows well, sets the miss.
+struct Approach {
+    float closing_mps;
+    float tca_s;
+    float miss_m;
+    Vec3f r_ca_m;
+};
+
+Approach worstApproach(const TargetState& t, const Vec3f& u) noexcept {
+    Approach a{};
+    const float closing_est = -u.dot(t.v_rel_ned_mps);
+    a.closing_mps = closing_est + kThreatSigma * t.closing_sigma_mps;
+    if (!(a.closing_mps > 0.0f)) return a;
+    const Vec3f v_across = t.v_rel_ned_mps + u * closing_est;
+    a.tca_s = t.range_m / a.closing_mps;
+    a.r_ca_m = v_across * a.tca_s;
+    a.miss_m = a.r_ca_m.norm();
+    return a;
+}
+
+// The escape side for this encounter: chosen once (away from the predicted closest approach,
+// or to the right when the estimate cannot tell), kept across the current LOS, and swapped
+// only when the closest approach is predicted a metre onto the chosen side.
+Vec3f latchedEscape(const TargetState& t, const Vec3f& r_ca, const Vec3f& u, float heading_rad,
+                    const LawParams& p, AvoidMemory* memory) noexcept {
+    const float ambiguous_m = kAmbiguousMissFrac * p.avoid_radius_m;
+    if (memory == nullptr) return escapeDirection(r_ca, u, heading_rad, kHeadOnMiss_m);
+    if (memory->engaged) {
+        Vec3f d = memory->dir_ned - u * memory->dir_ned.dot(u);
+        const float side = r_ca.dot(memory->dir_ned);
+        if (d.norm() > 0.1f && side < kSideFlip_m) {
+            memory->dir_ned = d.normalized();
+            return memory->dir_ned;
+        }
+    }
+    memory->id = t.id;
+    memory->engaged = true;
+    memory->dir_ned = escapeDirection(r_ca, u, heading_rad, ambiguous_m);
+    return memory->dir_ned;
 }
 
 }  // namespace
@@ -86,15 +137,18 @@ LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
 }
 
 LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                   const LawParams& p, float speed_budget_mps) noexcept {
+                   const LawParams& p, float speed_budget_mps, AvoidMemory* memory) noexcept {
     LawOutput out;
     if (!t.valid || !(t.range_m > 1e-3f)) return out;
     out.valid = true;
     out.mode = LawMode::kAvoid;
     out.sp.yaw_rad = azimuthOf(t.r_ned_m);  // keep the threat in the camera
     const Vec3f u = t.r_ned_m / t.range_m;
-    const bool closing = t.r_ned_m.dot(t.v_rel_ned_mps) < 0.0f;
-    if (!closing) {
+    const Approach a = worstApproach(t, u);
+    const bool same = memory != nullptr && memory->engaged && memory->id == t.id;
+    if (memory != nullptr && !same) *memory = AvoidMemory{};
+    if (!(a.closing_mps > 0.0f)) {
+        if (memory != nullptr) *memory = AvoidMemory{};  // passed: the encounter is over
         // Opening: hold the forward speed, stop any sideways or vertical drift.
         const Vec3f fwd(std::cos(heading_rad), std::sin(heading_rad), 0.0f);
         out.sp.v_ned_mps = fwd * v_own_ned_mps.dot(fwd);
@@ -104,18 +158,18 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     // toward the threat, and add what the miss distance still lacks.
     Vec3f v = v_own_ned_mps;
     const float toward = v.dot(u);
-    out.threat = t.tca_s <= p.avoid_horizon_s && t.miss_m < p.avoid_radius_m;
+    out.threat = (a.tca_s <= p.avoid_horizon_s && a.miss_m < p.avoid_radius_m) ||
+                 (same && a.miss_m < kHoldMissFactor * p.avoid_radius_m);
     if (!out.threat) {
         out.sp.v_ned_mps = v;
         return out;
     }
     if (toward > p.avoid_closing_max_mps) v -= u * (toward - p.avoid_closing_max_mps);
-    const Vec3f r_ca = t.r_ned_m + t.v_rel_ned_mps * t.tca_s;
-    const Vec3f dir = escapeDirection(r_ca, u, heading_rad);
-    const float t_go = t.tca_s > p.min_time_to_go_s ? t.tca_s : p.min_time_to_go_s;
+    const Vec3f dir = latchedEscape(t, a.r_ca_m, u, heading_rad, p, memory);
+    const float t_go = a.tca_s > p.min_time_to_go_s ? a.tca_s : p.min_time_to_go_s;
     // Velocity change across the LOS that opens the miss to avoid_radius by t_go; k1 and k2
     // scale its horizontal and vertical parts (urgency grows as t_go shrinks).
-    const float dv = (p.avoid_radius_m - t.miss_m) / t_go;
+    const float dv = (p.avoid_radius_m - a.miss_m) / t_go;
     v += Vec3f(p.k1 * dv * dir.x(), p.k1 * dv * dir.y(), p.k2 * dv * dir.z());
     out.sp.v_ned_mps = prioritiseEscape(v, u, speed_budget_mps);
     return out;
@@ -157,9 +211,10 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
 }
 
 LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                       bool has_net, const LawParams& p, float speed_budget_mps) noexcept {
+                       bool has_net, const LawParams& p, float speed_budget_mps,
+                       AvoidMemory* memory) noexcept {
     return has_net ? trackLaw(t, heading_rad, p)
-                   : avoidLaw(t, v_own_ned_mps, heading_rad, p, speed_budget_mps);
+                   : avoidLaw(t, v_own_ned_mps, heading_rad, p, speed_budget_mps, memory);
 }
 
 }  // namespace guidance

@@ -39,11 +39,23 @@ struct LawOutput {
 LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
                    const LawParams& p) noexcept;
 
+// What the avoid law keeps from one step to the next for the threat it is escaping: the side
+// it chose (so a noisy miss vector does not swap sides every step) and that it is a threat.
+struct AvoidMemory {
+    uint16_t id = 0;
+    bool engaged = false;
+    Vec3f dir_ned = Vec3f::Zero();
+};
+
 // Avoid: escape velocity out of the collision cone, away from the predicted closest-approach
 // point, scaled by urgency; forward speed held, closing speed capped. speed_budget_mps (the
 // speed limit) is spent on the escape first: the closing speed gives way, not the escape.
+// With memory (kept by the caller per encounter), the threat is held while it still closes
+// and its predicted miss stays under twice the radius, and the escape keeps its side unless
+// the predicted closest approach moves a metre onto that side.
 LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                   const LawParams& p, float speed_budget_mps) noexcept;
+                   const LawParams& p, float speed_budget_mps,
+                   AvoidMemory* memory = nullptr) noexcept;
 
 // Track: parallel navigation toward the target with an approach speed scheduled on range down
 // to the net distance; the central S_x x S_y box suppresses lateral/vertical corrections.
@@ -51,6 +63,7 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
 
 // The corrected profile's dispatcher: has_net -> track, no net -> avoid.
 LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                       bool has_net, const LawParams& p, float speed_budget_mps) noexcept;
+                       bool has_net, const LawParams& p, float speed_budget_mps,
+                       AvoidMemory* memory = nullptr) noexcept;
 
 }  // namespace guidance

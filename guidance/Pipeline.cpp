@@ -85,7 +85,7 @@ ModeOutput Pipeline::onTick(const AutopilotState& ap, const VehicleState& veh,
                     : LawOutput{};
     } else {
         m_law = correctedLaw(m_target, veh.v_ned_mps, heading_rad, has_net, m_lawParams,
-                             m_speedMax_mps);
+                             m_speedMax_mps, &m_avoid);
     }
     ModeInput in;
     in.time_us = veh.time_us;

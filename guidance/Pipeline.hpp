@@ -53,6 +53,7 @@ private:
     Tracker m_tracker;
     ModeManager m_modes;
     LawOutput m_law;
+    AvoidMemory m_avoid;
     TargetState m_target;
     uint16_t m_lastFreshId = 0;
     bool m_freshSinceTick = false;

@@ -7,6 +7,7 @@ namespace guidance {
 namespace {
 
 constexpr float kUsToS = 1e-6f;
+constexpr float kSameBearingCos = 0.99939f;  // cos(2 deg): one target's bearing, frame to frame
 constexpr uint64_t kLiveUs = 300000;  // updated this recently: the detector still sees it
 constexpr float kBearingOnlyRangeFrac = 0.5f;  // range spread of a clipped-box pseudo-measurement
 
@@ -170,6 +171,42 @@ void Tracker::associate(const VehicleState& veh, common::Span<const CameraMeasur
     }
 }
 
+void Tracker::associateByBearing(const VehicleState& veh, common::Span<const CameraMeasurement> meas,
+                                 bool (&used)[kMaxMeasurementsPerScan]) noexcept {
+    // A box outside every gate but on the bearing of a track that got no box this scan is that
+    // track's target with a wild range (1 px on a 5 px box is 20 %), not a second target: two
+    // targets within a degree or two are rare, a duplicate track from range noise is not. It
+    // updates the track with its noise inflated to the gate's edge (a robust update), instead
+    // of starting a rival track that takes over as the primary and splits the encounter.
+    const Mat3f r_nb = veh.q_body_to_ned.toRotationMatrix();
+    const Vec3f cam_ned = veh.p_ned_m + r_nb * m_camOffsetBody;
+    const size_t n = meas.size() < kMaxMeasurementsPerScan ? meas.size() : kMaxMeasurementsPerScan;
+    for (size_t j = 0; j < n; ++j) {
+        if (used[j] || !meas[j].valid || !meas[j].range_valid) continue;
+        Vec3f z;
+        Mat3f r;
+        measurementToNed(meas[j], veh, z, r);
+        const Vec3f ray = (z - cam_ned).normalized();
+        for (Track& t : m_tracks) {
+            if (t.status == TrackStatus::kFree || t.updated_last_scan) continue;
+            const Vec3f to_track = t.x.head<3>() - cam_ned;
+            const float dist = to_track.norm();
+            if (!(dist > 0.1f) || ray.dot(to_track / dist) < kSameBearingCos) continue;
+            (void)noiseAtPredictedRange(t, veh, z, r);
+            float d2 = 0.0f;
+            if (!mahalanobis(t, z, r, d2)) continue;
+            if (d2 > m_p.gate_chi2) r *= d2 / m_p.gate_chi2;
+            update(t, z, r);
+            t.last_update_us = veh.time_us;
+            t.updated_last_scan = true;
+            t.history = static_cast<uint16_t>(t.history | 1u);
+            t.last_meas = meas[j];
+            used[j] = true;
+            break;
+        }
+    }
+}
+
 void Tracker::spawn(const VehicleState& veh, const CameraMeasurement& m) noexcept {
     for (Track& t : m_tracks) {
         if (t.status != TrackStatus::kFree) continue;
@@ -226,6 +263,7 @@ void Tracker::step(const VehicleState& veh, common::Span<const CameraMeasurement
     }
     bool used[kMaxMeasurementsPerScan] = {};
     associate(veh, meas, used);
+    associateByBearing(veh, meas, used);
     const size_t n = meas.size() < kMaxMeasurementsPerScan ? meas.size() : kMaxMeasurementsPerScan;
     for (size_t j = 0; j < n; ++j) {
         if (used[j] || !meas[j].valid) continue;
@@ -257,6 +295,11 @@ TargetState Tracker::stateOf(const Track& t, const VehicleState& veh) const noex
     s.v_rel_ned_mps = s.v_target_ned_mps - veh.v_ned_mps;
     s.range_m = s.r_ned_m.norm();
     closestApproach(s.r_ned_m, s.v_rel_ned_mps, s.tca_s, s.miss_m);
+    if (s.range_m > 1e-3f) {
+        const Vec3f u = s.r_ned_m / s.range_m;
+        const float var = u.dot(pred.p.block<3, 3>(3, 3) * u);
+        s.closing_sigma_mps = var > 0.0f ? std::sqrt(var) : 0.0f;
+    }
     s.last_meas = t.last_meas;
     return s;
 }

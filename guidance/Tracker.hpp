@@ -47,6 +47,9 @@ struct TargetState {
     float range_m = 0.0f;
     float tca_s = 0.0f;   // time to closest approach, 0 when opening
     float miss_m = 0.0f;  // predicted miss distance
+    // 1-sigma of the closing speed (velocity along the LOS): at 30 m a stadiametric range is
+    // 30 % noise and the range rate the least certain state of the filter.
+    float closing_sigma_mps = 0.0f;
     CameraMeasurement last_meas;
 };
 
@@ -81,6 +84,8 @@ private:
     void predict(Track& t, uint64_t time_us) const noexcept;
     void update(Track& t, const Vec3f& z, const Mat3f& r) const noexcept;
     bool mahalanobis(const Track& t, const Vec3f& z, const Mat3f& r, float& d2) const noexcept;
+    void associateByBearing(const VehicleState& veh, common::Span<const CameraMeasurement> meas,
+                            bool (&used)[kMaxMeasurementsPerScan]) noexcept;
     void associate(const VehicleState& veh, common::Span<const CameraMeasurement> meas,
                    bool (&used)[kMaxMeasurementsPerScan]) noexcept;
     void spawn(const VehicleState& veh, const CameraMeasurement& m) noexcept;
