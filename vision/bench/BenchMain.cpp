@@ -1,12 +1,17 @@
 // SPDX-License-Identifier: MIT
-// kestrel-bench: latency of the int8 engine on the default model, per kernel set this machine
-// runs. Median and p90 over --runs timed inferences after --warmup untimed ones; MACs per frame
-// and the GMAC/s they imply. Compared with OpenCV DNN only once the ONNX export exists.
+// kestrel-bench: latency of the int8 engine on the default model (or --model FILE), per kernel
+// set this machine runs. Median and p90 over --runs timed inferences after --warmup untimed
+// ones; MACs per frame and the GMAC/s they imply. On the host, also OpenCV DNN FP32 on the
+// model's ONNX twin with the same input, and a last line for scripts:
+//   bench: int8_ms=<best set median> opencv_ms=<median> ratio=<opencv_ms / int8_ms>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 
 #include "vision/DefaultModel.hpp"
@@ -15,6 +20,9 @@
 #include "vision/Preprocess.hpp"
 #include "vision/SsdDecoder.hpp"
 #include "vision/kernels/Reference.hpp"
+#ifdef KESTREL_BENCH_OPENCV
+#include "vision/bench/OpenCvBench.hpp"
+#endif
 
 namespace {
 
@@ -30,18 +38,22 @@ double runOnceMs() {
     return std::chrono::duration<double, std::milli>(t1 - t0).count();
 }
 
-int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup) {
+void fillInput() {
+    uint32_t seed = 1;
+    for (int8_t& q : g_engine.input()) {
+        seed = seed * 1664525u + 1013904223u;
+        q = static_cast<int8_t>(static_cast<int32_t>(seed >> 24) - 128);
+    }
+}
+
+int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup, double* median_ms) {
     vision::ErrorText error;
     if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes), set, error) !=
         common::Status::kOk) {
         std::fprintf(stderr, "kestrel-bench: %s\n", error.text());
         return 1;
     }
-    uint32_t seed = 1;
-    for (int8_t& q : g_engine.input()) {
-        seed = seed * 1664525u + 1013904223u;
-        q = static_cast<int8_t>(static_cast<int32_t>(seed >> 24) - 128);
-    }
+    fillInput();
     for (int i = 0; i < warmup; ++i) runOnceMs();
     std::vector<double> ms;
     for (int i = 0; i < runs; ++i) ms.push_back(runOnceMs());
@@ -54,6 +66,7 @@ int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup) {
                 set.name, median, p90, gmacs, runs,
                 static_cast<unsigned long long>(g_engine.arenaBytesNeeded()),
                 g_engine.packedWeightBytes());
+    *median_ms = median;
     return 0;
 }
 
@@ -129,25 +142,88 @@ void profileLayers(const vision::kernels::KernelSet& set, int runs) {
     std::printf("\n");
 }
 
+// A model blob from a file, 4-byte aligned as the loader wants; empty if unreadable.
+std::vector<uint32_t> readBlob(const char* path, size_t& bytes) {
+    std::ifstream f(path, std::ios::binary);
+    const std::string data((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    bytes = f ? data.size() : 0;
+    std::vector<uint32_t> words((bytes + 3) / 4);
+    if (bytes > 0) std::memcpy(words.data(), data.data(), bytes);
+    return words;
+}
+
+#ifdef KESTREL_BENCH_OPENCV
+// Same input as the int8 sets (fillInput), dequantised for OpenCV; prints the result lines.
+int benchOpenCv(const std::string& onnx, int threads, int runs, int warmup, double int8_ms) {
+    vision::ErrorText error;
+    if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes),
+                      vision::kernels::referenceKernels(), error) != common::Status::kOk)
+        return 1;
+    fillInput();
+    vision::bench::Latency cv;
+    if (!vision::bench::timeOpenCvDnn(onnx.c_str(), g_engine.input().data(), g_engine.inputInfo(),
+                                      threads, runs, warmup, cv))
+        return 1;
+    const double gmacs = static_cast<double>(g_model.macs) / (cv.median_ms * 1e6);
+    std::printf("%-12s median %8.2f ms   p90 %8.2f ms   %6.2f GMAC/s   (%d runs, %d thread%s; %s)\n",
+                "opencv-fp32", cv.median_ms, cv.p90_ms, gmacs, runs, threads, threads == 1 ? "" : "s",
+                onnx.c_str());
+    std::printf("bench: int8_ms=%.3f opencv_ms=%.3f ratio=%.3f\n", int8_ms, cv.median_ms,
+                cv.median_ms / int8_ms);
+    return 0;
+}
+#endif
+
+const char* kUsage =
+    "usage: kestrel-bench [--model FILE.kmodel] [--onnx FILE.onnx] [--threads N] [--runs N]\n"
+    "                     [--warmup N] [--set NAME] [--layers]\n"
+    "  --model   blob to time (default: the embedded model); its ONNX twin defaults to the same\n"
+    "            name with .onnx (for the embedded model, the build's generated one)\n"
+    "  --threads threads OpenCV DNN may use (default 1; the int8 engine always runs on one)\n";
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    int runs = 200, warmup = 10;
+    int runs = 200, warmup = 10, threads = 1;
     bool layers = false;
     const char* only = nullptr;
+    const char* model_path = nullptr;
+    std::string onnx;
+#ifdef KESTREL_DEFAULT_ONNX
+    onnx = KESTREL_DEFAULT_ONNX;
+#endif
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
         else if (!std::strcmp(argv[i], "--warmup") && i + 1 < argc) warmup = std::atoi(argv[++i]);
         else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) only = argv[++i];
         else if (!std::strcmp(argv[i], "--layers")) layers = true;
+        else if (!std::strcmp(argv[i], "--model") && i + 1 < argc) model_path = argv[++i];
+        else if (!std::strcmp(argv[i], "--onnx") && i + 1 < argc) onnx = argv[++i];
+        else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::max(1, std::atoi(argv[++i]));
         else {
-            std::fprintf(stderr, "usage: kestrel-bench [--runs N] [--warmup N] [--set NAME] [--layers]\n");
+            std::fputs(kUsage, stderr);
             return 2;
         }
     }
     vision::ErrorText error;
-    if (vision::loadModel(vision::defaultModelBlob(), g_model, error) != common::Status::kOk) {
-        std::fprintf(stderr, "kestrel-bench: default model: %s\n", error.text());
+    size_t blob_bytes = vision::defaultModelBlob().size();
+    std::vector<uint32_t> file_blob;
+    common::ConstByteSpan blob = vision::defaultModelBlob();
+    if (model_path != nullptr) {
+        file_blob = readBlob(model_path, blob_bytes);
+        if (blob_bytes == 0) {
+            std::fprintf(stderr, "kestrel-bench: cannot read %s\n", model_path);
+            return 1;
+        }
+        blob = common::ConstByteSpan(reinterpret_cast<const uint8_t*>(file_blob.data()), blob_bytes);
+        const std::string m = model_path;
+        const size_t dot = m.rfind('.');
+        bool onnx_given = false;
+        for (int i = 1; i < argc; ++i) onnx_given |= !std::strcmp(argv[i], "--onnx");
+        if (!onnx_given) onnx = (dot == std::string::npos ? m : m.substr(0, dot)) + ".onnx";
+    }
+    if (vision::loadModel(blob, g_model, error) != common::Status::kOk) {
+        std::fprintf(stderr, "kestrel-bench: %s: %s\n", model_path ? model_path : "default model", error.text());
         return 1;
     }
     if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes),
@@ -155,21 +231,30 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "kestrel-bench: %s\n", error.text());
         return 1;
     }
-    std::printf("model: default (random weights), %u layers, %u anchors, %.1f MMAC/frame\n",
-                g_model.numLayers, g_model.numAnchors, static_cast<double>(g_model.macs) / 1e6);
+    std::printf("model: %s, %u layers, %u anchors, %.1f MMAC/frame\n",
+                model_path ? model_path : "default (random weights)", g_model.numLayers,
+                g_model.numAnchors, static_cast<double>(g_model.macs) / 1e6);
     std::printf("memory: activations %llu B + weights blob %zu B; best set here: %s\n",
-                static_cast<unsigned long long>(g_engine.arenaBytesNeeded()), vision::defaultModelBlob().size(),
+                static_cast<unsigned long long>(g_engine.arenaBytesNeeded()), blob_bytes,
                 vision::kernels::bestKernels().name);
     std::printf("timing: one thread, whole inference (runToEnd), std::chrono::steady_clock\n");
     const vision::kernels::KernelSet* sets[4];
     const size_t n = vision::kernels::availableKernels(sets, 4);
     int rc = 0;
+    double best_ms = 0.0;  // int8 side of the ratio: the set the firmware runs (or --set's)
     for (size_t i = 0; i < n; ++i)
         if (only == nullptr || !std::strcmp(only, sets[i]->name)) {
-            rc |= benchSet(*sets[i], runs, warmup);
+            double ms = 0.0;
+            rc |= benchSet(*sets[i], runs, warmup, &ms);
+            if (only != nullptr || sets[i] == &vision::kernels::bestKernels()) best_ms = ms;
             if (layers) profileLayers(*sets[i], 5);
         }
     if (only == nullptr) rc |= benchPipeline(runs, warmup);
-    std::printf("OpenCV DNN comparison: not measured (needs the ONNX export of the model)\n");
+#ifdef KESTREL_BENCH_OPENCV
+    rc |= benchOpenCv(onnx, threads, runs, warmup, best_ms);
+#else
+    (void)threads;
+    std::printf("OpenCV DNN comparison: not measured (no OpenCV in this build)\n");
+#endif
     return rc;
 }
