@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "sim/scenario/DatasetDump.hpp"
 #include "sim/scenario/Simulation.hpp"
 
 namespace {
@@ -12,6 +13,7 @@ namespace {
 const char kUsage[] =
     "usage: kestrel-sim --scenario FILE --out DIR [options]\n"
     "       kestrel-sim --suite DIR --out DIR [options]\n"
+    "       kestrel-sim --dump-dataset N --out DIR [--seed N]   synthetic training images + YOLO labels\n"
     "  --seed N                 override the scenario's seed\n"
     "  --detector oracle        detections from ground truth with the scenario's noise (default)\n"
     "  --profile paper|corrected  the guidance profile the firmware runs (default corrected)\n"
@@ -49,6 +51,7 @@ void printHeader() {
 
 int main(int argc, char** argv) {
     std::string scenario_file, suite_dir;
+    long dataset_count = 0;
     sim::scenario::RunOptions opt;
     opt.quiet = true;
     for (int i = 1; i < argc; ++i) {
@@ -61,6 +64,11 @@ int main(int argc, char** argv) {
         if (a == "--help" || a == "-h") {
             std::fputs(kUsage, stdout);
             return 0;
+        } else if (a == "--dump-dataset") {
+            const char* v = value(a.c_str());
+            char* end = nullptr;
+            dataset_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
+            if (v == nullptr || *end != '\0' || dataset_count <= 0 || dataset_count > 10000000) return usage("bad image count", v ? v : "");
         } else if (a == "--scenario" || a == "--suite" || a == "--out" || a == "--seed" || a == "--detector" ||
                    a == "--profile" || a == "--video-fps") {
             const char* v = value(a.c_str());
@@ -97,8 +105,22 @@ int main(int argc, char** argv) {
             return usage("unknown option", a.c_str());
         }
     }
-    if (scenario_file.empty() == suite_dir.empty()) return usage("give exactly one of --scenario or --suite", "");
     if (opt.out_dir.empty()) return usage("--out DIR is required", "");
+    if (dataset_count > 0) {
+        sim::scenario::DatasetOptions d;
+        d.out_dir = opt.out_dir;
+        d.count = static_cast<uint32_t>(dataset_count);
+        d.seed = opt.seed_given ? opt.seed : 1;
+        const auto sum = sim::scenario::dumpDataset(d);
+        if (!sum.ok) {
+            std::fprintf(stderr, "kestrel-sim: %s\n", sum.error.c_str());
+            return 2;
+        }
+        std::printf("dataset: %u images in %s (%u with an enemy, %u boxes, %u with birds, %u with no drone)\n", sum.images,
+                    d.out_dir.c_str(), sum.with_enemy, sum.boxes, sum.with_birds, sum.empty);
+        return 0;
+    }
+    if (scenario_file.empty() == suite_dir.empty()) return usage("give exactly one of --scenario, --suite or --dump-dataset", "");
 
     std::vector<std::string> files = suite_dir.empty() ? std::vector<std::string>{scenario_file}
                                                        : sim::scenario::listScenarioFiles(suite_dir);

@@ -4,7 +4,7 @@ ifeq ($(TARGET),host)
 SIM_SRCS += sim/scenario/ScenarioLoader.cpp sim/scenario/WorldBuilder.cpp sim/scenario/GroundTruth.cpp \
   sim/scenario/Oracle.cpp sim/scenario/Metrics.cpp sim/scenario/Recorder.cpp sim/scenario/Expectations.cpp \
   sim/scenario/TrajectoryPlot.cpp sim/scenario/VideoRecorder.cpp sim/scenario/Simulation.cpp \
-  sim/scenario/InProcessFirmware.cpp sim/scenario/RealtimeFirmware.cpp
+  sim/scenario/InProcessFirmware.cpp sim/scenario/RealtimeFirmware.cpp sim/scenario/DatasetDump.cpp
 
 PROGRAMS += kestrel-sim
 kestrel-sim_SIM := 1

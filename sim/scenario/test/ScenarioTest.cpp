@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "sim/scenario/DatasetDump.hpp"
 #include "sim/scenario/Scenario.hpp"
 #include "sim/scenario/Simulation.hpp"
 // CppUTest last: its leak-detector macros must not see the standard headers.
@@ -112,4 +113,49 @@ TEST(Lockstep, TlogIsTimestampedFramesAndTheFirmwareReallyFlew) {
     DOUBLES_EQUAL(20.0, r.metrics.setpoint_rate_hz, 1.5);
     CHECK(r.metrics.return_to_mission_s > 0);
     CHECK(r.metrics.max_commanded_speed_mps <= 5.0 + 1e-3);
+}
+
+TEST_GROUP(DatasetDump){};
+
+TEST(DatasetDump, ImagesLabelsAndSplitsAreWrittenAndRepeatable) {
+    std::system("rm -rf build/host/test-out/ds_a build/host/test-out/ds_b && mkdir -p build/host/test-out");
+    sim::scenario::DatasetOptions o;
+    o.count = 25;
+    o.seed = 5;
+    o.width_px = 320;
+    o.height_px = 240;
+    o.out_dir = "build/host/test-out/ds_a";
+    const auto a = sim::scenario::dumpDataset(o);
+    CHECK_TEXT(a.ok, a.error.c_str());
+    LONGS_EQUAL(25, a.images);
+    CHECK(a.with_enemy > 10);
+    CHECK(a.empty >= 1);
+    // Every label line is "0 cx cy w h" with normalised values inside the image.
+    for (int i = 0; i < 25; ++i) {
+        char path[96];
+        std::snprintf(path, sizeof path, "build/host/test-out/ds_a/labels/%06d.txt", i);
+        std::ifstream f(path);
+        CHECK_TEXT(f.good(), path);
+        int cls = -1;
+        float cx = 0, cy = 0, w = 0, h = 0;
+        while (f >> cls >> cx >> cy >> w >> h) {
+            LONGS_EQUAL(0, cls);
+            CHECK(cx >= 0 && cx <= 1 && cy >= 0 && cy <= 1 && w > 0 && w <= 1 && h > 0 && h <= 1);
+        }
+    }
+    // 64 / 16 / 20
+    auto lines = [](const char* p) {
+        std::ifstream f(p);
+        int n = 0;
+        std::string l;
+        while (std::getline(f, l)) ++n;
+        return n;
+    };
+    LONGS_EQUAL(16, lines("build/host/test-out/ds_a/train.txt"));
+    LONGS_EQUAL(4, lines("build/host/test-out/ds_a/val.txt"));
+    LONGS_EQUAL(5, lines("build/host/test-out/ds_a/test.txt"));
+    o.out_dir = "build/host/test-out/ds_b";
+    CHECK(sim::scenario::dumpDataset(o).ok);
+    CHECK(slurp("build/host/test-out/ds_a/images/000007.jpg") == slurp("build/host/test-out/ds_b/images/000007.jpg"));
+    CHECK(slurp("build/host/test-out/ds_a/labels/000007.txt") == slurp("build/host/test-out/ds_b/labels/000007.txt"));
 }

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+#include "sim/scenario/DatasetDump.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <random>
+#include <sys/stat.h>
+#include <vector>
+
+#include "sim/render/Renderer.hpp"
+#include "sim/render/YoloLabel.hpp"
+#include "sim/world/Frames.hpp"
+#include "sim/world/World.hpp"
+
+namespace sim::scenario {
+namespace {
+
+constexpr float kDeg = 3.14159265358979f / 180.0f;
+
+bool makeDir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
+
+world::SizeClass sizeClassOf(int i) {
+    return i == 0 ? world::SizeClass::kSmall : (i == 1 ? world::SizeClass::kMedium : world::SizeClass::kLarge);
+}
+
+// One random scene: the camera's pose and what is in front of it.
+struct Scene {
+    world::CameraPose pose;
+    world::World world;
+    bool has_birds = false;
+};
+
+Scene drawScene(std::mt19937& rng, const render::CameraModel& cam) {
+    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
+    Scene s;
+    const Eigen::Vector3f p(uni(-200, 200), uni(-200, 200), -uni(5.0f, 60.0f));
+    const Eigen::Quaternionf q = world::quatFromEuler(uni(-15, 15) * kDeg, uni(-12, 12) * kDeg, uni(-180, 180) * kDeg);
+    s.pose = world::cameraPoseFromVehicle(p, q, uni(-10, 15) * kDeg,
+                                          Eigen::Vector3f(uni(-0.4f, 0.4f), uni(-0.4f, 0.4f), uni(-0.6f, 0.6f)));
+    const float r = u01(rng);
+    const int enemies = r < 0.10f ? 0 : (r < 0.88f ? 1 : 2);
+    for (int k = 0; k < enemies; ++k) {
+        // Range log-uniform over 1-40 m; any pixel of the frame (a margin lets boxes clip).
+        const float range = std::exp(uni(std::log(1.0f), std::log(40.0f)));
+        const float u = uni(-0.05f, 1.05f) * static_cast<float>(cam.width_px);
+        const float v = uni(-0.05f, 1.05f) * static_cast<float>(cam.height_px);
+        Eigen::Vector3f at = cam.pointAt(s.pose, u, v, range);
+        if (at.z() > -0.3f) at.z() = -0.3f;  // never below the ground
+        world::EnemyUav e(sizeClassOf(static_cast<int>(u01(rng) * 3.0f) % 3), world::Trajectory::hover(at));
+        e.has_fixed_attitude = true;
+        e.fixed_q_body_to_ned = world::quatFromEuler(uni(-30, 30) * kDeg, uni(-30, 30) * kDeg, uni(-180, 180) * kDeg);
+        const float grey = uni(0.05f, 0.6f);
+        e.body_rgb = Eigen::Vector3f(grey, grey * uni(0.9f, 1.1f), grey * uni(0.9f, 1.15f)).cwiseMin(1.0f);
+        s.world.enemies.push_back(e);
+    }
+    if (u01(rng) < 0.3f) {
+        s.has_birds = true;
+        const Eigen::Vector3f ahead = cam.pointAt(s.pose, uni(0.2f, 0.8f) * static_cast<float>(cam.width_px),
+                                                  uni(0.2f, 0.8f) * static_cast<float>(cam.height_px), uni(8, 60));
+        s.world.addBirds(static_cast<uint32_t>(rng()), 1 + static_cast<int>(u01(rng) * 3.0f), ahead, 15.0f);
+    }
+    return s;
+}
+
+bool writeLines(const std::string& path, const std::vector<std::string>& lines) {
+    FILE* f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) return false;
+    for (const auto& l : lines) std::fprintf(f, "%s\n", l.c_str());
+    return std::fclose(f) == 0;
+}
+
+}  // namespace
+
+DatasetSummary dumpDataset(const DatasetOptions& o) {
+    DatasetSummary sum;
+    if (!makeDir(o.out_dir) || !makeDir(o.out_dir + "/images") || !makeDir(o.out_dir + "/labels")) {
+        sum.error = "cannot create " + o.out_dir + "/images and /labels";
+        return sum;
+    }
+    const render::CameraModel cam = render::CameraModel::piCameraV2(o.width_px, o.height_px);
+    std::mt19937 rng(o.seed);
+    std::unique_ptr<render::Renderer> renderer;
+    std::vector<std::string> train, val, test;
+    std::vector<render::GroundTruth> truth;
+    cv::Mat bgr;
+    const std::vector<int> jpeg = {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality};
+    for (uint32_t i = 0; i < o.count; ++i) {
+        if (i % o.frames_per_look == 0) {
+            renderer = std::make_unique<render::Renderer>(cam, render::Appearance::randomised(o.seed * 7919u + i));
+        }
+        Scene s = drawScene(rng, cam);
+        renderer->render(s.pose, s.world, 1.0, bgr, truth);
+        char name[32];
+        std::snprintf(name, sizeof name, "%06u", static_cast<unsigned>(i));
+        const std::string image = o.out_dir + "/images/" + name + ".jpg";
+        if (!cv::imwrite(image, bgr, jpeg)) {
+            sum.error = "cannot write " + image;
+            return sum;
+        }
+        std::vector<std::string> labels;
+        for (const auto& g : truth) {
+            if (g.kind != render::GroundTruth::Kind::kEnemy) continue;
+            const std::string line = render::yoloLine(g, cam, 0);
+            if (!line.empty()) labels.push_back(line);
+        }
+        if (!writeLines(o.out_dir + "/labels/" + name + ".txt", labels)) {
+            sum.error = std::string("cannot write the label of ") + name;
+            return sum;
+        }
+        ++sum.images;
+        sum.boxes += static_cast<uint32_t>(labels.size());
+        if (!labels.empty()) ++sum.with_enemy;
+        else ++sum.empty;
+        if (s.has_birds) ++sum.with_birds;
+        // 64 / 16 / 20, interleaved so every split sees every look.
+        const uint32_t slot = i % 25;
+        (slot < 16 ? train : (slot < 20 ? val : test)).push_back("images/" + std::string(name) + ".jpg");
+        if ((i + 1) % 500 == 0 || i + 1 == o.count) {
+            std::fprintf(stderr, "\rdataset: %u/%u images", i + 1, o.count);
+            std::fflush(stderr);
+        }
+    }
+    std::fprintf(stderr, "\n");
+    const bool lists = writeLines(o.out_dir + "/train.txt", train) && writeLines(o.out_dir + "/val.txt", val) &&
+                       writeLines(o.out_dir + "/test.txt", test) &&
+                       writeLines(o.out_dir + "/dataset.yaml",
+                                  {"# kestrel synthetic drone dataset (kestrel-sim --dump-dataset)", "path: .",
+                                   "train: train.txt", "val: val.txt", "test: test.txt", "names:", "  0: drone"});
+    if (!lists) {
+        sum.error = "cannot write the split lists in " + o.out_dir;
+        return sum;
+    }
+    sum.ok = true;
+    return sum;
+}
+
+}  // namespace sim::scenario

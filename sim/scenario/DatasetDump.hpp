@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace sim::scenario {
+
+struct DatasetOptions {
+    std::string out_dir;
+    uint32_t count = 20000;
+    uint32_t seed = 1;
+    int width_px = 640;
+    int height_px = 480;
+    int jpeg_quality = 92;
+    uint32_t frames_per_look = 40;  // a new random sky/ground/light/effects every this many images
+};
+
+struct DatasetSummary {
+    uint32_t images = 0;
+    uint32_t with_enemy = 0;
+    uint32_t boxes = 0;
+    uint32_t with_birds = 0;
+    uint32_t empty = 0;
+    bool ok = false;
+    std::string error;
+};
+
+// Synthetic training data from the simulator's renderer: DIR/images/NNNNNN.jpg with YOLO
+// labels in DIR/labels/NNNNNN.txt (class 0 = drone; birds are negatives with no label), the
+// 64/16/20 train/val/test split as DIR/{train,val,test}.txt, and DIR/dataset.yaml. Each image
+// draws a camera pose (altitude 5-60 m, pitch, roll, any heading), zero to two enemies of any
+// size class at 1-40 m (log-uniform), any bearing in view and any attitude, birds in some, and
+// empty frames. Deterministic from the seed.
+DatasetSummary dumpDataset(const DatasetOptions& options);
+
+}  // namespace sim::scenario
