@@ -167,9 +167,12 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     if (toward > p.avoid_closing_max_mps) v -= u * (toward - p.avoid_closing_max_mps);
     const Vec3f dir = latchedEscape(t, a.r_ca_m, u, heading_rad, p, memory);
     const float t_go = a.tca_s > p.min_time_to_go_s ? a.tca_s : p.min_time_to_go_s;
-    // Velocity change across the LOS that opens the miss to avoid_radius by t_go; k1 and k2
-    // scale its horizontal and vertical parts (urgency grows as t_go shrinks).
-    const float dv = (p.avoid_radius_m - a.miss_m) / t_go;
+    // Velocity change along the escape that puts the closest approach avoid_radius onto the
+    // far side by t_go; k1 and k2 scale its horizontal and vertical parts (urgency grows as
+    // t_go shrinks). Only the miss along the escape counts: the part across it is mostly the
+    // filter's velocity noise (1 m/s for 3 s reads as a 3 m miss), not separation gained.
+    const float s_away = -a.r_ca_m.dot(dir);
+    const float dv = s_away < p.avoid_radius_m ? (p.avoid_radius_m - s_away) / t_go : 0.0f;
     v += Vec3f(p.k1 * dv * dir.x(), p.k1 * dv * dir.y(), p.k2 * dv * dir.z());
     out.sp.v_ned_mps = prioritiseEscape(v, u, speed_budget_mps);
     return out;

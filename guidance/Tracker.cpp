@@ -59,8 +59,12 @@ bool Tracker::noiseAtPredictedRange(const Track& t, const VehicleState& veh, con
     float k = z_pred / z_meas;
     k = k < 0.5f ? 0.5f : (k > 2.0f ? 2.0f : k);
     const Vec3f u = (z_ned - cam_ned) / z_meas;
+    // Along the ray (z^2) and across it (z), split exactly so the result stays positive
+    // definite: scaling the whole matrix and correcting the along part leaves the cross terms
+    // too large when k < 1, and the update then moved the track away from the box.
     const float along = u.dot(r_ned * u);
-    r_ned = r_ned * (k * k) + u * u.transpose() * (along * (k * k * k * k - k * k));
+    const Mat3f across = Mat3f::Identity() - u * u.transpose();
+    r_ned = u * u.transpose() * (along * k * k * k * k) + across * r_ned * across * (k * k);
     return k > 1.0f;  // true: the rescaled noise is the wider one
 }
 
