@@ -2,8 +2,9 @@
 // kestrel-bench: latency of the int8 engine on the default model (or --model FILE), per kernel
 // set this machine runs. Median and p90 over --runs timed inferences after --warmup untimed
 // ones; MACs per frame and the GMAC/s they imply. On the host, also OpenCV DNN FP32 on the
-// model's ONNX twin with the same input, and a last line for scripts:
-//   bench: int8_ms=<best set median> opencv_ms=<median> ratio=<opencv_ms / int8_ms>
+// model's ONNX twin with the same input, alternated run by run with the int8 set the firmware
+// picks (or --set's), and a last line for scripts:
+//   bench: int8_ms=<median> opencv_ms=<median> ratio=<opencv_ms / int8_ms>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -46,7 +47,7 @@ void fillInput() {
     }
 }
 
-int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup, double* median_ms) {
+int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup) {
     vision::ErrorText error;
     if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes), set, error) !=
         common::Status::kOk) {
@@ -66,7 +67,6 @@ int benchSet(const vision::kernels::KernelSet& set, int runs, int warmup, double
                 set.name, median, p90, gmacs, runs,
                 static_cast<unsigned long long>(g_engine.arenaBytesNeeded()),
                 g_engine.packedWeightBytes());
-    *median_ms = median;
     return 0;
 }
 
@@ -153,23 +153,34 @@ std::vector<uint32_t> readBlob(const char* path, size_t& bytes) {
 }
 
 #ifdef KESTREL_BENCH_OPENCV
-// Same input as the int8 sets (fillInput), dequantised for OpenCV; prints the result lines.
-int benchOpenCv(const std::string& onnx, int threads, int runs, int warmup, double int8_ms) {
+// The int8 engine with `set` and OpenCV DNN FP32, alternated run by run on the same input
+// (fillInput, dequantised for OpenCV); prints both and the line scripts read.
+int benchOpenCv(const vision::kernels::KernelSet& set, const std::string& onnx, int threads, int runs,
+                int warmup) {
     vision::ErrorText error;
-    if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes),
-                      vision::kernels::referenceKernels(), error) != common::Status::kOk)
-        return 1;
+    if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes), set, error) != common::Status::kOk) return 1;
     fillInput();
-    vision::bench::Latency cv;
-    if (!vision::bench::timeOpenCvDnn(onnx.c_str(), g_engine.input().data(), g_engine.inputInfo(),
-                                      threads, runs, warmup, cv))
-        return 1;
-    const double gmacs = static_cast<double>(g_model.macs) / (cv.median_ms * 1e6);
-    std::printf("%-12s median %8.2f ms   p90 %8.2f ms   %6.2f GMAC/s   (%d runs, %d thread%s; %s)\n",
-                "opencv-fp32", cv.median_ms, cv.p90_ms, gmacs, runs, threads, threads == 1 ? "" : "s",
-                onnx.c_str());
-    std::printf("bench: int8_ms=%.3f opencv_ms=%.3f ratio=%.3f\n", int8_ms, cv.median_ms,
-                cv.median_ms / int8_ms);
+    vision::bench::OpenCvDnnRunner cv;
+    if (!cv.open(onnx.c_str(), g_engine.input().data(), g_engine.inputInfo(), threads)) return 1;
+    std::vector<double> int8_ms, cv_ms;
+    for (int i = 0; i < warmup + runs; ++i) {
+        const double a = runOnceMs(), b = cv.runOnceMs();
+        if (b < 0.0) return 1;
+        if (i < warmup) continue;
+        int8_ms.push_back(a);
+        cv_ms.push_back(b);
+    }
+    std::sort(int8_ms.begin(), int8_ms.end());
+    std::sort(cv_ms.begin(), cv_ms.end());
+    const size_t m = cv_ms.size() / 2, p = std::min(cv_ms.size() - 1, cv_ms.size() * 9 / 10);
+    const double macs = static_cast<double>(g_model.macs);
+    std::printf("interleaved, %d runs each after %d warm-up, OpenCV on %d thread%s (%s):\n", runs, warmup,
+                threads, threads == 1 ? "" : "s", onnx.c_str());
+    std::printf("  int8 %-12s median %8.2f ms   p90 %8.2f ms   %6.2f GMAC/s\n", set.name, int8_ms[m],
+                int8_ms[p], macs / (int8_ms[m] * 1e6));
+    std::printf("  opencv-fp32       median %8.2f ms   p90 %8.2f ms   %6.2f GMAC/s   (%.1f MMAC)\n",
+                cv_ms[m], cv_ms[p], macs / (cv_ms[m] * 1e6), macs / 1e6);
+    std::printf("bench: int8_ms=%.3f opencv_ms=%.3f ratio=%.3f\n", int8_ms[m], cv_ms[m], cv_ms[m] / int8_ms[m]);
     return 0;
 }
 #endif
@@ -241,17 +252,16 @@ int main(int argc, char** argv) {
     const vision::kernels::KernelSet* sets[4];
     const size_t n = vision::kernels::availableKernels(sets, 4);
     int rc = 0;
-    double best_ms = 0.0;  // int8 side of the ratio: the set the firmware runs (or --set's)
+    const vision::kernels::KernelSet* compared = &vision::kernels::bestKernels();  // or --set's
     for (size_t i = 0; i < n; ++i)
         if (only == nullptr || !std::strcmp(only, sets[i]->name)) {
-            double ms = 0.0;
-            rc |= benchSet(*sets[i], runs, warmup, &ms);
-            if (only != nullptr || sets[i] == &vision::kernels::bestKernels()) best_ms = ms;
+            rc |= benchSet(*sets[i], runs, warmup);
+            if (only != nullptr) compared = sets[i];
             if (layers) profileLayers(*sets[i], 5);
         }
     if (only == nullptr) rc |= benchPipeline(runs, warmup);
 #ifdef KESTREL_BENCH_OPENCV
-    rc |= benchOpenCv(onnx, threads, runs, warmup, best_ms);
+    rc |= benchOpenCv(*compared, onnx, threads, runs, warmup);
 #else
     (void)threads;
     std::printf("OpenCV DNN comparison: not measured (no OpenCV in this build)\n");
