@@ -85,6 +85,14 @@ void ModeManager::enter(GncState to, const ModeInput& in, ModeOutput& out) noexc
     }
 }
 
+void ModeManager::lockOut(const ModeInput& in) noexcept {
+    // No new engagement for this target until it is lost: a passed threat seen again over the
+    // shoulder, or a returned-from target, would otherwise re-enter Offboard for the same
+    // encounter (mode chatter).
+    m_lockout = true;
+    m_lockoutId = in.target_id;
+}
+
 void ModeManager::request(ModeRequest r, ModeOutput& out) noexcept {
     m_pending = r;
     out.request = r;
@@ -117,6 +125,7 @@ void ModeManager::handleResult(const ModeInput& in, ModeOutput& out) noexcept {
         return;
     }
     if (in.cmd_result == CommandResult::kAccepted) {
+        if (m_state == GncState::kReturn) lockOut(in);  // this encounter is over
         enter(GncState::kMission, in, out);
         return;
     }

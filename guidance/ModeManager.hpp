@@ -16,6 +16,7 @@ struct ModeInput {
     AutopilotState ap;
     bool target_confirmed = false;  // the tracker holds a confirmed track
     bool target_fresh = false;      // ... and this step's scan updated it (a detection)
+    uint16_t target_id = 0;         // the tracker's id of that target (lockout is per target)
     LawOutput law;                  // the law for the current net state (see hasNet())
     CommandResult cmd_result = CommandResult::kNone;  // for the outstanding request
 };
@@ -54,6 +55,7 @@ private:
     void enter(GncState to, const ModeInput& in, ModeOutput& out) noexcept;
     Event* emit(ModeOutput& out, EventKind kind, Severity sev, uint32_t value) noexcept;
     void request(ModeRequest r, ModeOutput& out) noexcept;
+    void lockOut(const ModeInput& in) noexcept;
     void handleResult(const ModeInput& in, ModeOutput& out) noexcept;
     void refused(const ModeInput& in, ModeOutput& out, EventKind kind) noexcept;
     void stepMission(const ModeInput& in, ModeOutput& out) noexcept;
@@ -73,6 +75,7 @@ private:
     bool m_hasNet;
     bool m_netReleased = false;
     bool m_lockout = false;
+    uint16_t m_lockoutId = 0;  // the target the lockout is for; another one may engage
     uint64_t m_enteredUs = 0;
     uint64_t m_lastFreshUs = 0;
     // Setpoint stream.

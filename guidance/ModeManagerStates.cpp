@@ -26,7 +26,8 @@ ModeOutput ModeManager::step(const ModeInput& in) noexcept {
     }
     if (m_state == GncState::kFailsafe) enter(GncState::kMission, in, out);
     if (in.target_fresh) m_lastFreshUs = in.time_us;
-    if (!in.target_confirmed) m_lockout = false;  // lost: finding it again may engage
+    // Lost, or a different target: that one may engage.
+    if (!in.target_confirmed || in.target_id != m_lockoutId) m_lockout = false;
     handleResult(in, out);
     if (m_state != GncState::kTrack) m_netReleased = false;  // only a tracking vehicle drops out
     switch (m_state) {
@@ -65,7 +66,7 @@ void ModeManager::stepPreroll(const ModeInput& in, ModeOutput& out) noexcept {
     if (!engageableMode(in.ap) && in.ap.main_mode != px4::kMainOffboard) {
         // Someone else changed the mode before OFFBOARD was ours: stand off this encounter.
         emit(out, EventKind::kExternalModeChange, Severity::kWarning, in.ap.main_mode);
-        m_lockout = true;
+        lockOut(in);
         enter(GncState::kMission, in, out);
         return;
     }
@@ -83,7 +84,7 @@ void ModeManager::stepCommanding(const ModeInput& in, ModeOutput& out) noexcept 
     if (externalChange(in)) {
         // A pilot or the GCS took the vehicle: stop at once, and stay out of this encounter.
         emit(out, EventKind::kExternalModeChange, Severity::kWarning, in.ap.main_mode);
-        m_lockout = true;
+        lockOut(in);
         enter(GncState::kMission, in, out);
         return;
     }
@@ -117,9 +118,10 @@ void ModeManager::stepReturn(const ModeInput& in, ModeOutput& out) noexcept {
         const bool ours = in.ap.main_mode == wanted.main_mode && in.ap.sub_mode == wanted.sub_mode;
         if (!ours) {
             emit(out, EventKind::kExternalModeChange, Severity::kWarning, in.ap.main_mode);
-            m_lockout = true;
+            lockOut(in);
         }
         m_pending = ModeRequest::kNone;  // the ack, if it still comes, changes nothing
+        lockOut(in);  // ours or not, this encounter is over
         enter(GncState::kMission, in, out);
         return;
     }

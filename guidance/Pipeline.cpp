@@ -92,6 +92,7 @@ ModeOutput Pipeline::onTick(const AutopilotState& ap, const VehicleState& veh,
     in.ap = ap;
     in.target_confirmed = m_target.valid;
     in.target_fresh = m_target.valid && m_freshSinceTick && m_target.id == m_lastFreshId;
+    in.target_id = m_target.id;
     in.law = m_law;
     in.cmd_result = result;
     m_freshSinceTick = false;
