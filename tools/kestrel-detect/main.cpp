@@ -172,6 +172,7 @@ int main(int argc, char** argv) {
         failed += ok ? 0 : 1;
         bar.step(static_cast<long>(i + 1));
     }
+    bar.breakLine();
     if (failed > 0) std::fprintf(stderr, "kestrel-detect: %d of %zu inputs failed\n", failed, items.size());
     return failed > 0 ? 1 : 0;
 }

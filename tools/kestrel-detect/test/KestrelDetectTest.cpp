@@ -130,6 +130,17 @@ TEST(KestrelDetect, BadOptionsPrintTheUsage) {
     CHECK(slurp(dir / "err.txt").find("random weights") != std::string::npos);
 }
 
+TEST(KestrelDetect, LongInputsShowAProgressBarShortOnesDoNot) {
+    fs::create_directories(dir / "many");
+    for (int i = 0; i < 25; ++i)
+        CHECK(cv::imwrite((dir / "many" / (std::to_string(100 + i) + ".png")).string(), scene(160, 120, i)));
+    LONGS_EQUAL(0, runTool((dir / "many").string() + " --json " + (dir / "p.jsonl").string(), dir / "p.txt"));
+    CHECK(slurp(dir / "p.txt").find("] 25/25") != std::string::npos);
+    LONGS_EQUAL(25, lines(slurp(dir / "p.jsonl")).size());
+    LONGS_EQUAL(0, runTool((dir / "in" / "a.png").string() + " --json " + (dir / "q.jsonl").string(), dir / "q.txt"));
+    STRCMP_EQUAL("", slurp(dir / "q.txt").c_str());
+}
+
 TEST(KestrelDetect, JsonLinesEscapeNamesAndWriteNullForNoRange) {
     kdetect::Box b{1.0f, 2.0f, 3.0f, 4.0f, 0.5f, "bird", -1.0f};
     STRCMP_EQUAL("{\"file\": \"a\\\"b\", \"frame\": 7, \"boxes\": [{\"x0\": 1.00, \"y0\": 2.00, \"x1\": 3.00, "
