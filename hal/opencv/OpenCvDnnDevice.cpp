@@ -6,6 +6,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <mutex>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,6 +35,8 @@ struct OpenCvDnnDevice::Impl {
     std::condition_variable wake;
     State state = State::kIdle;
     bool stop = false;
+    int fail_after = -1;
+    int forwards = 0;
     std::thread worker;
 
     // Runs on the worker, or once on the caller's thread in open() before the worker starts.
@@ -53,6 +56,7 @@ struct OpenCvDnnDevice::Impl {
             lock.unlock();
             std::string failure;
             try {
+                if (fail_after >= 0 && forwards++ >= fail_after) throw std::runtime_error("injected device fault");
                 forward();
             } catch (const std::exception& e) {
                 failure = e.what();
@@ -113,6 +117,7 @@ common::Status OpenCvDnnDevice::open(const char* onnx_path, const DnnConfig& con
         d.error = "the ONNX model's boxes/scores outputs do not match an SSD head";
         return common::Status::kInvalid;
     }
+    d.fail_after = config.fail_after_forwards;
     m_anchors = d.boxes.size() / 4;
     m_classes = d.scores.size() / m_anchors;
     d.worker = std::thread([&d] { d.loop(); });

@@ -21,6 +21,9 @@ struct DnnConfig {
     uint16_t in_h = 240;
     uint16_t in_w = 320;
     uint16_t in_c = 3;
+    // Fault injection: after this many forward passes on the worker, every further one throws,
+    // as when the NCS2 is pulled out in flight (tests of the fallback path); < 0: never.
+    int fail_after_forwards = -1;
 };
 
 // An InferenceDevice on OpenCV DNN running the ONNX twin of the int8 model

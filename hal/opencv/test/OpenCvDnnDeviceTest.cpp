@@ -123,3 +123,21 @@ TEST(OpenCvDnnDevice, Int8InputIsDequantisedAndTransposedLikeTheFloatInput) {
     CHECK(waitDone(dev, out) == hal::PollResult::kReady);
     CHECK(copyOut(out.tensors[0]) != from_float);
 }
+
+TEST(OpenCvDnnDevice, AFailureInFlightIsReportedOnceAndNamed) {
+    // GIVEN a device that fails from its second forward pass on (the stick pulled out)
+    OpenCvDnnDevice dev;
+    DnnConfig config;
+    config.fail_after_forwards = 1;
+    CHECK(dev.open(KESTREL_DEFAULT_ONNX, config) == common::Status::kOk);
+    std::vector<int8_t> q = patternInput();
+    const hal::TensorView in{q.data(), q.size(), hal::TensorType::kInt8, kInputScale, 0};
+    hal::OutputSet out;
+    CHECK(dev.submit(in) == common::Status::kOk);
+    CHECK(waitDone(dev, out) == hal::PollResult::kReady);
+    // WHEN the next inference fails THEN poll says kError once, with the reason, then kIdle
+    CHECK(dev.submit(in) == common::Status::kOk);
+    CHECK(waitDone(dev, out) == hal::PollResult::kError);
+    CHECK(std::strstr(dev.lastError(), "forward failed") != nullptr);
+    CHECK(dev.poll(out) == hal::PollResult::kIdle);
+}
