@@ -264,6 +264,7 @@ int main(int argc, char** argv) {
     rc |= benchOpenCv(*compared, onnx, threads, runs, warmup);
 #else
     (void)threads;
+    (void)compared;
     std::printf("OpenCV DNN comparison: not measured (no OpenCV in this build)\n");
 #endif
     return rc;
