@@ -189,17 +189,22 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
     // still, and close along the LOS at a speed scheduled on range down to the net distance.
     const float v_app =
         clampf(p.k_net * (t.range_m - p.net_distance_m), p.approach_min_mps, p.approach_max_mps);
-    Vec3f corr = u * v_app;
+    // Closing along the LOS shrinks the sideways and vertical offset only in proportion to
+    // the range, so a target 1 m high at 4 m is still 0.4 m high at the net, the edge of a
+    // 1 m tall zone. k1 and k2 add an alignment across the heading that closes the offset
+    // faster than the range (1.5 /s: 1 m of offset asks for 1.5 m/s).
+    const Mat3f r_bn = rotationBodyToNedByHeading(heading_rad).transpose();
+    const Vec3f off_body = r_bn * t.r_ned_m;
+    Vec3f body = r_bn * (u * v_app);
+    body.y() += p.k1 * off_body.y();
+    body.z() += p.k2 * off_body.z();
     const CameraMeasurement& m = t.last_meas;
     if (m.valid) {
         // Dead zone: a centred target needs no sideways or vertical correction (paper
-        // requirement 3); each axis of the image box releases its own correction.
-        const Mat3f r_bn = rotationBodyToNedByHeading(heading_rad).transpose();
-        Vec3f body = r_bn * corr;
-        // The image box alone is not enough near the net: at 5 m, 40 % of the half-frame is
-        // 1.2 m sideways and 0.9 m vertically, outside a 2 m x 1 m net. An axis is only left
-        // alone while the target is also within half the net's half-size on it.
-        const Vec3f off_body = r_bn * t.r_ned_m;
+        // requirement 3); each axis of the image box releases its own correction. The image
+        // box alone is not enough near the net: at 5 m, 40 % of the half-frame is 1.2 m
+        // sideways and 0.9 m vertically, outside a 2 m x 1 m net. An axis is only left alone
+        // while the target is also within half the net's half-size on it.
         const bool in_x = std::fabs(m.centre_x) <= p.s_x &&
                           std::fabs(off_body.y()) <= 0.5f * p.net_half_width_m;
         const bool in_y = std::fabs(m.centre_y) <= p.s_y &&
@@ -207,8 +212,8 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
         if (in_x) body.y() = 0.0f;
         if (in_y) body.z() = 0.0f;
         out.dead_zone = in_x && in_y;
-        corr = r_bn.transpose() * body;
     }
+    const Vec3f corr = r_bn.transpose() * body;
     out.sp.v_ned_mps = t.v_target_ned_mps + corr;
     return out;
 }
