@@ -66,7 +66,8 @@ public:
     // One detection scan (a processed frame, with or without detections) at veh.time_us.
     void step(const VehicleState& veh, common::Span<const CameraMeasurement> meas) noexcept;
 
-    // Nearest confirmed track, predicted to the vehicle's time; invalid when none.
+    // Nearest confirmed track the detector still sees (a coasting one only when none is),
+    // predicted to the vehicle's time; invalid when none.
     TargetState primary(const VehicleState& veh) const noexcept;
     TargetState stateOf(const Track& t, const VehicleState& veh) const noexcept;
 

@@ -10,5 +10,5 @@ guidance_tests_SRCS := test/TestMain.cpp guidance/test/PaperErrorsTest.cpp \
   guidance/test/PositioningTest.cpp guidance/test/TrackerTest.cpp \
   guidance/test/ClosedLoopTest.cpp guidance/test/SafetyLimitsTest.cpp \
   guidance/test/ModeManagerTest.cpp guidance/test/ParamsTest.cpp guidance/test/PipelineTest.cpp \
-  guidance/test/FramesTest.cpp
+  guidance/test/FramesTest.cpp guidance/test/EngagementTest.cpp
 guidance_tests_PORTABLE := 1

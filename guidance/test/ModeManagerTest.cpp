@@ -419,3 +419,28 @@ TEST(ModeManager, EveryTransitionIsReportedAndCounted) {
         CHECK(formatEvent(e, text, sizeof text) < 50);
     }
 }
+
+TEST(ModeManager, AReturnedFromTargetSeenAgainDoesNotReenterButAnotherTargetDoes) {
+    // GIVEN an encounter with target 7 that ended in RETURN -> MISSION (accepted)
+    Harness h;
+    h.in.target_id = 7;
+    h.step();
+    h.engage();
+    h.see(false);
+    CHECK(h.runUntilRequest(300));
+    CHECK(h.last.request == ModeRequest::kMission);
+    h.step(CommandResult::kAccepted);
+    h.setMode(px4::kMainAuto, px4::kSubMission);
+    CHECK(h.mm.state() == GncState::kMission);
+    // WHEN the same target is detected again (a passed threat seen over the shoulder)
+    h.see(true);
+    for (int i = 0; i < 50; ++i) h.step();
+    // THEN there is no second preroll for the same encounter
+    CHECK(h.mm.state() == GncState::kMission);
+    LONGS_EQUAL(1, h.mm.transitions(GncState::kMission, GncState::kPreroll));
+    // AND a different target engages at once
+    h.in.target_id = 8;
+    h.step();
+    CHECK(h.mm.state() == GncState::kPreroll);
+    LONGS_EQUAL(2, h.mm.transitions(GncState::kMission, GncState::kPreroll));
+}

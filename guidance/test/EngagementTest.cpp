@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: MIT
+// What the closed-loop suite needed from positioning, tracker and laws: a range from the
+// reliable box side, one track per target, the primary target the detector still sees, a
+// threat judged on the uncertain closing speed, an escape that keeps its side, and a track
+// law that aligns with the net.
+#include <cmath>
+#include <random>
+
+#include "guidance/CameraModel.hpp"
+#include "guidance/GuidanceLaw.hpp"
+#include "guidance/TargetPositioning.hpp"
+#include "guidance/Tracker.hpp"
+#include "guidance/test/SyntheticScene.hpp"
+
+// CppUTest last: its operator new macros must not reach the placement new in Eigen.
+#include "CppUTest/TestHarness.h"
+
+using namespace guidance;
+
+namespace {
+
+constexpr uint64_t kScanUs = 50000;
+
+PositioningParams flatQuadTable() {
+    PositioningParams p;
+    for (ClassSize& c : p.class_size) c = {0.35f, 0.1f};
+    p.height_tilt_deg = 15.0f;
+    return p;
+}
+
+VehicleState vehicleAt(uint64_t t_us) {
+    VehicleState v;
+    v.time_us = t_us;
+    v.p_ned_m = Vec3f(0.0f, 0.0f, -20.0f);
+    return v;
+}
+
+CameraMeasurement boxAt(const CameraModel& cam, const Vec3f& p_cam, float range_scale) {
+    // A 0.35 x 0.35 box whose apparent size is scaled: range_scale 0.5 reads half the range.
+    const BoxDetection b = test::renderBox(cam, p_cam, 0.35f / range_scale, 0.35f / range_scale);
+    return positionCorrected(b, cam, PositioningParams{});
+}
+
+void confirm(Tracker& trk, const CameraModel& cam, const Vec3f& p_cam, uint64_t& t_us) {
+    for (int k = 0; k < 5; ++k, t_us += kScanUs) {
+        const CameraMeasurement m = boxAt(cam, p_cam, 1.0f);
+        trk.step(vehicleAt(t_us), common::Span<const CameraMeasurement>(&m, 1));
+    }
+}
+
+TargetState headOn(float range_m, float closing_mps, float closing_sigma_mps) {
+    TargetState t;
+    t.valid = true;
+    t.id = 3;
+    t.r_ned_m = Vec3f(range_m, 0.0f, 0.0f);
+    t.v_rel_ned_mps = Vec3f(-closing_mps, 0.0f, 0.0f);
+    t.range_m = range_m;
+    closestApproach(t.r_ned_m, t.v_rel_ned_mps, t.tca_s, t.miss_m);
+    t.closing_sigma_mps = closing_sigma_mps;
+    return t;
+}
+
+}  // namespace
+
+TEST_GROUP(Engagement){};
+
+TEST(Engagement, FlatClassRangesFromTheWidthWhenTheTiltDoublesTheHeight) {
+    // GIVEN a quad class 0.35 m wide, 0.1 m tall, seen at 12 m tilted (box 0.2 m tall)
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    const PositioningParams p = flatQuadTable();
+    const BoxDetection b = test::renderBox(cam, Vec3f(0.0f, 0.0f, 12.0f), 0.35f, 0.2f);
+    // WHEN it is positioned
+    const CameraMeasurement m = positionCorrected(b, cam, p);
+    // THEN the range is within 3 % (the area form gives 12 * sqrt(0.1 / 0.2) = 8.5 m)
+    CHECK(m.range_valid);
+    DOUBLES_EQUAL(12.0, m.range_m, 0.36);
+    // AND with no tilt allowance a square class still weighs both sides (area form)
+    PositioningParams sq;
+    const BoxDetection s = test::renderBox(cam, Vec3f(0.0f, 0.0f, 12.0f), 0.35f, 0.7f);
+    DOUBLES_EQUAL(12.0 * std::sqrt(0.5), positionCorrected(s, cam, sq).range_m, 0.1);
+}
+
+TEST(Engagement, ABoxOnTheTrackBearingWithAWildRangeJoinsTheTrack) {
+    // GIVEN a confirmed track 20 m ahead
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    uint64_t t_us = 0;
+    const Vec3f p_cam(0.5f, 0.0f, 20.0f);
+    confirm(trk, cam, p_cam, t_us);
+    LONGS_EQUAL(1, trk.confirmedCount());
+    // WHEN the same bearing reads a third of the range every other scan (noise-swollen boxes)
+    for (int k = 0; k < 4; ++k, t_us += kScanUs) {
+        const CameraMeasurement m = boxAt(cam, p_cam, k % 2 == 0 ? 0.35f : 1.0f);
+        trk.step(vehicleAt(t_us), common::Span<const CameraMeasurement>(&m, 1));
+    }
+    // THEN no rival track is started, and the track did not jump to the wild range
+    size_t live = 0;
+    for (size_t i = 0; i < kTrackCapacity; ++i) {
+        live += trk.track(i).status != TrackStatus::kFree ? 1u : 0u;
+    }
+    LONGS_EQUAL(1, live);
+    CHECK(trk.primary(vehicleAt(t_us)).range_m > 15.0f);
+}
+
+TEST(Engagement, PrimaryIsTheNearestTrackTheDetectorStillSees) {
+    // GIVEN two confirmed tracks, the nearer one at 10 m, the other at 25 m on another bearing
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    uint64_t t_us = 0;
+    const Vec3f near_cam(-2.0f, 0.0f, 10.0f);
+    const Vec3f far_cam(6.0f, 0.0f, 25.0f);
+    for (int k = 0; k < 5; ++k, t_us += kScanUs) {
+        const CameraMeasurement m[2] = {boxAt(cam, near_cam, 1.0f), boxAt(cam, far_cam, 1.0f)};
+        trk.step(vehicleAt(t_us), common::Span<const CameraMeasurement>(m, 2));
+    }
+    LONGS_EQUAL(2, trk.confirmedCount());
+    CHECK(trk.primary(vehicleAt(t_us)).range_m < 15.0f);
+    // WHEN only the far one is seen for 0.5 s (the near one coasts)
+    for (int k = 0; k < 10; ++k, t_us += kScanUs) {
+        const CameraMeasurement m = boxAt(cam, far_cam, 1.0f);
+        trk.step(vehicleAt(t_us), common::Span<const CameraMeasurement>(&m, 1));
+    }
+    // THEN the primary is the far, live one, and it is fresh
+    LONGS_EQUAL(2, trk.confirmedCount());
+    const TargetState s = trk.primary(vehicleAt(t_us));
+    CHECK(s.range_m > 20.0f);
+    CHECK(s.fresh);
+}
+
+TEST(Engagement, AnUncertainClosingSpeedIsJudgedAsTheFastestItCouldBe) {
+    // GIVEN a head-on target at 30 m read as closing at 2 m/s (its truth may be 12 m/s)
+    const LawParams lp;
+    const Vec3f v_own(5.0f, 0.0f, 0.0f);
+    // WHEN the filter is sure of that speed, or only to 4 m/s (1 sigma)
+    const LawOutput sure = avoidLaw(headOn(30.0f, 2.0f, 0.0f), v_own, 0.0f, lp, 5.0f);
+    const LawOutput unsure = avoidLaw(headOn(30.0f, 2.0f, 4.0f), v_own, 0.0f, lp, 5.0f);
+    // THEN only the uncertain one is a threat now (10 m/s at worst: 3 s to go)
+    CHECK_FALSE(sure.threat);
+    CHECK(unsure.threat);
+    // AND the escape is across the LOS, to the right of a dead head-on threat
+    CHECK(unsure.sp.v_ned_mps.y() > 1.0f);
+    CHECK(unsure.sp.v_ned_mps.norm() <= 5.0f + 1e-3f);
+}
+
+TEST(Engagement, TheEscapeKeepsItsSideWhileTheMissEstimateWanders) {
+    // GIVEN an escape chosen to the left of a threat predicted to pass 2 m to the right
+    const LawParams lp;
+    AvoidMemory mem;
+    TargetState t = headOn(20.0f, 10.0f, 0.5f);
+    t.v_rel_ned_mps.y() = 1.0f;  // at 2 s to go: 2 m to the right (east)
+    closestApproach(t.r_ned_m, t.v_rel_ned_mps, t.tca_s, t.miss_m);
+    const LawOutput first = avoidLaw(t, Vec3f(5.0f, 0.0f, 0.0f), 0.0f, lp, 5.0f, &mem);
+    CHECK(first.threat);
+    CHECK(first.sp.v_ned_mps.y() < -0.5f);
+    // WHEN noise moves the predicted miss 0.6 m to the left of us
+    t.v_rel_ned_mps.y() = -0.3f;
+    closestApproach(t.r_ned_m, t.v_rel_ned_mps, t.tca_s, t.miss_m);
+    const LawOutput next = avoidLaw(t, first.sp.v_ned_mps, 0.0f, lp, 5.0f, &mem);
+    // THEN it keeps escaping left; without memory it would swap to the right
+    CHECK(next.sp.v_ned_mps.y() < -0.5f);
+    const LawOutput stateless = avoidLaw(t, first.sp.v_ned_mps, 0.0f, lp, 5.0f);
+    CHECK(stateless.sp.v_ned_mps.y() > next.sp.v_ned_mps.y());
+}
+
+TEST(Engagement, TrackLawClosesAVerticalOffsetFasterThanTheRange) {
+    // GIVEN a target 4 m ahead and 1 m above, moving with us, centred in the image box
+    TargetState t;
+    t.valid = true;
+    t.r_ned_m = Vec3f(4.0f, 0.0f, -1.0f);
+    t.range_m = t.r_ned_m.norm();
+    t.last_meas.valid = true;
+    t.last_meas.centre_y = 0.3f;  // inside the paper's 40 % box
+    const LawParams lp;
+    // WHEN the track law runs
+    const LawOutput out = trackLaw(t, 0.0f, lp);
+    // THEN it climbs by more than the LOS approach alone (v_app * 1/4.1) and at k2 per metre
+    const float los_only = -lp.approach_max_mps / t.range_m;
+    CHECK(out.sp.v_ned_mps.z() < los_only - 1.0f);
+    CHECK_FALSE(out.dead_zone);
+}
