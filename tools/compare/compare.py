@@ -44,7 +44,7 @@ def suite(sim, scenarios, work, profile):
 
 
 def expectations(scenarios):
-    """name -> (file, has_net, net_release, expects capture), from the YAML's top-level keys."""
+    """name -> (file, has_net, net_release, expects capture, net attached later), from the YAML."""
     found = {}
     for fn in sorted(os.listdir(scenarios)):
         if not fn.endswith(".yaml"):
@@ -54,8 +54,9 @@ def expectations(scenarios):
         has_net = re.search(r"^has_net:\s*true", text, re.M) is not None
         release = re.search(r"^net_release_s:", text, re.M) is not None
         capture = re.search(r"^\s+captured:\s*true", text, re.M) is not None
+        attach = re.search(r"^net_attach_s:", text, re.M) is not None
         if name:
-            found[name.group(1)] = (os.path.join(scenarios, fn), has_net, release, capture)
+            found[name.group(1)] = (os.path.join(scenarios, fn), has_net, release, capture, attach)
     return found
 
 
@@ -115,8 +116,8 @@ def main():
     exp = expectations(a.scenarios)
     res = {p: suite(a.sim, a.scenarios, a.work, p) for p in PROFILES}
     names = sorted(set(res["paper"]) | set(res["corrected"]))
-    # Encounters without a net from the start (the avoidance scenarios).
-    avoid = [n for n in names if n in exp and not exp[n][1]
+    # Avoidance only: never a net on board (a capture is, by definition, closer than 1.9 m).
+    avoid = [n for n in names if n in exp and not exp[n][1] and not exp[n][4]
              and res["corrected"].get(n, {}).get("min_separation_m", 1e9) < 1e6]
     # Tracking runs: a net from the start, never released, a capture expected.
     tracking = [n for n in names if n in exp and exp[n][1] and not exp[n][2] and exp[n][3]]
@@ -131,7 +132,9 @@ def main():
     lines += scenario_table(res, names)
     lines += ["", "Separation is the closest approach of any enemy; collided is closer than 1 m; "
               "range error is the tracker's range against the truth at fresh detections (all "
-              "ranges the detector reports, out to 40 m).", "", "## Summary", ""]
+              "ranges the detector reports, out to 40 m, every aspect: a quad seen diagonally is "
+              "up to 1.24 spans wide). With a net, a capture itself brings the enemy within "
+              "1.9 m, so separation and collided say nothing there.", "", "## Summary", ""]
     lines += ["| figure | paper | corrected |", "|---|---|---|"]
     def count(profile, pred):
         return sum(1 for n in names if pred(res[profile].get(n, {})))
@@ -139,9 +142,11 @@ def main():
         count("paper", lambda m: m.get("verdict") == "PASS"), len(names),
         count("corrected", lambda m: m.get("verdict") == "PASS"), len(names)))
     worst = {p: min([res[p][n]["min_separation_m"] for n in avoid if n in res[p]] or [None]) for p in PROFILES}
-    lines.append("| smallest separation without a net (m) | %s | %s |" % (fmt(worst["paper"]), fmt(worst["corrected"])))
-    lines.append("| collisions in the suite | %d | %d |" % (count("paper", lambda m: m.get("collided")),
-                                                          count("corrected", lambda m: m.get("collided"))))
+    lines.append("| smallest separation in the avoidance scenarios (m) | %s | %s |" % (fmt(worst["paper"]), fmt(worst["corrected"])))
+    def collisions(profile):
+        return sum(1 for n in avoid if res[profile].get(n, {}).get("collided"))
+    lines.append("| collisions in the %d avoidance scenarios (closer than 1 m) | %d | %d |" % (
+        len(avoid), collisions("paper"), collisions("corrected")))
     lines.append("| captures in the suite | %d | %d |" % (count("paper", lambda m: m.get("captured")),
                                                         count("corrected", lambda m: m.get("captured"))))
     med = {}
