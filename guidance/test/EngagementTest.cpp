@@ -3,7 +3,10 @@
 // reliable box side, one track per target, the primary target the detector still sees, a
 // threat judged on the uncertain closing speed, an escape that keeps its side, and a track
 // law that aligns with the net.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
 
 #include "guidance/CameraModel.hpp"
@@ -63,6 +66,64 @@ TargetState headOn(float range_m, float closing_mps, float closing_sigma_mps) {
 }  // namespace
 
 TEST_GROUP(Engagement){};
+
+namespace {
+
+float percentile(float* v, int n, float q) {
+    std::sort(v, v + n);
+    return v[static_cast<int>(q * static_cast<float>(n - 1))];
+}
+
+}  // namespace
+
+TEST(Engagement, OracleLikeBoxesRangeWithinFivePercentMedianAndTheFilterBeatsOneFrame) {
+    // GIVEN the simulator's quad (0.35 m span, box 0.1-0.2 m tall as it tilts) closing head-on
+    // at 8 m/s from 24 m, boxes at 20 Hz with 1 px of noise on every edge, the sim's table
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    const PositioningParams pp = flatQuadTable();
+    static float single[4000];
+    static float filtered[4000];
+    int ns = 0;
+    int nf = 0;
+    for (uint32_t seed = 1; seed <= 10; ++seed) {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<float> tilt(0.1f, 0.2f);
+        Tracker trk(TrackerParams{}, cp, 2.0f);
+        for (int k = 0; k < 60; ++k) {
+            const float z = 24.0f - 0.4f * static_cast<float>(k);
+            if (z < 2.0f) break;
+            const Vec3f p_cam(0.3f, 0.1f, z);
+            const BoxDetection b = test::renderBox(cam, p_cam, 0.35f, tilt(rng), 1, 1.0f, &rng);
+            // WHEN each box is ranged and filtered
+            const CameraMeasurement m = positionCorrected(b, cam, pp);
+            const VehicleState veh = vehicleAt(static_cast<uint64_t>(k) * kScanUs);
+            trk.step(veh, common::Span<const CameraMeasurement>(&m, 1));
+            const float truth = p_cam.norm();
+            if (truth > 20.0f || m.clipped) continue;
+            single[ns++] = std::fabs(m.range_m - truth) / truth;
+            const TargetState t = trk.primary(veh);
+            if (t.valid) filtered[nf++] = std::fabs(t.range_m - truth) / truth;
+        }
+    }
+    const float s50 = percentile(single, ns, 0.5f);
+    const float s95 = percentile(single, ns, 0.95f);
+    const float f50 = percentile(filtered, nf, 0.5f);
+    const float f95 = percentile(filtered, nf, 0.95f);
+    if (std::getenv("KESTREL_TEST_REPORT") != nullptr) {
+        std::printf("\n  oracle-like range error 2-20 m: single frame median %.1f %% p95 %.1f %%,"
+                    " filtered median %.1f %% p95 %.1f %% (%d / %d samples)\n",
+                    100.0 * static_cast<double>(s50), 100.0 * static_cast<double>(s95),
+                    100.0 * static_cast<double>(f50), 100.0 * static_cast<double>(f95), ns, nf);
+    }
+    // THEN the filtered range meets the 5 % median target and beats one frame (its p95 is
+    // 11 %: the first second after confirmation at 20 m, before the range rate settles)
+    CHECK(nf > ns / 2);
+    CHECK(f50 <= 0.05f);
+    CHECK(f95 <= 0.12f);
+    CHECK(f50 < s50);
+    CHECK(f95 < s95);
+}
 
 TEST(Engagement, FlatClassRangesFromTheWidthWhenTheTiltDoublesTheHeight) {
     // GIVEN a quad class 0.35 m wide, 0.1 m tall, seen at 12 m tilted (box 0.2 m tall)
