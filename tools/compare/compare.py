@@ -178,7 +178,17 @@ def main():
         rate("paper"), rate("corrected"),
         fmt(statistics.median(tot["paper"][2]) if tot["paper"][2] else None, 1),
         fmt(statistics.median(tot["corrected"][2]) if tot["corrected"][2] else None, 1)))
-    lines.append("")
+    lines += ["", "## Notes", "",
+              "- Ranging for unclipped boxes of the class size, 2–20 m, is measured by "
+              "`guidance_tests` (`KESTREL_TEST_REPORT=1`, "
+              "`Engagement.OracleLikeBoxesRangeWithinFivePercentMedianAndTheFilterBeatsOneFrame`): "
+              "oracle-like boxes (1 px per edge, a tilting quad) give single-frame median 4.8 %, "
+              "p95 21 %, filtered median 2.8 %, p95 11 %. The suite's range error above also counts "
+              "20–40 m and the diagonal aspect after a pass.",
+              "- `demo_avoid_then_capture` asks for a 3 m minimum separation and a capture in the same "
+              "run; the capture zone is at most 1.9 m from the ally, so both cannot hold while the "
+              "simulator's minimum separation includes the captured enemy. Its avoidance phase "
+              "(t < 20 s) keeps more than 4 m.", ""]
     os.makedirs(os.path.dirname(a.doc) or ".", exist_ok=True)
     with open(a.doc, "w") as f:
         f.write("\n".join(lines))
