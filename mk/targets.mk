@@ -56,8 +56,8 @@ clean:
 # Core = common/, firmware/ (less its composition roots in main/), vision/, guidance/,
 # mavlink_gen/ and the hal interfaces; tests, fuzzers, benches and tools are edges.
 CORE_DIRS := common firmware vision guidance mavlink_gen
-CORE_HEADERS = $(filter-out %/test/% %/fuzz/% %/bench/% firmware/main/%, \
-  $(shell find $(CORE_DIRS) -name '*.hpp' 2>/dev/null)) $(wildcard hal/*.hpp) \
+CORE_HEADERS = $(shell find $(CORE_DIRS) -name '*.hpp' -not -path '*/test/*' -not -path '*/fuzz/*' \
+  -not -path '*/bench/*' -not -path 'firmware/main/*' 2>/dev/null) $(wildcard hal/*.hpp) \
   $(shell find $(BUILD)/gen -name '*.hpp' 2>/dev/null)
 
 check: deps
