@@ -71,6 +71,7 @@ common::Status App::init() noexcept {
         logLine(Severity::kCritical, "app: detector model refused: %s", model_error.text());
         return common::Status::kInvalid;
     }
+    m_detect.setAccelerator(m_hal.accelerator);
     m_runnables[kSlotMavRx] = &m_mavRx;
     m_runnables[kSlotCamera] = &m_camera;
     m_runnables[kSlotDetect] = &m_detect;

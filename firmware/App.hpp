@@ -21,6 +21,7 @@
 #include "hal/Camera.hpp"
 #include "hal/Clock.hpp"
 #include "hal/SerialPort.hpp"
+#include "hal/InferenceDevice.hpp"
 #include "hal/UdpSocket.hpp"
 #include "mavlink_gen/Signing.hpp"
 #include "mavlink_gen/services/ParamServer.hpp"
@@ -36,6 +37,7 @@ struct AppHal {
     hal::UdpSocket* detections = nullptr;  // external detector (the paper's UDP link), optional
     hal::SerialPort* ground_station = nullptr;  // a second MAVLink link (QGroundControl), optional
     mavlink_gen::services::FrameTap* tap = nullptr;  // sees every frame on every link (.tlog), optional
+    hal::InferenceDevice* accelerator = nullptr;  // the NCS2 (OpenCV DNN, FP16), optional
 };
 
 // MAVLink 2 signing (px4-mavlink-facts §4.4): with a key, every frame kestrel sends is signed,

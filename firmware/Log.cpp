@@ -8,7 +8,7 @@ namespace fw {
 namespace {
 LogSink g_sink = nullptr;
 void* g_context = nullptr;
-constexpr unsigned kLineBytes = 160;
+constexpr unsigned kLineBytes = 256;
 }  // namespace
 
 void setLogSink(LogSink sink, void* context) noexcept {

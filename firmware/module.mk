@@ -17,12 +17,13 @@ CORE_SRCS += firmware/TimingReport.cpp
 PROGRAMS += kestrel
 kestrel_SRCS := firmware/main/main.cpp firmware/main/Options.cpp firmware/main/LogFile.cpp
 ifeq ($(TARGET),host)
-kestrel_SRCS += firmware/main/VideoCameraOpenCv.cpp
-kestrel_LDLIBS := -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc -lopencv_core
+kestrel_SRCS += firmware/main/VideoCameraOpenCv.cpp firmware/main/AcceleratorOpenCv.cpp
+kestrel_LDLIBS := -lopencv_dnn -lopencv_videoio -lopencv_imgcodecs -lopencv_imgproc -lopencv_core
 else
-kestrel_SRCS += firmware/main/VideoCameraNone.cpp
+kestrel_SRCS += firmware/main/VideoCameraNone.cpp firmware/main/AcceleratorNone.cpp
 endif
 
 # The App as a ground station's parameter peer (host: the whole firmware on fake HAL).
 TEST_SUITES += app_tests
-app_tests_SRCS := test/TestMain.cpp firmware/test/AppParamTest.cpp firmware/test/AppSigningTest.cpp
+app_tests_SRCS := test/TestMain.cpp firmware/test/AppParamTest.cpp firmware/test/AppSigningTest.cpp \
+  firmware/test/DetectAcceleratorTest.cpp

@@ -13,7 +13,9 @@ const char kUsage[] =
     "                       autopilot link (default fake; Pixhawk TELEM2 is serial:/dev/serial0:921600)\n"
     "  --camera v4l2:DEV | video:FILE | sim | fake\n"
     "                       camera source (default fake; the Pi Camera V2 is v4l2:/dev/video0)\n"
-    "  --accel int8 | ncs2  detector engine (default int8 on the CPU)\n"
+    "  --accel int8 | ncs2  detector engine (default int8 on the CPU; ncs2 falls back to it when the\n"
+    "                       stick is missing or fails in flight)\n"
+    "  --model-onnx FILE    the detector's ONNX for the NCS2 (default ./kestrel.onnx)\n"
     "  --gcs udp:HOST:PORT | udpin:PORT\n"
     "                       a ground-station link (QGroundControl); kestrel routes between it and\n"
     "                       the autopilot like mavlink-router\n"
@@ -115,7 +117,7 @@ ParseResult parseOptions(int argc, const char* const* argv, Options& o) noexcept
         if (flag("--budget")) { o.print_budget = true; continue; }
         if (flag("--realtime")) { o.realtime_priority = true; continue; }
         if (flag("--signing-require")) { o.signing_require = true; continue; }
-        const bool takes_value = flag("--mavlink") || flag("--detections") || flag("--gcs") || flag("--signing-key") || flag("--camera") || flag("--accel") ||
+        const bool takes_value = flag("--model-onnx") || flag("--mavlink") || flag("--detections") || flag("--gcs") || flag("--signing-key") || flag("--camera") || flag("--accel") ||
                                  flag("--params") || flag("--log") || flag("--duration-s") ||
                                  flag("--timing-report");
         if (!takes_value) {
@@ -141,6 +143,7 @@ ParseResult parseOptions(int argc, const char* const* argv, Options& o) noexcept
             if (good) o.accel = std::strcmp(v, "ncs2") == 0 ? AccelKind::kNcs2 : AccelKind::kInt8;
         } else if (flag("--params")) o.params_file = v;
         else if (flag("--signing-key")) o.signing_key = v;
+        else if (flag("--model-onnx")) o.model_onnx = v;
         else if (flag("--log")) o.log_dir = v;
         else if (flag("--timing-report")) o.timing_report = v;
         else if (flag("--duration-s")) good = parseDuration(v, o.duration_s);

@@ -28,6 +28,7 @@ struct Options {
     const char* camera_path = nullptr;
     AccelKind accel = AccelKind::kInt8;
     const char* params_file = nullptr;
+    const char* model_onnx = nullptr;      // the model's ONNX for the NCS2 (default ./kestrel.onnx)
     const char* log_dir = nullptr;
     double duration_s = 0.0;               // 0: run until SIGINT/SIGTERM
     bool print_timing = false;             // timing table on exit

@@ -18,6 +18,7 @@
 #include "firmware/DatagramStream.hpp"
 #include "firmware/Log.hpp"
 #include "firmware/TimingReport.hpp"
+#include "firmware/main/Accelerator.hpp"
 #include "firmware/main/LogFile.hpp"
 #include "firmware/main/Options.hpp"
 #include "firmware/main/VideoCamera.hpp"
@@ -205,8 +206,13 @@ int main(int argc, char** argv) {
     hal::SerialPort* link = openLink(opt.mavlink);
     hal::Camera* camera = openCamera(opt);
     if (link == nullptr || camera == nullptr) return kExitDevice;
+    hal::InferenceDevice* accelerator = nullptr;
     if (opt.accel == fw::AccelKind::kNcs2) {
-        fw::logLine(fw::Severity::kWarning, "accel: no NCS2 backend in this build; using the int8 CPU path");
+        char error[256];
+        const char* onnx = opt.model_onnx != nullptr ? opt.model_onnx : "kestrel.onnx";
+        accelerator = kestrel_main::openNcs2(onnx, error, sizeof error);
+        if (accelerator == nullptr) fw::logLine(fw::Severity::kWarning, "accel: NCS2 not used (%s); running the int8 CPU engine", error);
+        else fw::logLine(fw::Severity::kInfo, "accel: NCS2 (FP16) on %s", onnx);
     }
 
     fw::AppConfig config;  // guidance defaults: corrected profile, no net, 5 m/s limit
@@ -252,7 +258,7 @@ int main(int argc, char** argv) {
         static hal::tlog::TlogTap t(g_tlog, unix_minus_monotonic_us);
         tap = &t;
     }
-    static fw::App app(fw::AppHal{g_clock, *link, *camera, detections, gcs, tap}, config);
+    static fw::App app(fw::AppHal{g_clock, *link, *camera, detections, gcs, tap, accelerator}, config);
     if (app.initParams() != common::Status::kOk) return kExitInit;
     if (opt.params_file != nullptr && !loadParams(app, opt.params_file)) return kExitInit;
     if (app.init() != common::Status::kOk) return kExitInit;

@@ -73,15 +73,64 @@ void Int8DetectTask::begin() noexcept {
     m_frameWidth = m_frame.width_px;
     m_frameHeight = m_frame.height_px;
     m_sequence = m_frame.sequence;
-    m_engine.begin();
     m_running = true;
+    if (m_accel != nullptr) {
+        const vision::TensorInfo& in = m_engine.inputInfo();
+        const common::Span<int8_t> input = m_engine.input();
+        const hal::TensorView tensor{input.data(), input.size(), hal::TensorType::kInt8, in.scale, in.zeroPoint};
+        if (m_accel->submit(tensor) == common::Status::kOk) {
+            m_onAccel = true;
+            return;
+        }
+        logLine(Severity::kWarning, "detect: accelerator refused a frame; this one runs on the int8 engine");
+    }
+    m_engine.begin();
+}
+
+void Int8DetectTask::quantiseHead(const hal::TensorView& src, uint16_t tensor, int8_t* dst, size_t count) noexcept {
+    const vision::TensorInfo& t = m_model.tensors[tensor];
+    const float* f = static_cast<const float*>(src.data);
+    const float inv = 1.0f / t.scale;
+    for (size_t i = 0; i < count; ++i) {
+        float q = f[i] * inv + static_cast<float>(t.zeroPoint);
+        q = q < -128.0f ? -128.0f : (q > 127.0f ? 127.0f : q);
+        dst[i] = static_cast<int8_t>(q < 0.0f ? q - 0.5f : q + 0.5f);
+    }
+}
+
+bool Int8DetectTask::pollAccelerator() noexcept {
+    hal::OutputSet out;
+    const hal::PollResult r = m_accel->poll(out);
+    if (r == hal::PollResult::kPending) return true;
+    m_onAccel = false;
+    const size_t boxes = static_cast<size_t>(m_model.numAnchors) * 4;
+    const size_t scores = static_cast<size_t>(m_model.numAnchors) * m_model.numClasses;
+    if (r == hal::PollResult::kReady && out.count >= 2 && out.tensors[0].bytes >= boxes * sizeof(float) &&
+        out.tensors[1].bytes >= scores * sizeof(float) && boxes <= sizeof m_boxes && scores <= sizeof m_scores) {
+        quantiseHead(out.tensors[0], m_model.boxTensor, m_boxes, boxes);
+        quantiseHead(out.tensors[1], m_model.scoreTensor, m_scores, scores);
+        m_running = false;
+        ++m_inferences;
+        publish(m_boxes, m_scores);
+        return false;
+    }
+    // Failed in flight (the stick pulled out): from now on the CPU engine, starting with this frame.
+    ++m_accelFailures;
+    m_accel = nullptr;
+    logLine(Severity::kError, "detect: accelerator failed in flight; falling back to the int8 CPU engine");
+    m_engine.begin();
+    return false;
 }
 
 void Int8DetectTask::finish() noexcept {
     m_running = false;
     ++m_inferences;
+    publish(m_engine.tensorData(m_model.boxTensor), m_engine.tensorData(m_model.scoreTensor));
+}
+
+void Int8DetectTask::publish(const int8_t* boxes, const int8_t* scores) noexcept {
     m_dets.clear();
-    m_decoder.decode(m_engine.tensorData(m_model.boxTensor), m_engine.tensorData(m_model.scoreTensor), m_dets);
+    m_decoder.decode(boxes, scores, m_dets);
     DetectionFrame f;
     f.sequence = m_sequence;
     f.rx_us = m_clock.nowUs();
@@ -102,6 +151,8 @@ void Int8DetectTask::run(const Tick&) noexcept {
         if (m_camera.takeNewFrame()) begin();
         return;  // preprocessing was this frame's unit of work
     }
+    if (m_onAccel && pollAccelerator()) return;
+    if (!m_running) return;
     ++m_slices;
     if (m_engine.step(m_slice_us, m_time) == vision::StepResult::kDone) finish();
 }

@@ -8,6 +8,7 @@
 #include "firmware/detect/Detections.hpp"
 #include "firmware/tasks/CameraTask.hpp"
 #include "hal/Clock.hpp"
+#include "hal/InferenceDevice.hpp"
 #include "vision/Engine.hpp"
 #include "vision/ErrorText.hpp"
 #include "vision/Model.hpp"
@@ -17,9 +18,12 @@
 namespace fw {
 
 // The detection slot: each new camera frame is preprocessed into the model input (one unit),
-// then the int8 engine advances by one slice per minor frame; when it finishes, the SSD heads
-// are decoded and NMS'd, and the boxes are published like any other detector's. The camera is
-// held off the frame buffer while preprocessing reads it. Never waits, never allocates.
+// then either handed to an accelerator (the NCS2 through OpenCV DNN: submit, then poll each
+// minor frame) or run on the int8 engine one slice per minor frame; when it finishes, the SSD
+// heads are decoded and NMS'd, and the boxes are published like any other detector's. An
+// accelerator that fails in flight is dropped and the same input runs on the int8 engine, with
+// a log line that says so. The camera is held off the frame buffer while preprocessing reads
+// it. Never waits, never allocates.
 class Int8DetectTask final : public Runnable {
 public:
     Int8DetectTask(hal::Clock& clock, CameraTask& camera, const hal::FrameBuffer& frame, DetectionBuffer& out,
@@ -31,6 +35,10 @@ public:
     [[nodiscard]] common::Status init(common::ConstByteSpan model_blob, common::ByteSpan arena,
                                       vision::ErrorText& error) noexcept;
     void run(const Tick& tick) noexcept override;
+    // An accelerator that takes the model's int8 input and returns float heads (nullptr: none).
+    void setAccelerator(hal::InferenceDevice* device) noexcept { m_accel = device; }
+    bool accelerated() const noexcept { return m_accel != nullptr; }
+    uint32_t acceleratorFailures() const noexcept { return m_accelFailures; }
 
     bool ready() const noexcept { return m_ready; }
     const vision::Engine& engine() const noexcept { return m_engine; }
@@ -43,6 +51,9 @@ public:
 private:
     void begin() noexcept;
     void finish() noexcept;
+    void publish(const int8_t* boxes, const int8_t* scores) noexcept;
+    bool pollAccelerator() noexcept;  // true while the accelerator still has the frame
+    void quantiseHead(const hal::TensorView& src, uint16_t tensor, int8_t* dst, size_t count) noexcept;
     static uint64_t clockNow(void* clock) noexcept;
 
     hal::Clock& m_clock;
@@ -57,6 +68,13 @@ private:
     common::FixedVector<vision::Detection, vision::kMaxDetections> m_dets;
     vision::TimeSource m_time;
     uint32_t m_frameWidth = 0, m_frameHeight = 0, m_sequence = 0;
+    hal::InferenceDevice* m_accel = nullptr;
+    bool m_onAccel = false;
+    uint32_t m_accelFailures = 0;
+    // The accelerator's float heads, quantised onto the model's own output scales for the decoder.
+    static constexpr size_t kMaxAccelAnchors = 8192;
+    int8_t m_boxes[kMaxAccelAnchors * 4]{};
+    int8_t m_scores[kMaxAccelAnchors * vision::kMaxClasses]{};
     bool m_ready = false;
     bool m_running = false;
     uint32_t m_inferences = 0;
