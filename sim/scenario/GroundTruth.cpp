@@ -25,6 +25,8 @@ std::vector<TruthBox> GroundTruth::compute(const world::CameraPose& pose, double
         const world::UavState s = m_world.enemies[i].state(t_s);
         TruthBox b;
         b.enemy = static_cast<int>(i);
+        const world::SizeClass sc = m_world.enemies[i].sizeClass();
+        b.size_class = sc == world::SizeClass::kSmall ? 0 : (sc == world::SizeClass::kLarge ? 2 : 1);
         b.range_m = (s.p_ned - pose.p_ned).norm();
         const Eigen::Matrix3f body_to_ned = s.q_body_to_ned.toRotationMatrix();
         float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;

@@ -13,6 +13,7 @@ namespace sim::scenario {
 // the box of every vertex in front of the camera, clipped to the image.
 struct TruthBox {
     int enemy = 0;
+    int size_class = 1;     // 0 small, 1 medium, 2 large: the detector's class
     float x0_px = 0, y0_px = 0, x1_px = 0, y1_px = 0;
     bool visible = false;   // in front and overlapping the image
     bool clipped = false;   // the unclipped box crosses the image edge

@@ -32,8 +32,9 @@ std::string Metrics::toJson() const {
     j << "  \"seed\": " << seed << ",\n";
     j << "  \"has_net\": " << (has_net ? "true" : "false") << ",\n";
     j << "  \"duration_s\": " << num(duration_s) << ",\n";
-    j << "  \"min_separation_m\": " << num(min_separation_m) << ",\n";
-    j << "  \"min_separation_t_s\": " << num(min_separation_t_s) << ",\n";
+    j << "  \"min_separation_m\": " << (min_separation_m < 1e8 ? num(min_separation_m) : "null") << ",\n";
+    j << "  \"min_separation_t_s\": " << (min_separation_m < 1e8 ? num(min_separation_t_s) : "null") << ",\n";
+    j << "  \"min_range_any_m\": " << (min_range_any_m < 1e8 ? num(min_range_any_m) : "null") << ",\n";
     j << "  \"collided\": " << (collided ? "true" : "false") << ",\n";
     j << "  \"collision_radius_m\": " << num(collision_radius_m) << ",\n";
     j << "  \"captured\": " << (captured ? "true" : "false") << ",\n";

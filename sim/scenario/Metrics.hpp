@@ -20,8 +20,9 @@ struct Metrics {
     uint32_t seed = 0;
     bool has_net = false;
     double duration_s = 0;
-    double min_separation_m = 1e9;
+    double min_separation_m = 1e9;     // closest approach while no net is on board (avoidance)
     double min_separation_t_s = 0;
+    double min_range_any_m = 1e9;      // closest approach over the whole run, net or not
     bool collided = false;
     double collision_radius_m = 1.0;
     bool captured = false;

@@ -32,7 +32,7 @@ void OracleDetector::onFrame(uint64_t t_us, uint32_t sequence, const std::vector
         if (x1 - x0 < 1.0f) x1 = std::min(w, x0 + 1.0f), x0 = x1 - 1.0f;
         if (y1 - y0 < 1.0f) y1 = std::min(h, y0 + 1.0f), y0 = y1 - 1.0f;
         const float score = std::clamp(static_cast<float>(m_spec.score) + score_noise(m_rng), 0.05f, 0.999f);
-        f.boxes[f.count++] = {1, score, x0 / w, y0 / h, x1 / w, y1 / h};
+        f.boxes[f.count++] = {static_cast<uint8_t>(t.size_class), score, x0 / w, y0 / h, x1 / w, y1 / h};
         ++m_tp;
     }
     if (m_spec.false_positives_per_frame > 0.0 && u01(m_rng) < m_spec.false_positives_per_frame &&

@@ -78,7 +78,13 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     }
 
     // Outputs.
-    if (!opt.out_dir.empty()) mkdir(opt.out_dir.c_str(), 0755);
+    if (!opt.out_dir.empty()) {
+        // Like mkdir -p: every missing folder on the way.
+        for (size_t at = opt.out_dir.find('/', 1); ; at = opt.out_dir.find('/', at + 1)) {
+            mkdir(opt.out_dir.substr(0, at).c_str(), 0755);
+            if (at == std::string::npos) break;
+        }
+    }
     TlogWriter tlog;
     if (!opt.out_dir.empty()) tlog.open(opt.out_dir + "/telemetry.tlog");
     vehicle.addLink([&](const uint8_t* b, size_t n) {
@@ -209,7 +215,10 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
         }
         if (!any_in_net) capture_since = -1;
         else if (capture_since < 0) capture_since = t;
-        if (nearest < m.min_separation_m) {
+        // Separation is what avoidance is judged on: while a net is on board, closing in is the
+        // point, so those stretches count only towards the closest approach overall.
+        if (nearest < m.min_range_any_m) m.min_range_any_m = nearest;
+        if (!net_on && nearest < m.min_separation_m) {
             m.min_separation_m = nearest;
             m.min_separation_t_s = t;
         }

@@ -33,8 +33,11 @@ int usage(const char* why, const char* what) {
 
 void printRow(const sim::scenario::RunResult& r) {
     const auto& m = r.metrics;
-    std::printf("%-28s %-5s %8.2f %-8s %-8s %6.1f %4d %7.2f %6.1f  %s\n", m.scenario.c_str(), r.passed() ? "PASS" : "FAIL",
-                m.min_separation_m, m.collided ? "yes" : "no", m.has_net ? (m.captured ? "yes" : "no") : "-",
+    char sep[16];
+    if (m.min_separation_m < 1e8) std::snprintf(sep, sizeof sep, "%8.2f", m.min_separation_m);
+    else std::snprintf(sep, sizeof sep, "%8s", "-");
+    std::printf("%-28s %-5s %s %-8s %-8s %6.1f %4d %7.2f %6.1f  %s\n", m.scenario.c_str(), r.passed() ? "PASS" : "FAIL",
+                sep, m.collided ? "yes" : "no", m.has_net ? (m.captured ? "yes" : "no") : "-",
                 m.time_in_offboard_s, m.offboard_entries, m.max_commanded_speed_mps, m.wall_s,
                 m.return_to_mission_s >= 0 ? std::to_string(m.return_to_mission_s).substr(0, 5).c_str() : "-");
     for (const auto& v : r.verdicts) {

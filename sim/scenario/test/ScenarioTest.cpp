@@ -159,3 +159,19 @@ TEST(DatasetDump, ImagesLabelsAndSplitsAreWrittenAndRepeatable) {
     CHECK(slurp("build/host/test-out/ds_a/images/000007.jpg") == slurp("build/host/test-out/ds_b/images/000007.jpg"));
     CHECK(slurp("build/host/test-out/ds_a/labels/000007.txt") == slurp("build/host/test-out/ds_b/labels/000007.txt"));
 }
+
+TEST_GROUP(Suite){};
+
+TEST(Suite, EveryScenarioMeetsItsExpectationsWithTheOracle) {
+    // The scenario suite (sim/scenarios) with the corrected profile and the oracle detector:
+    // every expectation a scenario states must hold.
+    for (const auto& f : listScenarioFiles("sim/scenarios")) {
+        Scenario s;
+        std::string error;
+        CHECK_TEXT(loadScenario(f, s, error), error.c_str());
+        RunOptions o;
+        o.video = false;
+        const RunResult r = runScenario(s, o);
+        for (const auto& v : r.verdicts) CHECK_TEXT(v.pass, (s.name + ": " + v.what).c_str());
+    }
+}
