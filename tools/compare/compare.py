@@ -118,7 +118,7 @@ def main():
     names = sorted(set(res["paper"]) | set(res["corrected"]))
     # Avoidance only: never a net on board (a capture is, by definition, closer than 1.9 m).
     avoid = [n for n in names if n in exp and not exp[n][1] and not exp[n][4]
-             and res["corrected"].get(n, {}).get("min_separation_m", 1e9) < 1e6]
+             and (res["corrected"].get(n, {}).get("min_separation_m") or 1e9) < 1e6]
     # Tracking runs: a net from the start, never released, a capture expected.
     tracking = [n for n in names if n in exp and exp[n][1] and not exp[n][2] and exp[n][3]]
 
@@ -130,11 +130,11 @@ def main():
              "only positioning (Algorithm 1) and the law (Algorithm 2) differ." % (a.scenarios, a.seeds),
              "", "## Whole suite", ""]
     lines += scenario_table(res, names)
-    lines += ["", "Separation is the closest approach of any enemy; collided is closer than 1 m; "
+    lines += ["", "Separation is the closest approach of any enemy while no net is on board (with a "
+              "net, closing in is the point); collided is a separation under 1 m; "
               "range error is the tracker's range against the truth at fresh detections (all "
               "ranges the detector reports, out to 40 m, every aspect: a quad seen diagonally is "
-              "up to 1.24 spans wide). With a net, a capture itself brings the enemy within "
-              "1.9 m, so separation and collided say nothing there.", "", "## Summary", ""]
+              "up to 1.24 spans wide).", "", "## Summary", ""]
     lines += ["| figure | paper | corrected |", "|---|---|---|"]
     def count(profile, pred):
         return sum(1 for n in names if pred(res[profile].get(n, {})))
@@ -184,11 +184,7 @@ def main():
               "`Engagement.OracleLikeBoxesRangeWithinFivePercentMedianAndTheFilterBeatsOneFrame`): "
               "oracle-like boxes (1 px per edge, a tilting quad) give single-frame median 4.8 %, "
               "p95 21 %, filtered median 2.8 %, p95 11 %. The suite's range error above also counts "
-              "20–40 m and the diagonal aspect after a pass.",
-              "- `demo_avoid_then_capture` asks for a 3 m minimum separation and a capture in the same "
-              "run; the capture zone is at most 1.9 m from the ally, so both cannot hold while the "
-              "simulator's minimum separation includes the captured enemy. Its avoidance phase "
-              "(t < 20 s) keeps more than 4 m.", ""]
+              "20–40 m and the diagonal aspect after a pass.", ""]
     os.makedirs(os.path.dirname(a.doc) or ".", exist_ok=True)
     with open(a.doc, "w") as f:
         f.write("\n".join(lines))
