@@ -45,6 +45,9 @@ struct FirmwareOptions {
     uint16_t firmware_port = 14540;     // the simulated PX4 sends here (kestrel --mavlink udpin:14540)
     uint16_t gcs_port = 14550;          // and also to a QGroundControl on this host
     uint16_t detections_port = 14600;   // kestrel --detections udpin:14600
+    bool pty = false;                   // the vehicle on a pseudo-terminal instead of UDP: kestrel opens
+                                        // it as a serial port, so its termios backend is exercised
+    double wait_for_firmware_s = 30.0;  // pty: how long to wait for kestrel's first byte
 };
 
 // nullptr with `error` set when the firmware cannot start (bad parameters, ports in use).

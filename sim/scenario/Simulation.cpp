@@ -69,6 +69,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     fo.profile = opt.profile;
     fo.quiet = opt.quiet;
     fo.print_budget = opt.print_budget;
+    fo.pty = opt.pty;
     std::string fw_error;
     std::unique_ptr<FirmwareSide> firmware =
         opt.realtime ? makeRealtimeFirmware(fo, fw_error) : makeInProcessFirmware(sc, fo, fw_error);

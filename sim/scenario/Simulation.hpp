@@ -20,6 +20,7 @@ struct RunOptions {
     int video_width_px = 640;
     int video_height_px = 480;
     bool realtime = false;        // a kestrel process over UDP, paced by the wall clock
+    bool pty = false;             // ... with the vehicle on a pseudo-terminal instead of UDP
     bool print_budget = false;    // print the firmware's static pools after the run
     bool quiet = true;            // no firmware log on stderr (kestrel-sim --verbose shows it)
 };

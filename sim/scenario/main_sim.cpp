@@ -21,6 +21,8 @@ const char kUsage[] =
     "  --realtime               fly against a kestrel process over UDP in real time: start\n"
     "                           kestrel --mavlink udpin:14540 --detections udpin:14600 first;\n"
     "                           the vehicle also sends to 14550 for QGroundControl\n"
+    "  --pty                    real time with the vehicle on a pseudo-terminal: kestrel opens it as\n"
+    "                           its serial port (the path is printed; the run starts at its first byte)\n"
     "  --video-fps F            video frame rate (default 15)\n"
     "  --verbose                show the firmware's log\n"
     "  --budget                 print the firmware's static pools and their high-water marks\n"
@@ -104,6 +106,9 @@ int main(int argc, char** argv) {
             opt.quiet = false;
         } else if (a == "--realtime") {
             opt.realtime = true;
+        } else if (a == "--pty") {
+            opt.realtime = true;
+            opt.pty = true;
         } else {
             return usage("unknown option", a.c_str());
         }
