@@ -5,6 +5,7 @@
 // lane-wise requantisation of RequantNeon.hpp. Same structure as the AVX2 file.
 #include <cstring>
 
+#include "vision/kernels/Taps.hpp"
 #include "vision/QuantMath.hpp"
 #include "vision/kernels/Reference.hpp"
 #include "vision/kernels/arm/NeonKernels.hpp"
@@ -20,23 +21,6 @@ constexpr uint32_t kBlockPairs = 32;
 struct Patches {
     const int8_t* row[kPixels];
 };
-
-void gatherPatch(const ConvArgs& a, uint32_t oy, uint32_t ox, int8_t* dst) noexcept {
-    const int32_t k = a.kernel, inC = a.inShape.c;
-    const int32_t y0 = static_cast<int32_t>(oy) * a.stride - a.padTop;
-    const int32_t x0 = static_cast<int32_t>(ox) * a.stride - a.padLeft;
-    for (int32_t ky = 0; ky < k; ++ky) {
-        for (int32_t kx = 0; kx < k; ++kx, dst += inC) {
-            const int32_t y = y0 + ky, x = x0 + kx;
-            if (y < 0 || y >= a.inShape.h || x < 0 || x >= a.inShape.w) {
-                std::memset(dst, a.inZeroPoint, static_cast<size_t>(inC));
-                continue;
-            }
-            std::memcpy(dst, a.input + static_cast<size_t>((y * a.inShape.w + x) * inC),
-                        static_cast<size_t>(inC));
-        }
-    }
-}
 
 int32x2_t sumPair(int32x4_t a, int32x4_t b) noexcept {
     return vpadd_s32(vadd_s32(vget_low_s32(a), vget_high_s32(a)),

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // NEON depthwise convolution (8 channels per step; int16 products are exact) and add
 // (8 elements per step); tails use the scalar formulas.
+#include "vision/kernels/Taps.hpp"
 #include "vision/QuantMath.hpp"
 #include "vision/kernels/Reference.hpp"
 #include "vision/kernels/arm/NeonKernels.hpp"
@@ -8,22 +9,6 @@
 
 namespace vision::kernels {
 namespace {
-
-int32_t scalarDepthwise(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch) noexcept {
-    const int32_t k = a.kernel, c = a.inShape.c;
-    int32_t acc = a.bias[ch];
-    for (int32_t ky = 0; ky < k; ++ky) {
-        const int32_t y = y0 + ky;
-        if (y < 0 || y >= a.inShape.h) continue;
-        for (int32_t kx = 0; kx < k; ++kx) {
-            const int32_t x = x0 + kx;
-            if (x < 0 || x >= a.inShape.w) continue;
-            const int32_t q = a.input[static_cast<size_t>((y * a.inShape.w + x) * c) + ch];
-            acc += (q - a.inZeroPoint) * a.weights[static_cast<size_t>((ky * k + kx) * c) + ch];
-        }
-    }
-    return acc;
-}
 
 void depthwise8(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch, int8_t* out) noexcept {
     const int32_t k = a.kernel, c = a.inShape.c;

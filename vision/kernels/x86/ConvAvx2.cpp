@@ -6,6 +6,7 @@
 // lane-wise twin of QuantMath.hpp. Built with -mavx2 -mfma; dispatched only on AVX2 CPUs.
 #include <cstring>
 
+#include "vision/kernels/Taps.hpp"
 #include "vision/QuantMath.hpp"
 #include "vision/kernels/Reference.hpp"
 #include "vision/kernels/x86/RequantAvx2.hpp"
@@ -23,23 +24,6 @@ constexpr uint32_t kBlockPairs = 32;  // output channels per block / 2
 struct Patches {
     const int8_t* row[kPixels];
 };
-
-void gatherPatch(const ConvArgs& a, uint32_t oy, uint32_t ox, int8_t* dst) noexcept {
-    const int32_t k = a.kernel, inC = a.inShape.c;
-    const int32_t y0 = static_cast<int32_t>(oy) * a.stride - a.padTop;
-    const int32_t x0 = static_cast<int32_t>(ox) * a.stride - a.padLeft;
-    for (int32_t ky = 0; ky < k; ++ky) {
-        for (int32_t kx = 0; kx < k; ++kx, dst += inC) {
-            const int32_t y = y0 + ky, x = x0 + kx;
-            if (y < 0 || y >= a.inShape.h || x < 0 || x >= a.inShape.w) {
-                std::memset(dst, a.inZeroPoint, static_cast<size_t>(inC));
-                continue;
-            }
-            std::memcpy(dst, a.input + static_cast<size_t>((y * a.inShape.w + x) * inC),
-                        static_cast<size_t>(inC));
-        }
-    }
-}
 
 // 8 accumulators (pixel p, channel o at index 2p + o) -> one vector [p0o0 p0o1 p1o0 ... p3o1].
 __m256i reduce8(const __m256i* acc) noexcept {

@@ -12,6 +12,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <cstring>
 
+#include "vision/kernels/Taps.hpp"
 #include "vision/QuantMath.hpp"
 #include "vision/kernels/Reference.hpp"
 #include "vision/kernels/x86/RequantAvx2.hpp"
@@ -24,23 +25,6 @@ constexpr uint32_t kPixels = 8;
 constexpr uint32_t kLanes = 16;
 constexpr uint32_t kMaxDot = 2048;    // longer dot products go to the AVX2 kernel
 constexpr uint32_t kMaxGather = 1152;  // 3x3 x 128 channels gathered per pixel
-
-void gatherPatch(const ConvArgs& a, uint32_t oy, uint32_t ox, int8_t* dst) noexcept {
-    const int32_t k = a.kernel, inC = a.inShape.c;
-    const int32_t y0 = static_cast<int32_t>(oy) * a.stride - a.padTop;
-    const int32_t x0 = static_cast<int32_t>(ox) * a.stride - a.padLeft;
-    for (int32_t ky = 0; ky < k; ++ky) {
-        for (int32_t kx = 0; kx < k; ++kx, dst += inC) {
-            const int32_t y = y0 + ky, x = x0 + kx;
-            if (y < 0 || y >= a.inShape.h || x < 0 || x >= a.inShape.w) {
-                std::memset(dst, a.inZeroPoint, static_cast<size_t>(inC));
-                continue;
-            }
-            std::memcpy(dst, a.input + static_cast<size_t>((y * a.inShape.w + x) * inC),
-                        static_cast<size_t>(inC));
-        }
-    }
-}
 
 int32_t sumBytes(const int8_t* q, uint32_t len) noexcept {
     const __m512i ones = _mm512_set1_epi8(1);

@@ -2,6 +2,7 @@
 // AVX2 depthwise convolution (16 channels per step, int16 products are exact: |q - zp| <= 255,
 // |w| <= 128) and add (8 elements per step), with the lane-wise requantisation of
 // RequantAvx2.hpp; channel and element tails fall back to the scalar formulas.
+#include "vision/kernels/Taps.hpp"
 #include "vision/QuantMath.hpp"
 #include "vision/kernels/Reference.hpp"
 #include "vision/kernels/x86/RequantAvx2.hpp"
@@ -18,22 +19,6 @@ __m256i load8x32(const int8_t* p) noexcept {
 }
 __m256i load32(const int32_t* p) noexcept {
     return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-}
-
-int32_t scalarDepthwise(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch) noexcept {
-    const int32_t k = a.kernel, c = a.inShape.c;
-    int32_t acc = a.bias[ch];
-    for (int32_t ky = 0; ky < k; ++ky) {
-        const int32_t y = y0 + ky;
-        if (y < 0 || y >= a.inShape.h) continue;
-        for (int32_t kx = 0; kx < k; ++kx) {
-            const int32_t x = x0 + kx;
-            if (x < 0 || x >= a.inShape.w) continue;
-            const int32_t q = a.input[static_cast<size_t>((y * a.inShape.w + x) * c) + ch];
-            acc += (q - a.inZeroPoint) * a.weights[static_cast<size_t>((ky * k + kx) * c) + ch];
-        }
-    }
-    return acc;
 }
 
 // One output pixel, channels [ch, ch + 16).
