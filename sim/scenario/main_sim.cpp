@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/scenario/DatasetDump.hpp"
+#include "sim/scenario/RangingDump.hpp"
 #include "sim/scenario/Simulation.hpp"
 
 namespace {
@@ -14,6 +15,8 @@ const char kUsage[] =
     "usage: kestrel-sim --scenario FILE --out DIR [options]\n"
     "       kestrel-sim --suite DIR --out DIR [options]\n"
     "       kestrel-sim --dump-dataset N --out DIR [--seed N]   synthetic training images + YOLO labels\n"
+    "       kestrel-sim --dump-ranging N --out DIR [--seed N]   DIR/ranging.csv: N (box, true range) pairs for\n"
+    "                                                           tools/calibrate\n"
     "  --seed N                 override the scenario's seed\n"
     "  --detector oracle        detections from ground truth with the scenario's noise (default)\n"
     "  --profile paper|corrected  the guidance profile the firmware runs (default corrected)\n"
@@ -57,6 +60,7 @@ void printHeader() {
 int main(int argc, char** argv) {
     std::string scenario_file, suite_dir;
     long dataset_count = 0;
+    long ranging_count = 0;
     sim::scenario::RunOptions opt;
     opt.quiet = true;
     for (int i = 1; i < argc; ++i) {
@@ -74,6 +78,11 @@ int main(int argc, char** argv) {
             char* end = nullptr;
             dataset_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
             if (v == nullptr || *end != '\0' || dataset_count <= 0 || dataset_count > 10000000) return usage("bad image count", v ? v : "");
+        } else if (a == "--dump-ranging") {
+            const char* v = value(a.c_str());
+            char* end = nullptr;
+            ranging_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
+            if (v == nullptr || *end != '\0' || ranging_count <= 0 || ranging_count > 10000000) return usage("bad pair count", v ? v : "");
         } else if (a == "--scenario" || a == "--suite" || a == "--out" || a == "--seed" || a == "--detector" ||
                    a == "--profile" || a == "--video-fps") {
             const char* v = value(a.c_str());
@@ -114,6 +123,20 @@ int main(int argc, char** argv) {
         }
     }
     if (opt.out_dir.empty()) return usage("--out DIR is required", "");
+    if (ranging_count > 0) {
+        sim::scenario::RangingDumpOptions d;
+        d.path = opt.out_dir + "/ranging.csv";
+        d.count = static_cast<uint32_t>(ranging_count);
+        d.seed = opt.seed_given ? opt.seed : 1;
+        std::string error;
+        std::system(("mkdir -p '" + opt.out_dir + "'").c_str());
+        if (!sim::scenario::dumpRanging(d, &error)) {
+            std::fprintf(stderr, "kestrel-sim: %s\n", error.c_str());
+            return 2;
+        }
+        std::printf("ranging: %u pairs in %s\n", d.count, d.path.c_str());
+        return 0;
+    }
     if (dataset_count > 0) {
         sim::scenario::DatasetOptions d;
         d.out_dir = opt.out_dir;

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: MIT
+#include "sim/scenario/RangingDump.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "sim/render/CameraModel.hpp"
+#include "sim/scenario/GroundTruth.hpp"
+#include "sim/world/Frames.hpp"
+#include "sim/world/World.hpp"
+
+namespace sim::scenario {
+namespace {
+
+constexpr float kDeg = 3.14159265358979f / 180.0f;
+
+world::SizeClass sizeClassOf(int i) {
+    return i == 0 ? world::SizeClass::kSmall : (i == 1 ? world::SizeClass::kMedium : world::SizeClass::kLarge);
+}
+
+}  // namespace
+
+bool dumpRanging(const RangingDumpOptions& o, std::string* error) {
+    FILE* f = std::fopen(o.path.c_str(), "w");
+    if (f == nullptr) {
+        if (error) *error = "cannot write " + o.path;
+        return false;
+    }
+    const render::CameraModel cam = render::CameraModel::piCameraV2(o.width_px, o.height_px);
+    std::mt19937 rng(o.seed);
+    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
+    std::normal_distribution<float> jitter(0.0f, o.jitter_px);
+    const float w = static_cast<float>(cam.width_px), h = static_cast<float>(cam.height_px);
+    std::fprintf(f, "image_w_px,image_h_px,x0_px,y0_px,x1_px,y1_px,class,range_m,truth_clipped,aspect_deg\n");
+    for (uint32_t written = 0; written < o.count;) {
+        // A level-ish camera (the ally cruising), one enemy somewhere in (or just off) its frame.
+        const Eigen::Vector3f p(uni(-100, 100), uni(-100, 100), -uni(10.0f, 40.0f));
+        const float heading = uni(-180, 180) * kDeg;
+        const Eigen::Quaternionf q = world::quatFromEuler(uni(-10, 10) * kDeg, uni(-10, 10) * kDeg, heading);
+        const world::CameraPose pose = world::cameraPoseFromVehicle(p, q, 0.0f);
+        const float range = std::exp(uni(std::log(o.min_range_m), std::log(o.max_range_m)));
+        const Eigen::Vector3f at = cam.pointAt(pose, uni(-0.05f, 1.05f) * w, uni(-0.05f, 1.05f) * h, range);
+        // Face-on or side-on to the line of sight, within 10 degrees, tilted as it flies.
+        const Eigen::Vector3f los = at - pose.p_ned;
+        const float aspect = 90.0f * std::floor(uni(0.0f, 4.0f)) + uni(-10.0f, 10.0f);
+        const float yaw = std::atan2(los.y(), los.x()) + aspect * kDeg;
+        const int cls = static_cast<int>(u01(rng) * 3.0f) % 3;
+        world::World scene;
+        world::EnemyUav e(sizeClassOf(cls), world::Trajectory::hover(at));
+        e.has_fixed_attitude = true;
+        e.fixed_q_body_to_ned = world::quatFromEuler(uni(-20, 20) * kDeg, uni(-20, 20) * kDeg, yaw);
+        scene.enemies.push_back(e);
+        const GroundTruth truth(cam, scene);
+        const std::vector<TruthBox> boxes = truth.compute(pose, 0.0, std::vector<bool>{true});
+        if (boxes.empty() || !boxes[0].visible) continue;  // draw again: every row is a box
+        const TruthBox& b = boxes[0];
+        float x0 = std::clamp(b.x0_px + jitter(rng), 0.0f, w), x1 = std::clamp(b.x1_px + jitter(rng), 0.0f, w);
+        float y0 = std::clamp(b.y0_px + jitter(rng), 0.0f, h), y1 = std::clamp(b.y1_px + jitter(rng), 0.0f, h);
+        if (x1 - x0 < 1.0f) x1 = std::min(w, x0 + 1.0f), x0 = x1 - 1.0f;  // as the oracle does
+        if (y1 - y0 < 1.0f) y1 = std::min(h, y0 + 1.0f), y0 = y1 - 1.0f;
+        std::fprintf(f, "%d,%d,%.3f,%.3f,%.3f,%.3f,%d,%.4f,%d,%.1f\n", cam.width_px, cam.height_px, x0, y0, x1, y1,
+                     b.size_class, b.range_m, b.clipped ? 1 : 0, aspect);
+        ++written;
+    }
+    if (std::fclose(f) != 0) {
+        if (error) *error = "cannot write " + o.path;
+        return false;
+    }
+    return true;
+}
+
+}  // namespace sim::scenario
