@@ -74,6 +74,28 @@ const ParamInfo kParams[] = {
     {"paper_sigma_m", 0.01f, 20.0f, false,
      [](const Params& p) { return p.positioning.paper_sigma_m; },
      [](Params& p, float v) { p.positioning.paper_sigma_m = v; }},
+    {"pap_s1", 0.0f, 1.0f, false, [](const Params& p) { return p.positioning.paper_law.s1; },
+     [](Params& p, float v) { p.positioning.paper_law.s1 = v; }},
+    {"pap_s2", 0.0f, 1.0f, false, [](const Params& p) { return p.positioning.paper_law.s2; },
+     [](Params& p, float v) { p.positioning.paper_law.s2 = v; }},
+    {"pap_a0", -10000.0f, 10000.0f, false,
+     [](const Params& p) { return p.positioning.paper_law.a[0]; },
+     [](Params& p, float v) { p.positioning.paper_law.a[0] = v; }},
+    {"pap_b0", -1000.0f, 1000.0f, false,
+     [](const Params& p) { return p.positioning.paper_law.b[0]; },
+     [](Params& p, float v) { p.positioning.paper_law.b[0] = v; }},
+    {"pap_a1", -10000.0f, 10000.0f, false,
+     [](const Params& p) { return p.positioning.paper_law.a[1]; },
+     [](Params& p, float v) { p.positioning.paper_law.a[1] = v; }},
+    {"pap_b1", -1000.0f, 1000.0f, false,
+     [](const Params& p) { return p.positioning.paper_law.b[1]; },
+     [](Params& p, float v) { p.positioning.paper_law.b[1] = v; }},
+    {"pap_a2", -10000.0f, 10000.0f, false,
+     [](const Params& p) { return p.positioning.paper_law.a[2]; },
+     [](Params& p, float v) { p.positioning.paper_law.a[2] = v; }},
+    {"pap_b2", -1000.0f, 1000.0f, false,
+     [](const Params& p) { return p.positioning.paper_law.b[2]; },
+     [](Params& p, float v) { p.positioning.paper_law.b[2] = v; }},
     {"trk_accel_psd", 0.001f, 1000.0f, false,
      [](const Params& p) { return p.tracker.accel_psd_m2ps3; },
      [](Params& p, float v) { p.tracker.accel_psd_m2ps3 = v; }},
@@ -167,6 +189,7 @@ const char* crossCheck(const Params& p) noexcept {
     if (p.camera.cx_px > p.camera.width_px) return "cam_cx_px";
     if (p.camera.cy_px > p.camera.height_px) return "cam_cy_px";
     if (p.tracker.confirm_m > p.tracker.confirm_n) return "trk_confirm_m";
+    if (p.positioning.paper_law.s2 < p.positioning.paper_law.s1) return "pap_s2";
     if (p.law.approach_min_mps > p.law.approach_max_mps) return "appr_min_mps";
     if (p.limits.alt_ceiling_m < p.limits.alt_floor_m + 1.0f) return "lim_alt_max_m";
     if (p.limits.fence_north_max_m < p.limits.fence_north_min_m + 1.0f) return "fence_n_max_m";

@@ -35,6 +35,16 @@ struct ClassSize {
     float height_m;
 };
 
+// Algorithm 1's three-piece depth law, z_D = a_i * size + b_i on the box area fraction:
+// piece 0 for size <= s1, piece 1 for s1 < size <= s2, piece 2 above. The defaults are the
+// paper's printed coefficients; tools/calibrate fits them to labelled boxes.
+struct PaperDepthLaw {
+    float s1 = 0.04f;
+    float s2 = 0.4f;
+    float a[3] = {-120.0f, -3.42f, -3.25f};
+    float b[3] = {7.2f, 2.2f, 0.5f};
+};
+
 struct PositioningParams {
     float confidence_min = 0.7f;  // the paper's 70 % boundary
     ClassSize class_size[kClassCount] = {{0.25f, 0.25f}, {0.35f, 0.35f}, {0.6f, 0.6f}};
@@ -46,6 +56,7 @@ struct PositioningParams {
     float pixel_sigma_px = 1.5f;        // box edge noise of the detector
     float clip_margin_px = 2.0f;        // a box edge this close to the frame edge is clipped
     float paper_sigma_m = 1.0f;  // the paper gives no uncertainty; a nominal one for the filter
+    PaperDepthLaw paper_law;
 };
 
 struct TrackerParams {

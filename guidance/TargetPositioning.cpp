@@ -28,12 +28,12 @@ bool boxUsable(const BoxDetection& box, float confidence_min) noexcept {
 
 }  // namespace
 
-float paperDepthLaw(float size) noexcept {
+float paperDepthLaw(float size, const PaperDepthLaw& law) noexcept {
     // Lines 10-18 as printed, including the overlap of the last piece with "size < 0.5".
     float z_d = 0.0f;
-    if (size <= 0.04f) z_d = -120.0f * size + 7.2f;
-    if (0.04f < size && size <= 0.4f) z_d = -3.42f * size + 2.2f;
-    if (size > 0.4f) z_d = -3.25f * size + 0.5f;
+    if (size <= law.s1) z_d = law.a[0] * size + law.b[0];
+    if (law.s1 < size && size <= law.s2) z_d = law.a[1] * size + law.b[1];
+    if (size > law.s2) z_d = law.a[2] * size + law.b[2];
     return z_d;
 }
 
@@ -43,7 +43,7 @@ CameraMeasurement positionPaper(const BoxDetection& box, const CameraParams& cam
     if (!boxUsable(box, p.confidence_min)) return m;
     fillCentre(box, cam.width_px, cam.height_px, m);
     if (!(m.size < 0.5f)) return m;  // the paper computes no position for large boxes
-    const float z_d = paperDepthLaw(m.size);
+    const float z_d = paperDepthLaw(m.size, p.paper_law);
     const float x_d = std::tan(m.centre_x * 31.1f * kPi / 180.0f) * z_d;
     const float y_d = std::tan(m.centre_y * 24.4f * kPi / 180.0f) * z_d;
     m.valid = true;

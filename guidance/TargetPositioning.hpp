@@ -46,8 +46,9 @@ inline PaperXyz paperXyzOf(const CameraMeasurement& m) noexcept {
 }
 
 // Algorithm 1 exactly as printed: three-piece depth law, applied only for size < 0.5, and
-// x_D = tan(cm_x * 31.1 deg) z_D, y_D = tan(cm_y * 24.4 deg) z_D.
-float paperDepthLaw(float size) noexcept;
+// x_D = tan(cm_x * 31.1 deg) z_D, y_D = tan(cm_y * 24.4 deg) z_D. The law's coefficients are
+// the printed ones unless calibrated (PositioningParams::paper_law).
+float paperDepthLaw(float size, const PaperDepthLaw& law = PaperDepthLaw{}) noexcept;
 CameraMeasurement positionPaper(const BoxDetection& box, const CameraParams& cam,
                                 const PositioningParams& p) noexcept;
 

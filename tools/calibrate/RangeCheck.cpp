@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+// kestrel-range-check: ranges labelled (box, true range) pairs through guidance's own
+// positioning (both profiles) with the parameters a .params file gives, and prints the error
+// by range band. The pairs are the CSV tools/calibrate/calibrate.py reads.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "firmware/params/GuidanceParamTable.hpp"
+#include "guidance/CameraModel.hpp"
+#include "guidance/TargetPositioning.hpp"
+#include "hal/params/ParamFile.hpp"
+#include "mavlink_gen/services/ParamServer.hpp"
+
+namespace {
+
+const char kUsage[] =
+    "usage: kestrel-range-check PAIRS.csv [--params FILE]\n"
+    "  PAIRS.csv      image_w_px,image_h_px,x0_px,y0_px,x1_px,y1_px,class,range_m[,...] with a header\n"
+    "  --params FILE  the firmware's parameters (.params), e.g. what tools/calibrate wrote\n";
+
+struct Pair {
+    float w, h, x0, y0, x1, y1, range;
+    int cls;
+};
+
+bool readPairs(const std::string& path, std::vector<Pair>& out, std::string& error) {
+    std::ifstream in(path);
+    if (!in) return error = "cannot open " + path, false;
+    std::string line;
+    std::getline(in, line);
+    const char* want[] = {"image_w_px", "image_h_px", "x0_px", "y0_px", "x1_px", "y1_px", "class", "range_m"};
+    std::vector<std::string> head;
+    for (std::stringstream s(line); std::getline(s, line, ',');) head.push_back(line);
+    int col[8];
+    for (int k = 0; k < 8; ++k) {
+        const auto it = std::find(head.begin(), head.end(), want[k]);
+        if (it == head.end()) return error = path + ":1: header lacks " + want[k], false;
+        col[k] = static_cast<int>(it - head.begin());
+    }
+    for (size_t n = 2; std::getline(in, line); ++n) {
+        if (line.empty()) continue;
+        std::vector<double> f;
+        for (std::stringstream s(line); std::getline(s, line, ',');) f.push_back(std::atof(line.c_str()));
+        if (f.size() != head.size()) return error = path + ":" + std::to_string(n) + ": wrong field count", false;
+        auto at = [&](int k) { return static_cast<float>(f[static_cast<size_t>(col[k])]); };
+        out.push_back({at(0), at(1), at(2), at(3), at(4), at(5), at(7), static_cast<int>(at(6))});
+    }
+    return true;
+}
+
+struct Stats {
+    std::vector<double> v;
+    void add(double x) { v.push_back(x); }
+    double pct(double q) {
+        if (v.empty()) return NAN;
+        std::sort(v.begin(), v.end());
+        return v[static_cast<size_t>(std::lround(q / 100.0 * static_cast<double>(v.size() - 1)))];
+    }
+};
+
+guidance::BoxDetection boxOf(const Pair& p) {
+    guidance::BoxDetection b;
+    b.class_id = static_cast<uint8_t>(p.cls);
+    b.confidence = 1.0f;
+    b.x_min = p.x0 / p.w, b.x_max = p.x1 / p.w, b.y_min = p.y0 / p.h, b.y_max = p.y1 / p.h;
+    return b;
+}
+
+// Relative error of the corrected profile per band; `scale` multiplies the class table (the
+// enemy smaller or larger than its class says).
+void corrected(const std::vector<Pair>& pairs, guidance::Params prm, float scale, const char* what) {
+    for (auto& c : prm.positioning.class_size) c = {c.width_m * scale, c.height_m * scale};
+    const float bands[][2] = {{2, 20}, {2, 5}, {5, 10}, {10, 20}, {20, 40}};
+    std::printf("corrected, %s:\n", what);
+    for (const auto& band : bands) {
+        Stats s;
+        size_t clipped = 0;
+        for (const Pair& p : pairs) {
+            if (p.range < band[0] || p.range > band[1]) continue;
+            guidance::CameraParams cp = prm.camera;
+            cp.cx_px *= p.w / cp.width_px, cp.cy_px *= p.h / cp.height_px, cp.width_px = p.w, cp.height_px = p.h;
+            const guidance::CameraMeasurement m = guidance::positionCorrected(boxOf(p), guidance::CameraModel(cp), prm.positioning);
+            if (!m.range_valid) {
+                ++clipped;
+                continue;
+            }
+            s.add(100.0 * std::fabs(m.range_m - p.range) / p.range);
+        }
+        std::printf("  %4.0f-%-4.0f m  %6zu unclipped (%zu clipped)  range error median %5.1f %%  p95 %5.1f %%\n", band[0],
+                    band[1], s.v.size(), clipped, s.pct(50), s.pct(95));
+    }
+}
+
+void paper(const std::vector<Pair>& pairs, const guidance::Params& prm) {
+    const float within[] = {2.5f, 5.0f, 20.0f};
+    std::printf("paper (Algorithm 1), absolute error of unclipped boxes:\n");
+    for (float r : within) {
+        Stats s;
+        for (const Pair& p : pairs) {
+            if (p.range > r || p.range < 1.0f) continue;
+            guidance::CameraParams cp = prm.camera;
+            cp.width_px = p.w, cp.height_px = p.h;
+            if (guidance::positionCorrected(boxOf(p), guidance::CameraModel(cp), prm.positioning).clipped) continue;
+            const guidance::CameraMeasurement m = guidance::positionPaper(boxOf(p), cp, prm.positioning);
+            if (m.valid) s.add(std::fabs(m.range_m - p.range));
+        }
+        std::printf("  1-%-4.1f m  %6zu boxes  error median %5.2f m  p95 %5.2f m\n", r, s.v.size(), s.pct(50), s.pct(95));
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string csv, params_path;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--params" && i + 1 < argc) params_path = argv[++i];
+        else if (a == "--help" || a == "-h") return std::fputs(kUsage, stdout), 0;
+        else if (csv.empty() && a[0] != '-') csv = a;
+        else return std::fprintf(stderr, "kestrel-range-check: unknown option '%s'\n%s", a.c_str(), kUsage), 2;
+    }
+    if (csv.empty()) return std::fputs(kUsage, stderr), 2;
+    guidance::Params prm;
+    fw::GuidanceParamTable table;
+    mavlink_gen::services::ParamServer server(1, 191, table.bind(prm), fw::GuidanceParamTable::accept, &prm);
+    if (server.init() != common::Status::kOk) return std::fputs("kestrel-range-check: bad parameter table\n", stderr), 3;
+    if (!params_path.empty()) {
+        const hal::params::ParamLoadResult r = hal::params::loadParamFile(params_path, server);
+        for (const auto& e : r.errors) std::fprintf(stderr, "kestrel-range-check: %s\n", hal::params::describe(e, params_path).c_str());
+        if (!r.opened) return 2;
+    }
+    std::vector<Pair> pairs;
+    std::string error;
+    if (!readPairs(csv, pairs, error)) return std::fprintf(stderr, "kestrel-range-check: %s\n", error.c_str()), 2;
+    std::printf("%zu pairs from %s, parameters %s\n", pairs.size(), csv.c_str(),
+                params_path.empty() ? "default" : params_path.c_str());
+    corrected(pairs, prm, 1.0f, "the table holds the enemy's size");
+    corrected(pairs, prm, 1.25f, "the enemy 20 % smaller than its class (table x 1.25)");
+    corrected(pairs, prm, 0.8f, "the enemy 25 % larger than its class (table x 0.8)");
+    paper(pairs, prm);
+    return 0;
+}
