@@ -11,8 +11,10 @@ const char kUsage[] =
     "usage: kestrel [options]\n"
     "  --mavlink serial:DEV:BAUD | udp:HOST:PORT | udpin:PORT | fake\n"
     "                       autopilot link (default fake; Pixhawk TELEM2 is serial:/dev/serial0:921600)\n"
-    "  --camera v4l2:DEV | video:FILE | sim | fake\n"
-    "                       camera source (default fake; the Pi Camera V2 is v4l2:/dev/video0)\n"
+    "  --camera v4l2:DEV | video:FILE | sim[:PATH] | fake\n"
+    "                       camera source (default fake; the Pi Camera V2 is v4l2:/dev/video0;\n"
+    "                       sim reads kestrel-sim's rendered frames from its shared frame ring,\n"
+    "                       default /dev/shm/kestrel-camera, docs/icd-sim-camera.md)\n"
     "  --accel int8 | ncs2  detector engine (default int8 on the CPU; ncs2 falls back to it when the\n"
     "                       stick is missing or fails in flight)\n"
     "  --model-onnx FILE    the detector's ONNX for the NCS2 (default ./kestrel.onnx)\n"
@@ -68,7 +70,8 @@ bool fail(ParseResult& r, const char* fmt, const char* a, const char* b = "") no
 
 bool parseCamera(const char* v, Options& o) noexcept {
     if (std::strcmp(v, "fake") == 0) { o.camera = CameraKind::kFake; return true; }
-    if (std::strcmp(v, "sim") == 0) { o.camera = CameraKind::kSim; return true; }
+    if (std::strcmp(v, "sim") == 0) { o.camera = CameraKind::kSim; o.camera_path = nullptr; return true; }
+    if (startsWith(v, "sim:") && v[4] != '\0') { o.camera = CameraKind::kSim; o.camera_path = v + 4; return true; }
     if (startsWith(v, "v4l2:") && v[5] != '\0') { o.camera = CameraKind::kV4l2; o.camera_path = v + 5; return true; }
     if (startsWith(v, "video:") && v[6] != '\0') { o.camera = CameraKind::kVideo; o.camera_path = v + 6; return true; }
     return false;

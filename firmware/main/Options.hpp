@@ -25,7 +25,7 @@ struct Options {
     const char* signing_key = nullptr;     // 32-byte key file (mode 0600 or tighter)
     bool signing_require = false;          // refuse unsigned frames for kestrel
     CameraKind camera = CameraKind::kFake;
-    const char* camera_path = nullptr;
+    const char* camera_path = nullptr;     // v4l2 device, video file, or sim ring (nullptr: the default)
     AccelKind accel = AccelKind::kInt8;
     const char* params_file = nullptr;
     const char* model_onnx = nullptr;      // the model's ONNX for the NCS2 (default ./kestrel.onnx)

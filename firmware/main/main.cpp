@@ -33,6 +33,8 @@
 #include "hal/linux/V4l2Camera.hpp"
 #include "hal/linux/TermiosSerial.hpp"
 #include "hal/linux/UdpLink.hpp"
+#include "hal/sim/RingFile.hpp"
+#include "hal/sim/SimCamera.hpp"
 
 namespace {
 
@@ -92,9 +94,15 @@ hal::Camera* openCamera(const fw::Options& o) {
             std::fprintf(stderr, "kestrel: cannot open camera: %s\n", error);
             return nullptr;
         }
-        case fw::CameraKind::kSim: break;
+        case fw::CameraKind::kSim: {
+            // kestrel-sim may start before or after us, or restart: the camera reports no frame
+            // until its ring appears and an error while it is silent, and finds it again.
+            static hal::sim::RingFileSource source(o.camera_path != nullptr ? o.camera_path : hal::sim::kDefaultRingPath);
+            static hal::sim::SimCamera camera(g_clock, source);
+            fw::logLine(fw::Severity::kInfo, "camera: simulator frames from %s", source.path());
+            return &camera;
+        }
     }
-    std::fprintf(stderr, "kestrel: the 'sim' camera backend is not part of this build yet (use fake, v4l2:DEV or video:FILE)\n");
     return nullptr;
 }
 

@@ -26,6 +26,19 @@ world::SizeClass sizeClassOf(int i) {
     return i == 0 ? world::SizeClass::kSmall : (i == 1 ? world::SizeClass::kMedium : world::SizeClass::kLarge);
 }
 
+}  // namespace
+
+world::CameraPose randomCameraPose(std::mt19937& rng) {
+    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
+    const Eigen::Vector3f p(uni(-200, 200), uni(-200, 200), -uni(5.0f, 60.0f));
+    const Eigen::Quaternionf q = world::quatFromEuler(uni(-15, 15) * kDeg, uni(-12, 12) * kDeg, uni(-180, 180) * kDeg);
+    return world::cameraPoseFromVehicle(p, q, uni(-10, 15) * kDeg,
+                                        Eigen::Vector3f(uni(-0.4f, 0.4f), uni(-0.4f, 0.4f), uni(-0.6f, 0.6f)));
+}
+
+namespace {
+
 // One random scene: the camera's pose and what is in front of it.
 struct Scene {
     world::CameraPose pose;
@@ -37,10 +50,7 @@ Scene drawScene(std::mt19937& rng, const render::CameraModel& cam) {
     std::uniform_real_distribution<float> u01(0.0f, 1.0f);
     auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
     Scene s;
-    const Eigen::Vector3f p(uni(-200, 200), uni(-200, 200), -uni(5.0f, 60.0f));
-    const Eigen::Quaternionf q = world::quatFromEuler(uni(-15, 15) * kDeg, uni(-12, 12) * kDeg, uni(-180, 180) * kDeg);
-    s.pose = world::cameraPoseFromVehicle(p, q, uni(-10, 15) * kDeg,
-                                          Eigen::Vector3f(uni(-0.4f, 0.4f), uni(-0.4f, 0.4f), uni(-0.6f, 0.6f)));
+    s.pose = randomCameraPose(rng);
     const float r = u01(rng);
     const int enemies = r < 0.10f ? 0 : (r < 0.88f ? 1 : 2);
     for (int k = 0; k < enemies; ++k) {

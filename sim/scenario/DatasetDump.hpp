@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <cstdint>
+#include <random>
 #include <string>
+
+#include "sim/world/Frames.hpp"
 
 namespace sim::scenario {
 
@@ -32,5 +35,9 @@ struct DatasetSummary {
 // size class at 1-40 m (log-uniform), any bearing in view and any attitude, birds in some, and
 // empty frames. Deterministic from the seed.
 DatasetSummary dumpDataset(const DatasetOptions& options);
+
+// The dataset's camera pose draw: altitude 5-60 m anywhere over the field, roll within 15 deg,
+// pitch within 12 deg, any heading, mount pitch -10..15 deg, the mount offset within +-0.6 m.
+world::CameraPose randomCameraPose(std::mt19937& rng);
 
 }  // namespace sim::scenario

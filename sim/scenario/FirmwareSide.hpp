@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/sim/Image.hpp"
 #include "sim/scenario/Scenario.hpp"
 
 namespace sim::scenario {
@@ -17,6 +18,21 @@ struct FirmwareView {
     double target_range_m = 0;
     double max_commanded_speed_mps = -1;  // -1: not visible
     uint32_t setpoints_sent = 0;
+    // Where guidance's detections came from, and the App's camera.
+    uint32_t guidance_frames = 0;      // detector frames the guidance pipeline took in
+    uint32_t external_detections = 0; // KDET1 datagrams the App accepted
+    uint32_t onboard_inferences = 0;   // frames the App's own detector finished
+    uint64_t camera_frames = 0;
+    uint64_t camera_errors = 0;
+};
+
+// One frame's boxes from the firmware's own detector (in process only), in frame pixels.
+struct OnboardDetections {
+    uint32_t frame_sequence = 0;  // the camera frame the detector ran on
+    struct Box {
+        float x0_px, y0_px, x1_px, y1_px, score;
+    };
+    std::vector<Box> boxes;
 };
 
 // The firmware the vehicle talks to: the App in this process on a stepped clock (lockstep), or
@@ -31,6 +47,10 @@ public:
     // Lets the firmware run up to t_us (lockstep: one minor frame; real time: sleeps to t_us)
     // and returns what it sent the vehicle.
     virtual void runUntil(uint64_t t_us, std::vector<uint8_t>& from_firmware) = 0;
+    // One rendered camera frame for the firmware's vision pipeline (--detector vision).
+    virtual void cameraFrame(const hal::sim::Image& image, uint64_t t_us) = 0;
+    // What the firmware's own detector reported since the last call, where that is visible.
+    virtual bool takeOnboardDetections(OnboardDetections&) { return false; }
     virtual void setNet(bool has_net) = 0;
     virtual FirmwareView view() const = 0;
     virtual std::string describe() const = 0;
@@ -48,6 +68,11 @@ struct FirmwareOptions {
     bool pty = false;                   // the vehicle on a pseudo-terminal instead of UDP: kestrel opens
                                         // it as a serial port, so its termios backend is exercised
     double wait_for_firmware_s = 30.0;  // pty: how long to wait for kestrel's first byte
+    // --detector vision: rendered frames go to the firmware's camera (in process: a ring in
+    // memory; real time: the shared ring file kestrel --camera sim:PATH reads).
+    bool vision = false;
+    std::string model_file;             // in process: a .kmodel for the App (empty: the embedded one)
+    std::string camera_ring;            // real time: the ring file (default hal::sim::kDefaultRingPath)
 };
 
 // nullptr with `error` set when the firmware cannot start (bad parameters, ports in use).

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The firmware's App in the simulator's process, on a stepped clock: lockstep, deterministic.
 #include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 
 #include "firmware/App.hpp"
 #include "firmware/Log.hpp"
@@ -8,7 +11,10 @@
 #include "hal/fake/BytePipe.hpp"
 #include "hal/fake/DatagramPipe.hpp"
 #include "hal/fake/SteppedClock.hpp"
+#include "hal/sim/FrameRing.hpp"
+#include "hal/sim/SimCamera.hpp"
 #include "sim/scenario/FirmwareSide.hpp"
+#include "vision/SsdDecoder.hpp"
 
 namespace sim::scenario {
 namespace {
@@ -19,14 +25,20 @@ public:
     common::Status latest(hal::FrameBuffer&) noexcept override { return common::Status::kWouldBlock; }
 };
 
+// The frame ring between the simulator's renderer and the App's camera: three VGA YUYV slots.
+constexpr uint32_t kRingSlots = 3;
+constexpr uint32_t kRingPayload = 640 * 480 * 2;
+
 void quietSink(fw::Severity, const char*, void*) {}
 void stderrSink(fw::Severity s, const char* line, void*) { std::fprintf(stderr, "[fw %s] %s\n", fw::severityName(s), line); }
 
 class InProcessFirmware final : public FirmwareSide {
 public:
-    InProcessFirmware(const Scenario& sc, const FirmwareOptions& o) : m_opt(o) {
+    InProcessFirmware(const Scenario& sc, const FirmwareOptions& o, std::vector<uint8_t> model)
+        : m_opt(o), m_model(std::move(model)) {
         fw::setLogSink(o.quiet ? quietSink : stderrSink, nullptr);
         fw::AppConfig cfg;
+        cfg.model_blob = common::ConstByteSpan(m_model.data(), m_model.size());
         cfg.guidance.profile = o.profile == "paper" ? guidance::Profile::kPaper : guidance::Profile::kCorrected;
         cfg.guidance.has_net = sc.has_net;
         cfg.guidance.camera.mount_pitch_deg = static_cast<float>(sc.camera_pitch_deg);
@@ -40,13 +52,28 @@ public:
         cfg.guidance.positioning.height_tilt_deg = 15.0f;
         // The oracle's 50 ms, plus on average half a 20 Hz guidance tick waiting for a frame.
         cfg.guidance.tracker.latency_s = 0.075f;
-        m_app = std::make_unique<fw::App>(fw::AppHal{m_clock, m_link->endA(), m_camera, &m_detections->receiver()}, cfg);
+        hal::Camera* camera = &m_camera;
+        if (o.vision) {
+            // In lockstep the engine finishes a frame within a minor frame or two of its capture.
+            cfg.guidance.tracker.latency_s = 0.04f;
+            m_ring.resize(hal::sim::ring::bytesFor(kRingSlots, kRingPayload));
+            m_ringSource = std::make_unique<hal::sim::MemoryRingSource>(common::ConstByteSpan(m_ring.data(), m_ring.size()));
+            m_simCamera = std::make_unique<hal::sim::SimCamera>(m_clock, *m_ringSource);
+            camera = m_simCamera.get();
+        }
+        m_app = std::make_unique<fw::App>(fw::AppHal{m_clock, m_link->endA(), *camera, &m_detections->receiver()}, cfg);
     }
     ~InProcessFirmware() override {
         if (m_opt.print_budget) printBudget();
         fw::setLogSink(nullptr, nullptr);
     }
-    bool init() { return m_app->init() == common::Status::kOk; }
+    bool init() {
+        if (m_app->init() != common::Status::kOk) return false;
+        if (!m_opt.vision) return true;
+        return m_writer.init(common::ByteSpan(m_ring.data(), m_ring.size()), kRingSlots, kRingPayload) ==
+                   common::Status::kOk &&
+               m_decoder.init(m_app->detect().model(), vision::DecoderConfig{}) == common::Status::kOk;
+    }
 
     void toFirmware(const uint8_t* b, size_t n) override {
         size_t w = 0;
@@ -63,6 +90,27 @@ public:
             out.insert(out.end(), buf, buf + n);
         }
     }
+    void cameraFrame(const hal::sim::Image& image, uint64_t t_us) override {
+        if (m_opt.vision) (void)m_writer.publish(image, t_us);
+    }
+    // The boxes the App's int8 detector published for its last frame, decoded again from the
+    // engine's heads with the same decoder settings (the App keeps no copy of its output).
+    bool takeOnboardDetections(OnboardDetections& out) override {
+        if (!m_opt.vision || m_app->detect().inferences() == m_inferencesSeen) return false;
+        m_inferencesSeen = m_app->detect().inferences();
+        const fw::Int8DetectTask& task = m_app->detect();
+        const vision::Model& model = task.model();
+        m_dets.clear();
+        m_decoder.decode(task.engine().tensorData(model.boxTensor), task.engine().tensorData(model.scoreTensor), m_dets);
+        out.frame_sequence = m_simCamera->lastSequence();
+        out.boxes.clear();
+        for (const vision::Detection& d : m_dets) {
+            if (d.classId >= vision::kMaxClasses || std::strncmp(model.classes[d.classId].name, "bird", vision::kClassNameBytes) == 0) continue;
+            if (out.boxes.size() >= fw::kMaxBoxesPerFrame) break;
+            out.boxes.push_back({d.box.xmin * 640.0f, d.box.ymin * 480.0f, d.box.xmax * 640.0f, d.box.ymax * 480.0f, d.score});
+        }
+        return true;
+    }
     void setNet(bool has_net) override { m_app->setNet(has_net); }
     FirmwareView view() const override {
         FirmwareView v;
@@ -73,9 +121,14 @@ public:
         v.target_range_m = t.range_m;
         v.max_commanded_speed_mps = m_app->gnc().maxCommandedSpeedMps();
         v.setpoints_sent = m_app->gnc().setpointsSent();
+        v.guidance_frames = m_app->gnc().pipeline().framesSeen();
+        v.external_detections = m_app->detectionsIn().accepted();
+        v.onboard_inferences = m_app->detect().inferences();
+        v.camera_frames = m_app->camera().frames();
+        v.camera_errors = m_app->camera().errors();
         return v;
     }
-    std::string describe() const override { return "in-process lockstep"; }
+    std::string describe() const override { return m_opt.vision ? "in-process lockstep, vision" : "in-process lockstep"; }
 
 private:
     void printBudget() const {
@@ -94,15 +147,34 @@ private:
     std::unique_ptr<hal::fake::BytePipe<65536>> m_link = std::make_unique<hal::fake::BytePipe<65536>>();
     std::unique_ptr<hal::fake::DatagramPipe<16, 1024>> m_detections = std::make_unique<hal::fake::DatagramPipe<16, 1024>>();
     NoFrames m_camera;
+    std::vector<uint8_t> m_model;  // --model FILE: the App reads it in place, so it lives as long
+    std::vector<uint8_t> m_ring;
+    hal::sim::FrameRingWriter m_writer;
+    std::unique_ptr<hal::sim::MemoryRingSource> m_ringSource;
+    std::unique_ptr<hal::sim::SimCamera> m_simCamera;
+    vision::SsdDecoder m_decoder;
+    common::FixedVector<vision::Detection, vision::kMaxDetections> m_dets;
+    uint32_t m_inferencesSeen = 0;
     std::unique_ptr<fw::App> m_app;
 };
 
 }  // namespace
 
 std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const FirmwareOptions& o, std::string& error) {
-    auto f = std::make_unique<InProcessFirmware>(sc, o);
+    std::vector<uint8_t> model;
+    if (o.vision && !o.model_file.empty()) {
+        std::ifstream f(o.model_file, std::ios::binary);
+        if (!f) {
+            error = "cannot read the model " + o.model_file;
+            return nullptr;
+        }
+        model.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+    }
+    auto f = std::make_unique<InProcessFirmware>(sc, o, std::move(model));
     if (!f->init()) {
-        error = "the firmware refused its configuration (see its log with --verbose)";
+        error = o.vision && !o.model_file.empty()
+                    ? "the firmware refused its configuration or the model " + o.model_file + " (see --verbose)"
+                    : "the firmware refused its configuration (see its log with --verbose)";
         return nullptr;
     }
     return f;

@@ -55,6 +55,17 @@ std::string Metrics::toJson() const {
     j << "  \"range_samples\": " << range_samples << ",\n";
     j << "  \"detection_recall\": " << (detection_recall < 0 ? "null" : num(detection_recall)) << ",\n";
     j << "  \"detection_precision\": " << (detection_precision < 0 ? "null" : num(detection_precision)) << ",\n";
+    if (detector == "vision") {
+        const VisionStats& v = vision;
+        j << "  \"vision\": {\"frames\": " << v.frames << ", \"frames_with_truth\": " << v.frames_with_truth
+          << ", \"frames_matched\": " << v.frames_matched << ", \"frames_false_alarm\": " << v.frames_false_alarm
+          << ", \"boxes\": " << v.boxes << ", \"boxes_matched\": " << v.boxes_matched
+          << ", \"mean_matched_iou\": " << (v.mean_matched_iou < 0 ? "null" : num(v.mean_matched_iou))
+          << ", \"unmatched_frames\": " << v.unmatched_frames << ", \"camera_frames\": " << v.camera_frames
+          << ", \"camera_errors\": " << v.camera_errors << ", \"guidance_frames\": " << v.guidance_frames
+          << ", \"external_detections\": " << v.external_detections << "},\n";
+    }
+    if (vehicle != "sim") j << "  \"vehicle\": " << str(vehicle) << ",\n";
     j << "  \"mode_timeline\": [";
     for (size_t i = 0; i < timeline.size(); ++i) {
         j << (i ? ",\n    " : "\n    ") << "{\"t_s\": " << num(timeline[i].t_s) << ", \"px4\": " << str(timeline[i].px4_mode)

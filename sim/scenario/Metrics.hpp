@@ -12,6 +12,22 @@ struct ModeChange {
     std::string gnc_state;  // kestrel's mode manager
 };
 
+// The firmware's own detector on the rendered frames (--detector vision, in process).
+struct VisionStats {
+    uint32_t frames = 0;              // camera frames the firmware's detector finished
+    uint32_t frames_with_truth = 0;   // ... with an enemy in view within the detector's range
+    uint32_t frames_matched = 0;      // ... of those, where one of its boxes matched an enemy (IoU >= 0.3)
+    uint32_t frames_false_alarm = 0;  // frames with no enemy in view where it reported boxes
+    uint32_t boxes = 0;               // boxes it reported (birds excluded, as the firmware does)
+    uint32_t boxes_matched = 0;
+    double mean_matched_iou = -1;
+    uint32_t unmatched_frames = 0;    // results for frames no longer remembered (should stay 0)
+    uint32_t camera_frames = 0;       // frames the App's camera task took from the ring
+    uint32_t camera_errors = 0;
+    uint32_t guidance_frames = 0;     // detector frames guidance took in (all of them the App's own)
+    uint32_t external_detections = 0; // KDET1 datagrams the App accepted (none: the oracle is off)
+};
+
 // What one run measured; written to metrics.json and checked against the scenario's expectations.
 struct Metrics {
     std::string scenario;
@@ -46,6 +62,8 @@ struct Metrics {
     double detection_recall = -1;
     double detection_precision = -1;
     std::vector<ModeChange> timeline;
+    VisionStats vision;               // written when detector is "vision"
+    std::string vehicle = "sim";      // "external": a real PX4 flew the ally (written then only)
     double wall_s = 0;
 
     std::string toJson() const;

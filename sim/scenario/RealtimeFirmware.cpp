@@ -9,6 +9,7 @@
 #include "hal/linux/MonotonicClock.hpp"
 #include "hal/linux/PtyPair.hpp"
 #include "hal/linux/UdpLink.hpp"
+#include "hal/sim/RingFile.hpp"
 #include "sim/scenario/FirmwareSide.hpp"
 
 namespace sim::scenario {
@@ -19,6 +20,16 @@ public:
     explicit RealtimeFirmware(const FirmwareOptions& o) : m_opt(o) {}
 
     bool open(std::string& error) {
+        if (m_opt.vision) {
+            const std::string path = m_opt.camera_ring.empty() ? hal::sim::kDefaultRingPath : m_opt.camera_ring;
+            if (m_ring.open(path.c_str(), 3, 640 * 480 * 2) != common::Status::kOk) {
+                error = std::string("camera ring: ") + m_ring.lastError();
+                return false;
+            }
+            std::printf("kestrel-sim: camera frames on %s - kestrel reads them with --camera sim:%s\n", path.c_str(),
+                        path.c_str());
+            std::fflush(stdout);
+        }
         if (m_opt.pty && !openPty(error)) return false;
         if (m_opt.pty) {
             if (m_toDetections.openClient(m_opt.host.c_str(), m_opt.detections_port) != common::Status::kOk) {
@@ -91,11 +102,18 @@ public:
             out.insert(out.end(), buf, buf + n);
         }
     }
+    // Stamped on CLOCK_MONOTONIC, the clock kestrel runs on (docs/icd-sim-camera.md).
+    void cameraFrame(const hal::sim::Image& image, uint64_t) override {
+        if (m_opt.vision) (void)m_ring.publish(image, m_clock.nowUs());
+    }
     void setNet(bool) override {
         std::fprintf(stderr, "kestrel-sim: net change not sent to an external kestrel (use its parameter KST_HAS_NET)\n");
     }
     FirmwareView view() const override { return FirmwareView{}; }
-    std::string describe() const override { return m_opt.pty ? "kestrel process over a pty" : "kestrel process over UDP"; }
+    std::string describe() const override {
+        return std::string(m_opt.pty ? "kestrel process over a pty" : "kestrel process over UDP") +
+               (m_opt.vision ? ", frames on the shared camera ring" : "");
+    }
 
 private:
     FirmwareOptions m_opt;
@@ -104,6 +122,7 @@ private:
     hal::linux::UdpLink m_toGcs;
     hal::linux::UdpLink m_toDetections;
     hal::linux::PtyPair m_pty;
+    hal::sim::RingFilePublisher m_ring;
     uint8_t m_first[512]{};
     size_t m_firstLen = 0;
     uint64_t m_start_us = 0;

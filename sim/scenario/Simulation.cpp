@@ -8,12 +8,15 @@
 #include <sys/stat.h>
 
 #include "firmware/detect/DetectionDatagram.hpp"
+#include "sim/scenario/CameraFeed.hpp"
+#include "sim/scenario/ExternalRun.hpp"
 #include "sim/scenario/FirmwareSide.hpp"
 #include "sim/scenario/GroundTruth.hpp"
 #include "sim/scenario/Oracle.hpp"
 #include "sim/scenario/Recorder.hpp"
 #include "sim/scenario/TrajectoryPlot.hpp"
 #include "sim/scenario/VideoRecorder.hpp"
+#include "sim/scenario/VisionScore.hpp"
 #include "sim/scenario/WorldBuilder.hpp"
 #include "sim/vehicle/Px4Vehicle.hpp"
 
@@ -39,6 +42,7 @@ bool inNetZone(const Eigen::Vector3d& rel_body) {
 }  // namespace
 
 RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
+    if (opt.vehicle_external) return runExternalScenario(sc, opt);
     const auto wall0 = std::chrono::steady_clock::now();
     const uint32_t seed = opt.seed_given ? opt.seed : sc.seed;
     RunResult result;
@@ -70,6 +74,10 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     fo.quiet = opt.quiet;
     fo.print_budget = opt.print_budget;
     fo.pty = opt.pty;
+    const bool vision = opt.detector == "vision";
+    fo.vision = vision;
+    fo.model_file = opt.model_file;
+    fo.camera_ring = opt.camera_ring;
     std::string fw_error;
     std::unique_ptr<FirmwareSide> firmware =
         opt.realtime ? makeRealtimeFirmware(fo, fw_error) : makeInProcessFirmware(sc, fo, fw_error);
@@ -95,6 +103,11 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     const render::CameraModel cam = render::CameraModel::piCameraV2(640, 480);
     GroundTruth truth(cam, world);
     OracleDetector oracle(sc.oracle, seed, cam.width_px, cam.height_px);
+    // --detector vision: every camera frame is rendered for the firmware's own detector.
+    std::unique_ptr<CameraFeed> feed;
+    if (vision) feed = std::make_unique<CameraFeed>(cam.width_px, cam.height_px, seed);
+    VisionScore vision_score(sc.oracle.max_range_m);
+    OnboardDetections onboard;
     std::unique_ptr<VideoRecorder> video;
     if (!opt.out_dir.empty() && opt.video) {
         video = std::make_unique<VideoRecorder>(opt.out_dir + "/run.avi", opt.video_fps, opt.video_width_px,
@@ -136,7 +149,14 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
         if (t_us >= next_camera_us) {
             next_camera_us += kCameraPeriodUs;
             last_truth = truth.compute(pose, t, active);
-            oracle.onFrame(t_us, ++camera_seq, last_truth);
+            ++camera_seq;
+            if (vision) {
+                // The ring numbers its frames from 1 as camera_seq does: the score pairs them.
+                firmware->cameraFrame(feed->render(pose, world, t), t_us);
+                vision_score.onCameraFrame(camera_seq, last_truth);
+            } else {
+                oracle.onFrame(t_us, camera_seq, last_truth);
+            }
             if (video && video->due(t)) video->frame(pose, world, t, last_truth, firmware->view(), vehicle);
         }
         fw::DetectionFrame f;
@@ -168,6 +188,14 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             tlog.feed(1, from_firmware.data(), from_firmware.size(), t_us);
         }
         const FirmwareView fv = firmware->view();
+        if (firmware->takeOnboardDetections(onboard)) {
+            vision_score.onDetections(onboard);
+            if (!onboard.boxes.empty()) {
+                if (first_detection_t < 0) first_detection_t = t;
+                m.last_detection_s = t;
+                returned_after_last = false;
+            }
+        }
 
         // Metrics.
         const NavState nav = vehicle.navState();
@@ -254,6 +282,16 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     if (oracle.reportable() > 0) m.detection_recall = static_cast<double>(oracle.truePositives()) / oracle.reportable();
     if (oracle.truePositives() + oracle.falsePositives() > 0) {
         m.detection_precision = static_cast<double>(oracle.truePositives()) / (oracle.truePositives() + oracle.falsePositives());
+    }
+    if (vision) {
+        m.vision = vision_score.stats();
+        m.vision.camera_frames = static_cast<uint32_t>(fv_end.camera_frames);
+        m.vision.camera_errors = static_cast<uint32_t>(fv_end.camera_errors);
+        m.vision.guidance_frames = fv_end.guidance_frames;
+        m.vision.external_detections = fv_end.external_detections;
+        const VisionStats& v = m.vision;
+        m.detection_recall = v.frames_with_truth > 0 ? static_cast<double>(v.frames_matched) / v.frames_with_truth : -1;
+        m.detection_precision = v.boxes > 0 ? static_cast<double>(v.boxes_matched) / v.boxes : -1;
     }
     result.verdicts = checkExpectations(sc, m);
     m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -14,13 +14,17 @@ struct RunOptions {
     bool seed_given = false;      // --seed overrides the scenario's seed
     uint32_t seed = 1;
     std::string profile = "corrected";  // paper | corrected
-    std::string detector = "oracle";    // oracle (vision comes with the trained model)
+    std::string detector = "oracle";    // oracle | vision (rendered frames into the firmware's own detector)
+    std::string model_file;             // vision: a .kmodel for the firmware (empty: its embedded model)
+    std::string camera_ring;            // vision in real time: the shared ring file (empty: the default)
     bool video = true;
     double video_fps = 15.0;
     int video_width_px = 640;
     int video_height_px = 480;
     bool realtime = false;        // a kestrel process over UDP, paced by the wall clock
     bool pty = false;             // ... with the vehicle on a pseudo-terminal instead of UDP
+    bool vehicle_external = false;       // a real PX4 (SITL) flies the ally: listen to its telemetry
+    std::string external = "udpin:14550";  // where its MAVLink telemetry arrives
     bool print_budget = false;    // print the firmware's static pools after the run
     bool quiet = true;            // no firmware log on stderr (kestrel-sim --verbose shows it)
 };

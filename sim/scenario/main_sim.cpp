@@ -19,6 +19,11 @@ const char kUsage[] =
     "                                                           tools/calibrate\n"
     "  --seed N                 override the scenario's seed\n"
     "  --detector oracle        detections from ground truth with the scenario's noise (default)\n"
+    "  --detector vision        render every camera frame (640x480, 30 Hz) into the firmware's own\n"
+    "                           camera and int8 detector; guidance flies on what it detects\n"
+    "  --model FILE             vision: the firmware's model from a .kmodel (default: the embedded one)\n"
+    "  --camera-ring PATH       vision in real time: the shared frame ring kestrel reads with\n"
+    "                           --camera sim:PATH (default /dev/shm/kestrel-camera)\n"
     "  --profile paper|corrected  the guidance profile the firmware runs (default corrected)\n"
     "  --no-video               skip the annotated video (faster)\n"
     "  --realtime               fly against a kestrel process over UDP in real time: start\n"
@@ -26,6 +31,10 @@ const char kUsage[] =
     "                           the vehicle also sends to 14550 for QGroundControl\n"
     "  --pty                    real time with the vehicle on a pseudo-terminal: kestrel opens it as\n"
     "                           its serial port (the path is printed; the run starts at its first byte)\n"
+    "  --vehicle sim|external   external: a real PX4 (SITL) flies the ally; kestrel-sim listens to its\n"
+    "                           telemetry, moves the enemies and renders the camera from its pose,\n"
+    "                           feeding kestrel (connected to PX4 itself) KDET1 on 14600 or frames\n"
+    "  --external udpin:PORT    where the autopilot's MAVLink telemetry arrives (default udpin:14550)\n"
     "  --video-fps F            video frame rate (default 15)\n"
     "  --verbose                show the firmware's log\n"
     "  --budget                 print the firmware's static pools and their high-water marks\n"
@@ -84,7 +93,8 @@ int main(int argc, char** argv) {
             ranging_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
             if (v == nullptr || *end != '\0' || ranging_count <= 0 || ranging_count > 10000000) return usage("bad pair count", v ? v : "");
         } else if (a == "--scenario" || a == "--suite" || a == "--out" || a == "--seed" || a == "--detector" ||
-                   a == "--profile" || a == "--video-fps") {
+                   a == "--profile" || a == "--video-fps" || a == "--model" || a == "--camera-ring" ||
+                   a == "--vehicle" || a == "--external") {
             const char* v = value(a.c_str());
             if (v == nullptr) return usage("option needs a value:", a.c_str());
             if (a == "--scenario") scenario_file = v;
@@ -97,9 +107,20 @@ int main(int argc, char** argv) {
                 opt.seed = static_cast<uint32_t>(s);
                 opt.seed_given = true;
             } else if (a == "--detector") {
-                if (std::strcmp(v, "oracle") == 0) opt.detector = v;
-                else if (std::strcmp(v, "vision") == 0) return usage("the vision detector needs the trained model, not in this build:", v);
+                if (std::strcmp(v, "oracle") == 0 || std::strcmp(v, "vision") == 0) opt.detector = v;
                 else return usage("unknown detector", v);
+            } else if (a == "--vehicle") {
+                if (std::strcmp(v, "sim") != 0 && std::strcmp(v, "external") != 0) return usage("unknown vehicle", v);
+                opt.vehicle_external = std::strcmp(v, "external") == 0;
+            } else if (a == "--external") {
+                if (std::strncmp(v, "udpin:", 6) != 0 || std::atoi(v + 6) <= 0 || std::atoi(v + 6) > 65535) {
+                    return usage("bad telemetry endpoint (udpin:PORT)", v);
+                }
+                opt.external = v;
+            } else if (a == "--model") {
+                opt.model_file = v;
+            } else if (a == "--camera-ring") {
+                opt.camera_ring = v;
             } else if (a == "--profile") {
                 if (std::strcmp(v, "paper") != 0 && std::strcmp(v, "corrected") != 0) return usage("unknown profile", v);
                 opt.profile = v;

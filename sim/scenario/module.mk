@@ -4,7 +4,8 @@ ifeq ($(TARGET),host)
 SIM_SRCS += sim/scenario/ScenarioLoader.cpp sim/scenario/WorldBuilder.cpp sim/scenario/GroundTruth.cpp \
   sim/scenario/Oracle.cpp sim/scenario/Metrics.cpp sim/scenario/Recorder.cpp sim/scenario/Expectations.cpp \
   sim/scenario/TrajectoryPlot.cpp sim/scenario/VideoRecorder.cpp sim/scenario/Simulation.cpp \
-  sim/scenario/InProcessFirmware.cpp sim/scenario/RealtimeFirmware.cpp sim/scenario/DatasetDump.cpp
+  sim/scenario/InProcessFirmware.cpp sim/scenario/RealtimeFirmware.cpp sim/scenario/DatasetDump.cpp \
+  sim/scenario/CameraFeed.cpp sim/scenario/VisionScore.cpp sim/scenario/ExternalVehicle.cpp sim/scenario/ExternalRun.cpp
 
 PROGRAMS += kestrel-sim
 kestrel-sim_SIM := 1
@@ -15,4 +16,11 @@ ifeq ($(TARGET),host)
 TEST_SUITES += sim_scenario_tests
 sim_scenario_tests_SIM := 1
 sim_scenario_tests_SRCS := test/SimTestMain.cpp sim/scenario/test/ScenarioTest.cpp
+endif
+
+# --detector vision: rendered frames through the sim camera into the App's own detector.
+ifeq ($(TARGET),host)
+TEST_SUITES += sim_vision_tests
+sim_vision_tests_SIM := 1
+sim_vision_tests_SRCS := test/SimTestMain.cpp sim/scenario/test/VisionTest.cpp
 endif

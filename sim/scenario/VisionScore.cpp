@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+#include "sim/scenario/VisionScore.hpp"
+
+#include <algorithm>
+
+namespace sim::scenario {
+
+float iou(const OnboardDetections::Box& a, const TruthBox& b) {
+    const float ix = std::max(0.0f, std::min(a.x1_px, b.x1_px) - std::max(a.x0_px, b.x0_px));
+    const float iy = std::max(0.0f, std::min(a.y1_px, b.y1_px) - std::max(a.y0_px, b.y0_px));
+    const float inter = ix * iy;
+    const float area_a = std::max(0.0f, a.x1_px - a.x0_px) * std::max(0.0f, a.y1_px - a.y0_px);
+    const float area_b = std::max(0.0f, b.x1_px - b.x0_px) * std::max(0.0f, b.y1_px - b.y0_px);
+    const float uni = area_a + area_b - inter;
+    return uni > 0.0f ? inter / uni : 0.0f;
+}
+
+void VisionScore::onCameraFrame(uint32_t sequence, const std::vector<TruthBox>& truth) {
+    m_recent.emplace_back(sequence, truth);
+    if (m_recent.size() > 16) m_recent.pop_front();
+}
+
+void VisionScore::onDetections(const OnboardDetections& d) {
+    const auto it = std::find_if(m_recent.begin(), m_recent.end(),
+                                 [&](const auto& r) { return r.first == d.frame_sequence; });
+    if (it == m_recent.end()) {
+        ++m_stats.unmatched_frames;  // the detector ran on a frame we no longer remember
+        return;
+    }
+    ++m_stats.frames;
+    bool any_truth = false, frame_matched = false;
+    for (const TruthBox& t : it->second) {
+        if (t.visible && t.range_m <= m_maxRange_m) any_truth = true;
+    }
+    for (const OnboardDetections::Box& b : d.boxes) {
+        ++m_stats.boxes;
+        float best = 0.0f;
+        for (const TruthBox& t : it->second) {
+            if (t.visible) best = std::max(best, iou(b, t));
+        }
+        if (best >= kMatchIou) {
+            ++m_stats.boxes_matched;
+            m_iouSum += best;
+            frame_matched = true;
+        }
+    }
+    if (any_truth) ++m_stats.frames_with_truth;
+    if (any_truth && frame_matched) ++m_stats.frames_matched;
+    if (!any_truth && !d.boxes.empty()) ++m_stats.frames_false_alarm;
+    m_stats.mean_matched_iou = m_stats.boxes_matched > 0 ? m_iouSum / m_stats.boxes_matched : -1.0;
+}
+
+}  // namespace sim::scenario

@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: MIT
+// --detector vision: rendered frames through the sim camera into the App's own detector.
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "sim/scenario/CameraFeed.hpp"
+#include "sim/scenario/Scenario.hpp"
+#include "sim/scenario/Simulation.hpp"
+#include "sim/scenario/VisionScore.hpp"
+#include "vision/DefaultModel.hpp"
+// CppUTest last: its leak-detector macros must not see the standard headers.
+#include "CppUTest/TestHarness.h"
+
+using namespace sim::scenario;
+
+namespace {
+
+Scenario shortHeadOn(double duration_s) {
+    Scenario sc;
+    std::string error;
+    CHECK_TEXT(loadScenario("sim/scenarios/headon_04mps.yaml", sc, error), error.c_str());
+    sc.duration_s = duration_s;
+    return sc;
+}
+
+RunOptions visionOptions() {
+    RunOptions o;
+    o.detector = "vision";
+    o.video = false;
+    return o;
+}
+
+bool firmwareStarted(const RunResult& r) {
+    for (const Verdict& v : r.verdicts) {
+        if (v.what.rfind("firmware start", 0) == 0) return false;
+    }
+    return true;
+}
+
+// The firmware's YUYV -> RGB (BT.601 limited range, vision/Preprocess.cpp).
+int clip8(int v) { return v < 0 ? 0 : (v > 255 ? 255 : v); }
+void yuvToRgb(int y, int u, int v, int rgb[3]) {
+    const int c = 298 * (y - 16), d = u - 128, e = v - 128;
+    rgb[0] = clip8((c + 409 * e + 128) >> 8);
+    rgb[1] = clip8((c - 100 * d - 208 * e + 128) >> 8);
+    rgb[2] = clip8((c + 516 * d + 128) >> 8);
+}
+
+}  // namespace
+
+TEST_GROUP(CameraFeed){};
+
+TEST(CameraFeed, YuyvComesBackAsTheSameColoursThroughTheFirmwaresConversion) {
+    // GIVEN pixel pairs of pure colours (BGR order, as OpenCV renders)
+    const int colours[5][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {40, 90, 200}, {128, 128, 128}};
+    cv::Mat bgr(1, 10, CV_8UC3);
+    for (int i = 0; i < 5; ++i) {
+        for (int k = 0; k < 2; ++k) bgr.at<cv::Vec3b>(0, 2 * i + k) = cv::Vec3b(colours[i][0], colours[i][1], colours[i][2]);
+    }
+    // WHEN converted to YUYV and decoded the way the firmware decodes
+    std::vector<uint8_t> yuyv;
+    bgrToYuyv(bgr, yuyv);
+    LONGS_EQUAL(20, yuyv.size());
+    for (int i = 0; i < 5; ++i) {
+        int rgb[3];
+        yuvToRgb(yuyv[4 * i], yuyv[4 * i + 1], yuyv[4 * i + 3], rgb);
+        // THEN each channel is back within the rounding of 8-bit limited range
+        for (int c = 0; c < 3; ++c) CHECK_TEXT(std::abs(rgb[c] - colours[i][2 - c]) <= 4, std::to_string(i).c_str());
+    }
+}
+
+TEST(CameraFeed, RendersAVgaYuyvFrame) {
+    // GIVEN a feed at the Pi Camera V2's 640x480 WHEN it renders a level view at 20 m
+    CameraFeed feed(640, 480, 3);
+    sim::world::World world;
+    const auto pose = sim::world::cameraPoseFromVehicle(Eigen::Vector3f(0, 0, -20), Eigen::Quaternionf::Identity(), 0.0f);
+    const hal::sim::Image img = feed.render(pose, world, 0.0);
+    // THEN the image is 640x480 YUYV with sky above the ground (brighter rows at the top)
+    LONGS_EQUAL(640, img.width_px);
+    LONGS_EQUAL(480, img.height_px);
+    LONGS_EQUAL(1280, img.stride_bytes);
+    CHECK(img.format == hal::PixelFormat::kYuyv);
+    CHECK(img.data[10 * 1280 + 640] > img.data[470 * 1280 + 640]);
+}
+
+TEST_GROUP(VisionScore){};
+
+TEST(VisionScore, BoxesAreMatchedToTheTruthOfTheFrameTheyCameFrom) {
+    // GIVEN two frames: the first with an enemy at (100,100)-(140,120), the second empty
+    VisionScore score(40.0);
+    TruthBox t;
+    t.visible = true;
+    t.range_m = 10;
+    t.x0_px = 100, t.y0_px = 100, t.x1_px = 140, t.y1_px = 120;
+    score.onCameraFrame(1, {t});
+    score.onCameraFrame(2, {});
+    // WHEN the detector reports a good box on frame 1 and a box on the empty frame 2
+    OnboardDetections d1;
+    d1.frame_sequence = 1;
+    d1.boxes = {{102, 101, 141, 121, 0.9f}, {400, 400, 420, 410, 0.5f}};
+    score.onDetections(d1);
+    OnboardDetections d2;
+    d2.frame_sequence = 2;
+    d2.boxes = {{102, 101, 141, 121, 0.9f}};
+    score.onDetections(d2);
+    // THEN frame 1 is matched (one of two boxes), frame 2 is a false alarm
+    const VisionStats& s = score.stats();
+    LONGS_EQUAL(2, s.frames);
+    LONGS_EQUAL(1, s.frames_with_truth);
+    LONGS_EQUAL(1, s.frames_matched);
+    LONGS_EQUAL(1, s.frames_false_alarm);
+    LONGS_EQUAL(3, s.boxes);
+    LONGS_EQUAL(1, s.boxes_matched);
+    CHECK(s.mean_matched_iou > 0.8);
+    // AND a result for a frame never shown is counted apart
+    OnboardDetections d9;
+    d9.frame_sequence = 9;
+    score.onDetections(d9);
+    LONGS_EQUAL(1, score.stats().unmatched_frames);
+}
+
+TEST_GROUP(VisionInTheLoop){};
+
+TEST(VisionInTheLoop, EveryRenderedFrameReachesTheFirmwaresDetectorAndGuidanceTakesOnlyItsOutput) {
+    // GIVEN a 2 s head-on run with the vision detector
+    const RunResult r = runScenario(shortHeadOn(2.0), visionOptions());
+    CHECK(firmwareStarted(r));
+    const Metrics& m = r.metrics;
+    STRCMP_EQUAL("vision", m.detector.c_str());
+    // THEN the App's camera took about every 30 Hz frame, without an error
+    CHECK_TEXT(m.vision.camera_frames >= 55, std::to_string(m.vision.camera_frames).c_str());
+    LONGS_EQUAL(0, m.vision.camera_errors);
+    // AND its int8 detector ran on each of them, every result paired with the frame's truth
+    CHECK(m.vision.frames + 2 >= m.vision.camera_frames);
+    LONGS_EQUAL(0, m.vision.unmatched_frames);
+    // AND guidance (20 Hz, newest frame wins) took in the detector's frames, and no oracle datagram
+    CHECK_TEXT(m.vision.guidance_frames * 2 >= m.vision.frames, std::to_string(m.vision.guidance_frames).c_str());
+    CHECK(m.vision.guidance_frames <= m.vision.frames);
+    LONGS_EQUAL(0, m.vision.external_detections);
+    // AND the metrics are measured as with the oracle
+    CHECK(m.min_range_any_m < 1e8);
+    CHECK(m.timeline.size() >= 1);
+    STRCMP_CONTAINS("\"vision\": {\"frames\": ", m.toJson().c_str());
+}
+
+TEST(VisionInTheLoop, SameSeedGivesTheSameMetrics) {
+    // GIVEN two identical 1.5 s vision runs THEN their metrics are byte-identical
+    const Scenario sc = shortHeadOn(1.5);
+    const std::string a = runScenario(sc, visionOptions()).metrics.toJson();
+    const std::string b = runScenario(sc, visionOptions()).metrics.toJson();
+    STRCMP_EQUAL(a.c_str(), b.c_str());
+}
+
+TEST(VisionInTheLoop, AModelFileIsLoadedAndABrokenOneStopsTheRunWithAReason) {
+    // GIVEN the embedded model written out as a .kmodel file
+    const std::string good = "/tmp/kestrel-vision-test-good.kmodel", bad = "/tmp/kestrel-vision-test-bad.kmodel";
+    const common::ConstByteSpan blob = vision::defaultModelBlob();
+    std::ofstream(good, std::ios::binary).write(reinterpret_cast<const char*>(blob.data()), static_cast<std::streamsize>(blob.size()));
+    std::ofstream(bad, std::ios::binary).write(reinterpret_cast<const char*>(blob.data()), 100);
+    RunOptions o = visionOptions();
+    // WHEN the run loads it THEN the firmware flies on it
+    o.model_file = good;
+    const RunResult r = runScenario(shortHeadOn(1.0), o);
+    CHECK(firmwareStarted(r));
+    CHECK(r.metrics.vision.frames >= 25);
+    // WHEN the file is truncated or missing THEN the run stops at the start and says why
+    o.model_file = bad;
+    const RunResult rb = runScenario(shortHeadOn(1.0), o);
+    CHECK_FALSE(firmwareStarted(rb));
+    STRCMP_CONTAINS(bad.c_str(), rb.verdicts.front().what.c_str());
+    o.model_file = "/tmp/kestrel-vision-test-none.kmodel";
+    CHECK_FALSE(firmwareStarted(runScenario(shortHeadOn(1.0), o)));
+    std::remove(good.c_str());
+    std::remove(bad.c_str());
+}
