@@ -24,3 +24,10 @@ TEST_SUITES += sim_vision_tests
 sim_vision_tests_SIM := 1
 sim_vision_tests_SRCS := test/SimTestMain.cpp sim/scenario/test/VisionTest.cpp
 endif
+
+# --vehicle external: the simulator's own PX4 model plays the real autopilot in the test process.
+ifeq ($(TARGET),host)
+TEST_SUITES += sim_external_tests
+sim_external_tests_SIM := 1
+sim_external_tests_SRCS := test/SimTestMain.cpp sim/scenario/test/ExternalVehicleTest.cpp
+endif
