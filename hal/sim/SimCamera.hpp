@@ -56,6 +56,7 @@ public:
     uint32_t badRings() const noexcept { return m_badRings; }
     uint32_t closedSeen() const noexcept { return m_closedSeen; }
     bool stale() const noexcept { return m_stale; }
+    uint32_t lastSequence() const noexcept { return m_reader.lastSequence(); }  // of the last frame handed out
 
 private:
     common::Status attach(uint64_t now_us) noexcept;
