@@ -6,10 +6,21 @@
 
 #include <opencv2/core.hpp>
 
+#include <unistd.h>
+
+#include <memory>
+
+#include "firmware/App.hpp"
+#include "firmware/Log.hpp"
+#include "hal/fake/BytePipe.hpp"
+#include "hal/fake/SteppedClock.hpp"
+#include "hal/sim/RingFile.hpp"
+#include "hal/sim/SimCamera.hpp"
 #include "sim/scenario/CameraFeed.hpp"
 #include "sim/scenario/Scenario.hpp"
 #include "sim/scenario/Simulation.hpp"
 #include "sim/scenario/VisionScore.hpp"
+#include "sim/scenario/WorldBuilder.hpp"
 #include "vision/DefaultModel.hpp"
 // CppUTest last: its leak-detector macros must not see the standard headers.
 #include "CppUTest/TestHarness.h"
@@ -175,4 +186,45 @@ TEST(VisionInTheLoop, AModelFileIsLoadedAndABrokenOneStopsTheRunWithAReason) {
     CHECK_FALSE(firmwareStarted(runScenario(shortHeadOn(1.0), o)));
     std::remove(good.c_str());
     std::remove(bad.c_str());
+}
+
+TEST_GROUP(SharedRing){};
+
+TEST(SharedRing, AnAppOnTheSimCameraReadsRenderedFramesFromTheFileAndSurvivesThePublisherGoing) {
+    // GIVEN the renderer publishing into a ring file, and an App whose camera reads that file
+    // the way kestrel --camera sim:PATH wires it
+    char path[96];
+    std::snprintf(path, sizeof path, "/tmp/kestrel-shared-ring-test-%d", static_cast<int>(::getpid()));
+    auto pub = std::make_unique<hal::sim::RingFilePublisher>();
+    CHECK_TEXT(pub->open(path, 3, 640 * 480 * 2) == common::Status::kOk, pub->lastError());
+    CameraFeed feed(640, 480, 9);
+    const Scenario sc = shortHeadOn(2.0);
+    const sim::world::World world = buildWorld(sc);
+    const auto pose = sim::world::cameraPoseFromVehicle(Eigen::Vector3f(0, 0, -20), Eigen::Quaternionf::Identity(), 0.0f);
+    fw::setLogSink([](fw::Severity, const char*, void*) {}, nullptr);
+    hal::fake::SteppedClock clock{0};
+    auto link = std::make_unique<hal::fake::BytePipe<4096>>();
+    hal::sim::RingFileSource source(path);
+    hal::sim::SimCamera camera(clock, source, 500000, 100000);
+    auto app = std::make_unique<fw::App>(fw::AppHal{clock, link->endA(), camera}, fw::AppConfig{});
+    CHECK(app->init() == common::Status::kOk);
+    // WHEN 30 Hz frames are published for 1 s of the App's frames
+    for (int frame = 0; frame < 100; ++frame) {
+        if (frame % 3 == 0) CHECK(pub->publish(feed.render(pose, world, frame * 0.01), clock.nowUs()) == common::Status::kOk);
+        app->runFrame();
+    }
+    // THEN its camera task took them and its int8 detector ran on them
+    CHECK_TEXT(app->camera().frames() >= 30, std::to_string(app->camera().frames()).c_str());
+    LONGS_EQUAL(0, app->camera().errors());
+    CHECK(app->detect().inferences() >= 25);
+    LONGS_EQUAL(0, app->detect().preprocessErrors());
+    // WHEN the publisher exits (it closes and removes its ring)
+    const uint64_t frames_before = app->camera().frames();
+    pub.reset();
+    for (int frame = 0; frame < 200; ++frame) app->runFrame();
+    // THEN the camera reports errors, counted, the App keeps running, and no frame is invented
+    CHECK(app->camera().errors() > 10);
+    CHECK(app->camera().frames() == frames_before);
+    fw::setLogSink(nullptr, nullptr);
+    ::unlink(path);
 }
