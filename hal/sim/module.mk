@@ -10,4 +10,5 @@ hal_sim_tests_PORTABLE := 1
 
 # The shared file needs a host file system (/tmp); writer and reader run in the one test process.
 TEST_SUITES += hal_sim_ring_tests
-hal_sim_ring_tests_SRCS := test/TestMain.cpp hal/sim/test/RingFileTest.cpp
+hal_sim_ring_tests_SRCS := test/TestMain.cpp hal/sim/test/RingFileTest.cpp \
+  firmware/main/test/SimCameraOptionTest.cpp firmware/main/Options.cpp
