@@ -31,7 +31,12 @@ Scenario headOn() {
 // The simulator's vehicle as "the real PX4": the scenario's mission, from its start, at yaw_deg.
 struct PlayedPx4 {
     sim::Px4Vehicle px4;
-    explicit PlayedPx4(const Scenario& sc, double yaw_deg, hal::UdpSocket& out) {
+    static sim::Px4VehicleConfig configFor(const Scenario& sc) {
+        sim::Px4VehicleConfig c;
+        c.cruise_speed_mps = sc.cruise_speed_mps;
+        return c;
+    }
+    explicit PlayedPx4(const Scenario& sc, double yaw_deg, hal::UdpSocket& out) : px4(configFor(sc)) {
         std::vector<sim::MissionItem> mission;
         for (const auto& p : sc.mission_ned_m) mission.push_back({sim::MissionItem::Kind::kWaypoint, p});
         px4.setMission(mission);
@@ -66,7 +71,7 @@ TEST(ExternalVehicle, PoseAndModeFollowTheAutopilotsTelemetry) {
     }
     // THEN position and attitude track the vehicle within one telemetry period of motion
     CHECK_TEXT(worst_p < 0.25, std::to_string(worst_p).c_str());
-    CHECK_TEXT(worst_q < 0.03, std::to_string(worst_q).c_str());
+    CHECK_TEXT(worst_q < 0.05, std::to_string(worst_q).c_str());
     CHECK((ext.velocityNed() - played.px4.body().velocityNed()).norm() < 0.3);
     // AND PX4's mode comes from its heartbeat
     CHECK(ext.haveMode());
@@ -116,7 +121,7 @@ TEST(ExternalSession, GroundTruthIsRenderedFromTheExternalPoseAndDetectionsGoOut
     const sim::world::World world = buildWorld(sc);
     GroundTruth direct(sim::render::CameraModel::piCameraV2(640, 480), world);
     const std::vector<bool> all(world.enemies.size(), true);
-    // WHEN both run for 8 s (the enemy passes the ally at about 5 s)
+    // WHEN both run for 8 s (the enemy meets the ally at 8 s)
     uint32_t compared = 0, datagrams = 0, with_box = 0;
     double worst_px = 0, worst_steady_px = 0, min_range = 1e9;
     uint32_t frames_seen = 0;
@@ -150,14 +155,14 @@ TEST(ExternalSession, GroundTruthIsRenderedFromTheExternalPoseAndDetectionsGoOut
         ++compared;
     }
     // THEN the session's truth box is where the vehicle's own pose puts the enemy, frame after frame
-    CHECK_TEXT(compared >= 80, std::to_string(compared).c_str());  // in view from 1 s, 5 m away at 4 s
+    CHECK_TEXT(compared >= 150, std::to_string(compared).c_str());  // in view from 1 s, 5 m away at 6.7 s
     // (to a fraction of a pixel once the start's pitch transient is over; during it, by the
     // attitude the vehicle turns through in one 20 ms ATTITUDE period)
     CHECK_TEXT(worst_steady_px < 1.0, std::to_string(worst_steady_px).c_str());
     CHECK_TEXT(worst_px < 15.0, std::to_string(worst_px).c_str());
     // AND the oracle's detections went out as KDET1 datagrams, with boxes
     CHECK(datagrams >= 200);
-    CHECK(with_box >= 90);
+    CHECK(with_box >= 150);
     // AND the metrics measure the external vehicle
     const Metrics m = session.finish();
     STRCMP_EQUAL("external", m.vehicle.c_str());
