@@ -55,7 +55,8 @@ std::string Metrics::toJson() const {
     j << "  \"range_samples\": " << range_samples << ",\n";
     j << "  \"detection_recall\": " << (detection_recall < 0 ? "null" : num(detection_recall)) << ",\n";
     j << "  \"detection_precision\": " << (detection_precision < 0 ? "null" : num(detection_precision)) << ",\n";
-    if (detector == "vision") {
+    // Only in process does the simulator see the App's camera and detector.
+    if (detector == "vision" && vision.camera_frames > 0) {
         const VisionStats& v = vision;
         j << "  \"vision\": {\"frames\": " << v.frames << ", \"frames_with_truth\": " << v.frames_with_truth
           << ", \"frames_matched\": " << v.frames_matched << ", \"frames_false_alarm\": " << v.frames_false_alarm

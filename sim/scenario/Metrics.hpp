@@ -62,7 +62,7 @@ struct Metrics {
     double detection_recall = -1;
     double detection_precision = -1;
     std::vector<ModeChange> timeline;
-    VisionStats vision;               // written when detector is "vision"
+    VisionStats vision;               // written when detector is "vision" and the App is in process
     std::string vehicle = "sim";      // "external": a real PX4 flew the ally (written then only)
     double wall_s = 0;
 
