@@ -157,7 +157,9 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             } else {
                 oracle.onFrame(t_us, camera_seq, last_truth);
             }
-            if (video && video->due(t)) video->frame(pose, world, t, last_truth, firmware->view(), vehicle);
+            if (video && video->due(t)) {
+                video->frame(pose, world, t, last_truth, firmware->view(), vehicle, vision ? &onboard : nullptr);
+            }
         }
         fw::DetectionFrame f;
         while (oracle.release(t_us, f)) {

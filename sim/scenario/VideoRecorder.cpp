@@ -15,7 +15,8 @@ VideoRecorder::VideoRecorder(const std::string& path, double fps, int width_px, 
 }
 
 void VideoRecorder::frame(const world::CameraPose& pose, const world::World& world, double t_s,
-                          const std::vector<TruthBox>& truth, const FirmwareView& firmware, const Px4Vehicle& vehicle) {
+                          const std::vector<TruthBox>& truth, const FirmwareView& firmware, const Px4Vehicle& vehicle,
+                          const OnboardDetections* onboard) {
     m_next_s += m_period_s;
     if (!m_writer.isOpened()) return;
     m_renderer.render(pose, world, t_s, m_bgr, m_truth);
@@ -29,6 +30,16 @@ void VideoRecorder::frame(const world::CameraPose& pose, const world::World& wor
         if (firmware.target_valid) std::snprintf(label, sizeof label, "true %.1f m  est %.1f m", b.range_m, firmware.target_range_m);
         else std::snprintf(label, sizeof label, "true %.1f m", b.range_m);
         cv::putText(m_bgr, label, r.tl() + cv::Point(0, -4), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(40, 220, 40), 1);
+    }
+    if (onboard != nullptr) {
+        for (const OnboardDetections::Box& b : onboard->boxes) {
+            const cv::Rect r(cv::Point(static_cast<int>(b.x0_px * sx), static_cast<int>(b.y0_px * sy)),
+                             cv::Point(static_cast<int>(b.x1_px * sx), static_cast<int>(b.y1_px * sy)));
+            cv::rectangle(m_bgr, r, cv::Scalar(0, 140, 255), 1);
+            char score[16];
+            std::snprintf(score, sizeof score, "%.2f", b.score);
+            cv::putText(m_bgr, score, r.br() + cv::Point(2, 0), cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 140, 255), 1);
+        }
     }
     char line[128];
     std::snprintf(line, sizeof line, "t %.1f s  PX4 %s  kestrel %s", t_s, navStateName(vehicle.navState()),

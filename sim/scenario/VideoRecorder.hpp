@@ -20,8 +20,9 @@ class VideoRecorder {
 public:
     VideoRecorder(const std::string& path, double fps, int width_px, int height_px, uint32_t seed);
     bool due(double t_s) const { return t_s + 1e-9 >= m_next_s; }
+    // onboard: the firmware's own detector's latest boxes (--detector vision), drawn in orange.
     void frame(const world::CameraPose& pose, const world::World& world, double t_s, const std::vector<TruthBox>& truth,
-               const FirmwareView& firmware, const Px4Vehicle& vehicle);
+               const FirmwareView& firmware, const Px4Vehicle& vehicle, const OnboardDetections* onboard = nullptr);
     void close();
     bool ok() const { return m_writer.isOpened(); }
     uint32_t frames() const { return m_frames; }
