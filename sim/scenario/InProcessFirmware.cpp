@@ -102,6 +102,9 @@ public:
         const vision::Model& model = task.model();
         m_dets.clear();
         m_decoder.decode(task.engine().tensorData(model.boxTensor), task.engine().tensorData(model.scoreTensor), m_dets);
+        // The frame it ran on: in lockstep the engine finishes in the minor frame after the one
+        // whose camera task took the frame, before the camera task (every third minor frame)
+        // can take the next, so the camera's last frame is the one the boxes belong to.
         out.frame_sequence = m_simCamera->lastSequence();
         out.boxes.clear();
         for (const vision::Detection& d : m_dets) {

@@ -17,6 +17,7 @@
 #include "hal/sim/RingFile.hpp"
 #include "hal/sim/SimCamera.hpp"
 #include "sim/scenario/CameraFeed.hpp"
+#include "sim/scenario/FirmwareSide.hpp"
 #include "sim/scenario/Scenario.hpp"
 #include "sim/scenario/Simulation.hpp"
 #include "sim/scenario/VisionScore.hpp"
@@ -227,4 +228,38 @@ TEST(SharedRing, AnAppOnTheSimCameraReadsRenderedFramesFromTheFileAndSurvivesThe
     CHECK(app->camera().frames() == frames_before);
     fw::setLogSink(nullptr, nullptr);
     ::unlink(path);
+}
+
+TEST(SharedRing, TheRealTimeSimulatorPublishesEachRenderedFrameForAKestrelProcess) {
+    // GIVEN kestrel-sim's real-time firmware side with --detector vision on a ring path
+    char path[96];
+    std::snprintf(path, sizeof path, "/tmp/kestrel-rt-ring-test-%d", static_cast<int>(::getpid()));
+    FirmwareOptions fo;
+    fo.vision = true;
+    fo.camera_ring = path;
+    std::string error;
+    auto fw_side = makeRealtimeFirmware(fo, error);
+    CHECK_TEXT(fw_side != nullptr, error.c_str());
+    // AND a reader on that file, as kestrel --camera sim:PATH has
+    hal::fake::SteppedClock clock{0};
+    hal::sim::RingFileSource source(path);
+    hal::sim::SimCamera camera(clock, source);
+    static uint8_t pixels[640 * 480 * 2];
+    hal::FrameBuffer fb;
+    fb.data = pixels;
+    fb.capacity = sizeof pixels;
+    // WHEN two rendered frames are handed to it THEN the reader gets the newest, VGA YUYV
+    CameraFeed feed(640, 480, 2);
+    sim::world::World world;
+    const auto pose = sim::world::cameraPoseFromVehicle(Eigen::Vector3f(0, 0, -20), Eigen::Quaternionf::Identity(), 0.0f);
+    fw_side->cameraFrame(feed.render(pose, world, 0.0), 0);
+    fw_side->cameraFrame(feed.render(pose, world, 0.033), 33333);
+    CHECK(camera.latest(fb) == common::Status::kOk);
+    LONGS_EQUAL(2, fb.sequence);
+    LONGS_EQUAL(640, fb.width_px);
+    CHECK(fb.format == hal::PixelFormat::kYuyv);
+    // WHEN kestrel-sim ends THEN the ring is gone and the reader says so
+    fw_side.reset();
+    clock.advanceUs(300000);
+    CHECK(camera.latest(fb) == common::Status::kNotOpen);
 }
