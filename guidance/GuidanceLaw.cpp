@@ -145,6 +145,8 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     out.sp.yaw_rad = azimuthOf(t.r_ned_m);  // keep the threat in the camera
     const Vec3f u = t.r_ned_m / t.range_m;
     const Approach a = worstApproach(t, u);
+    out.threat_nominal =
+        t.tca_s > 0.0f && t.tca_s <= p.avoid_horizon_s && t.miss_m < p.avoid_radius_m;
     const bool same = memory != nullptr && memory->engaged && memory->id == t.id;
     if (memory != nullptr && !same) *memory = AvoidMemory{};
     if (!(a.closing_mps > 0.0f)) {

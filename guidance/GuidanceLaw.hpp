@@ -31,6 +31,9 @@ struct LawOutput {
     Setpoint sp;
     uint8_t paper_branches = 0;
     bool threat = false;     // avoid: on a collision course inside the horizon
+    // avoid: the same on the estimated closing speed (threat takes it 2 sigma faster, so a new
+    // track, whose speed is unknown, is always one).
+    bool threat_nominal = false;
     bool dead_zone = false;  // track: target centred, lateral/vertical corrections suppressed
 };
 

@@ -91,6 +91,7 @@ void ModeManager::lockOut(const ModeInput& in) noexcept {
     // encounter (mode chatter).
     m_lockout = true;
     m_lockoutId = in.target_id;
+    m_afterEncounter = true;
 }
 
 void ModeManager::request(ModeRequest r, ModeOutput& out) noexcept {

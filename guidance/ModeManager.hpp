@@ -76,6 +76,11 @@ private:
     bool m_netReleased = false;
     bool m_lockout = false;
     uint16_t m_lockoutId = 0;  // the target the lockout is for; another one may engage
+    // An encounter ended and the sky has not been clear of confirmed targets for t_R since:
+    // the corrected profile then engages again only a target its avoid law calls a threat.
+    bool m_afterEncounter = false;
+    bool m_skyClear = false;
+    uint64_t m_skyClearSinceUs = 0;
     uint64_t m_enteredUs = 0;
     uint64_t m_lastFreshUs = 0;
     // Setpoint stream.

@@ -28,6 +28,14 @@ ModeOutput ModeManager::step(const ModeInput& in) noexcept {
     if (in.target_fresh) m_lastFreshUs = in.time_us;
     // Lost, or a different target: that one may engage.
     if (!in.target_confirmed || in.target_id != m_lockoutId) m_lockout = false;
+    if (in.target_confirmed) {
+        m_skyClear = false;
+    } else if (!m_skyClear) {
+        m_skyClear = true;
+        m_skyClearSinceUs = in.time_us;
+    } else if (in.time_us - m_skyClearSinceUs >= secondsToUs(m_tR_s)) {
+        m_afterEncounter = false;
+    }
     handleResult(in, out);
     if (m_state != GncState::kTrack) m_netReleased = false;  // only a tracking vehicle drops out
     switch (m_state) {
@@ -52,7 +60,14 @@ ModeOutput ModeManager::step(const ModeInput& in) noexcept {
 
 void ModeManager::stepMission(const ModeInput& in, ModeOutput& out) noexcept {
     // Engage on a fresh detection of a confirmed target, not on a track that only coasts.
-    if (in.target_confirmed && in.target_fresh && !m_lockout && engageableMode(in.ap)) {
+    // After an encounter the passed threat is often seen again, receding, as the vehicle
+    // turns back to its mission; its track is new (the old one coasted out), so the lockout by
+    // id does not hold it. Until the sky has been clear for t_R, a target engages again only
+    // if the avoid law judges it a threat on its estimated closing speed (the worst case is
+    // always a threat for a new track); a net always engages: tracking is the point.
+    const bool passed = m_afterEncounter && m_profile == Profile::kCorrected && !m_hasNet &&
+                        in.law.valid && in.law.mode == LawMode::kAvoid && !in.law.threat_nominal;
+    if (in.target_confirmed && in.target_fresh && !m_lockout && !passed && engageableMode(in.ap)) {
         enter(GncState::kPreroll, in, out);
         stepPreroll(in, out);
     }

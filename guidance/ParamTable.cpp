@@ -101,6 +101,8 @@ const ParamInfo kParams[] = {
      [](Params& p, float v) { p.tracker.accel_psd_m2ps3 = v; }},
     {"trk_latency_s", 0.0f, 1.0f, false, [](const Params& p) { return p.tracker.latency_s; },
      [](Params& p, float v) { p.tracker.latency_s = v; }},
+    {"trk_time_sig_s", 0.0f, 0.5f, false, [](const Params& p) { return p.tracker.time_sigma_s; },
+     [](Params& p, float v) { p.tracker.time_sigma_s = v; }},
     {"trk_gate_chi2", 1.0f, 100.0f, false, [](const Params& p) { return p.tracker.gate_chi2; },
      [](Params& p, float v) { p.tracker.gate_chi2 = v; }},
     {"trk_v0_sigma", 0.1f, 50.0f, false,

@@ -66,6 +66,10 @@ struct TrackerParams {
     // Capture to processing of a detection (exposure, inference, transport, queueing): each
     // box is placed with the vehicle state of that time, not of its arrival.
     float latency_s = 0.0f;
+    // How far that latency may be off for one box (frames wait for the next guidance tick,
+    // telemetry is tens of ms old): while the vehicle turns at w rad/s, a box's bearing is
+    // then off by about w * time_sigma_s, which the tracker adds to its noise.
+    float time_sigma_s = 0.015f;
     uint8_t confirm_m = 3;  // M hits ...
     uint8_t confirm_n = 5;  // ... in the last N scans confirm a track
 };

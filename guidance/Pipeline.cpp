@@ -6,6 +6,7 @@ namespace guidance {
 Pipeline::Pipeline(const Params& p) noexcept
     : m_profile(p.profile),
       m_latency_us(static_cast<uint64_t>(p.tracker.latency_s * 1e6f)),
+      m_timeSigma_s(p.tracker.time_sigma_s),
       m_positioning(p.positioning),
       m_lawParams(p.law),
       m_speedMax_mps(p.limits.speed_max_mps),
@@ -46,6 +47,16 @@ VehicleState Pipeline::stateAt(uint64_t time_us, const VehicleState& now) const 
     return after;
 }
 
+float Pipeline::turnRateAt(uint64_t time_us, const VehicleState& now) const noexcept {
+    // Rotation over the 50 ms around the frame time (one guidance tick each side at most).
+    constexpr uint64_t kHalfUs = 25000;
+    const VehicleState a = stateAt(time_us > kHalfUs ? time_us - kHalfUs : 0u, now);
+    const VehicleState b = stateAt(time_us + kHalfUs < now.time_us ? time_us + kHalfUs : now.time_us, now);
+    if (b.time_us <= a.time_us) return 0.0f;
+    const float dt_s = static_cast<float>(b.time_us - a.time_us) * 1e-6f;
+    return a.q_body_to_ned.angularDistance(b.q_body_to_ned) / dt_s;
+}
+
 void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetection> boxes) noexcept {
     // The boxes show the world as it was latency_s ago: place them from where the vehicle
     // was and how it was turned then (a 90 deg/s yaw is 4.5 deg of bearing in 50 ms).
@@ -62,6 +73,18 @@ void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetect
                                         ? positionPaper(b, m_cameraParams, m_positioning)
                                         : positionCorrected(b, m_camera, m_positioning);
         if (m.valid) meas[n++] = m;
+    }
+    // A box placed with the attitude of a slightly wrong instant is off in bearing by the turn
+    // in between: 1-2 degrees while the vehicle pitches into an escape, ten times the pixel
+    // noise. Unmodelled, that error jerked the filter's vertical velocity by metres per second,
+    // moved the track off the target's bearing and started duplicate tracks.
+    const float turn_radps = m_timeSigma_s > 0.0f ? turnRateAt(veh.time_us, veh_now) : 0.0f;
+    const float sigma_turn = turn_radps * m_timeSigma_s;
+    for (size_t i = 0; i < n; ++i) {
+        const float z = meas[i].p_cam_m.z();
+        if (!meas[i].range_valid || !(z > 0.0f)) continue;
+        meas[i].cov_cam_m2(0, 0) += z * z * sigma_turn * sigma_turn;
+        meas[i].cov_cam_m2(1, 1) += z * z * sigma_turn * sigma_turn;
     }
     m_tracker.step(veh, common::Span<const CameraMeasurement>(meas, n));
     ++m_frames;

@@ -39,9 +39,11 @@ private:
     static constexpr size_t kHistory = 8;  // vehicle states kept for latency compensation
     void remember(const VehicleState& veh) noexcept;
     VehicleState stateAt(uint64_t time_us, const VehicleState& now) const noexcept;
+    float turnRateAt(uint64_t time_us, const VehicleState& now) const noexcept;
 
     Profile m_profile;
     uint64_t m_latency_us;
+    float m_timeSigma_s;
     VehicleState m_history[kHistory];
     size_t m_historyCount = 0;
     size_t m_historyNext = 0;

@@ -11,6 +11,7 @@
 
 #include "guidance/CameraModel.hpp"
 #include "guidance/GuidanceLaw.hpp"
+#include "guidance/Pipeline.hpp"
 #include "guidance/TargetPositioning.hpp"
 #include "guidance/Tracker.hpp"
 #include "guidance/test/SyntheticScene.hpp"
@@ -241,4 +242,81 @@ TEST(Engagement, TrackLawClosesAVerticalOffsetFasterThanTheRange) {
     const float los_only = -lp.approach_max_mps / t.range_m;
     CHECK(out.sp.v_ned_mps.z() < los_only - 1.0f);
     CHECK_FALSE(out.dead_zone);
+}
+
+namespace {
+
+struct PitchingRun {
+    uint16_t tracks_started;  // track ids the tracker gave out for one target
+    float v_down_rms_mps;     // the primary's vertical velocity error
+};
+
+// A vehicle hovering 20 m up while pitching 10 degrees at 1 Hz (up to 63 deg/s, an escape's
+// onset), a quad closing at 8 m/s from 30 m; every box shows the attitude of its capture time,
+// which is 50 ms before processing give or take 25 ms (a frame waits for the next tick).
+PitchingRun flyPitching(float time_sigma_s, uint32_t seed) {
+    Params p;
+    p.positioning = flatQuadTable();
+    p.tracker.latency_s = 0.05f;
+    p.tracker.time_sigma_s = time_sigma_s;
+    Pipeline pipe(p);
+    const CameraModel cam(p.camera);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> jitter_s(-0.025f, 0.025f);
+    auto vehicleAtTime = [](float t_s) {
+        VehicleState v = vehicleAt(static_cast<uint64_t>(t_s * 1e6f));
+        const float pitch = 10.0f * kPi / 180.0f * std::sin(2.0f * kPi * t_s);
+        v.q_body_to_ned = Quatf(rotationBodyToNed(0.0f, pitch, 0.0f));
+        return v;
+    };
+    PitchingRun run{0, 0.0f};
+    float sum_sq = 0.0f;
+    int n = 0;
+    for (int k = 20; k < 80; ++k) {  // 20 Hz, t = 1 .. 4 s
+        const float t_s = 0.05f * static_cast<float>(k);
+        const float t_capture = t_s - 0.05f + jitter_s(rng);
+        const Vec3f target(38.0f - 8.0f * t_capture, 0.5f, -20.0f);
+        const Vec3f p_cam = test::nedToCamera(target, vehicleAtTime(t_capture), p.camera);
+        const BoxDetection b = test::renderBox(cam, p_cam, 0.35f, 0.1f, 1, 1.0f, &rng);
+        pipe.onFrame(vehicleAtTime(t_s), common::Span<const BoxDetection>(&b, 1));
+        for (size_t i = 0; i < kTrackCapacity; ++i) {
+            const uint16_t id = pipe.tracker().track(i).id;
+            if (id > run.tracks_started) run.tracks_started = id;
+        }
+        const TargetState s = pipe.tracker().primary(vehicleAtTime(t_s));
+        if (s.valid && k >= 40) {
+            sum_sq += s.v_target_ned_mps.z() * s.v_target_ned_mps.z();
+            ++n;
+        }
+    }
+    run.v_down_rms_mps = n > 0 ? std::sqrt(sum_sq / static_cast<float>(n)) : 1e9f;
+    return run;
+}
+
+}  // namespace
+
+TEST(Engagement, BoxesTakenWhileTheVehiclePitchesCarryTheTurnInTheirNoise) {
+    // GIVEN 10 runs of a pitching vehicle whose boxes' capture times are known to 25 ms
+    uint32_t tracks_modelled = 0;
+    uint32_t tracks_unmodelled = 0;
+    float v_modelled = 0.0f;
+    float v_unmodelled = 0.0f;
+    for (uint32_t seed = 1; seed <= 10; ++seed) {
+        // WHEN the tracker weighs each box with the bearing error the turn implies, or not
+        const PitchingRun with = flyPitching(0.015f, seed);
+        const PitchingRun without = flyPitching(0.0f, seed);
+        tracks_modelled += with.tracks_started;
+        tracks_unmodelled += without.tracks_started;
+        v_modelled += with.v_down_rms_mps / 10.0f;
+        v_unmodelled += without.v_down_rms_mps / 10.0f;
+    }
+    if (std::getenv("KESTREL_TEST_REPORT") != nullptr) {
+        std::printf("\n  pitching 63 deg/s, 25 ms timing: tracks for one target %u vs %u unmodelled, "
+                    "vertical velocity RMS %.2f vs %.2f m/s\n", tracks_modelled, tracks_unmodelled,
+                    static_cast<double>(v_modelled), static_cast<double>(v_unmodelled));
+    }
+    // THEN the target starts far fewer duplicate tracks (13 vs 26 for 10 runs; the rest come
+    // from 30 % range noise at 30 m) and its vertical velocity stays calm (0.22 vs 0.68 m/s)
+    CHECK(static_cast<float>(tracks_modelled) < 0.6f * static_cast<float>(tracks_unmodelled));
+    CHECK(v_modelled < 0.5f * v_unmodelled);
 }

@@ -32,6 +32,8 @@ struct Harness {
         in.law.valid = true;
         in.law.mode = has_net ? LawMode::kTrack : LawMode::kAvoid;
         in.law.sp.v_ned_mps = Vec3f(0.0f, 2.0f, 0.0f);
+        in.law.threat = !has_net;  // the target is on a collision course
+        in.law.threat_nominal = !has_net;
     }
     static Params makeParams(bool has_net) {
         Params p;
@@ -443,4 +445,49 @@ TEST(ModeManager, AReturnedFromTargetSeenAgainDoesNotReenterButAnotherTargetDoes
     h.step();
     CHECK(h.mm.state() == GncState::kPreroll);
     LONGS_EQUAL(2, h.mm.transitions(GncState::kMission, GncState::kPreroll));
+}
+
+TEST(ModeManager, AfterAnEncounterANewTrackEngagesOnlyAsANominalThreatUntilTheSkyIsClear) {
+    // GIVEN an encounter with target 7 that ended in RETURN -> MISSION, its track then lost
+    Harness h;
+    h.in.target_id = 7;
+    h.step();
+    h.engage();
+    h.see(false);
+    CHECK(h.runUntilRequest(300));
+    h.step(CommandResult::kAccepted);
+    h.setMode(px4::kMainAuto, px4::kSubMission);
+    h.lose();
+    for (int i = 0; i < 10; ++i) h.step();
+    // WHEN the passed threat is found again on a new track (9): receding on its estimated
+    // speed, a threat only at the worst case of its still unknown speed
+    h.in.target_id = 9;
+    h.in.law.threat = true;
+    h.in.law.threat_nominal = false;
+    h.see(true);
+    for (int i = 0; i < 50; ++i) h.step();
+    // THEN it does not re-enter Offboard
+    CHECK(h.mm.state() == GncState::kMission);
+    LONGS_EQUAL(1, h.mm.transitions(GncState::kMission, GncState::kPreroll));
+    // AND a target that closes on its estimated speed does
+    h.in.law.threat_nominal = true;
+    h.step();
+    CHECK(h.mm.state() == GncState::kPreroll);
+    // AND once the sky has been clear for t_R, any confirmed target engages again
+    Harness g;
+    g.in.target_id = 7;
+    g.step();
+    g.engage();
+    g.see(false);
+    CHECK(g.runUntilRequest(300));
+    g.step(CommandResult::kAccepted);
+    g.setMode(px4::kMainAuto, px4::kSubMission);
+    g.lose();
+    for (int i = 0; i < 210; ++i) g.step();  // 2.1 s > t_R
+    g.in.target_id = 9;
+    g.in.law.threat = false;
+    g.in.law.threat_nominal = false;
+    g.see(true);
+    g.step();
+    CHECK(g.mm.state() == GncState::kPreroll);
 }
