@@ -24,7 +24,9 @@ public:
     ~RingFilePublisher() { close(); }
 
     [[nodiscard]] common::Status open(const char* path, uint32_t slot_count, uint32_t max_payload) noexcept;
+    // kNotOpen before open() and after close(): the writer's memory is unmapped then.
     [[nodiscard]] common::Status publish(const Image& image, uint64_t timestamp_us) noexcept {
+        if (m_map == nullptr) return common::Status::kNotOpen;
         return m_writer.publish(image, timestamp_us);
     }
     void close() noexcept;

@@ -128,4 +128,8 @@ TEST(RingFile, ClosingThePublisherRemovesTheFileAndTheCameraSaysNotOpen) {
         clock.advanceUs(33333);
         CHECK(cam.latest(fb) == Status::kNotOpen);
     }
+    // AND a frame handed to the closed publisher is refused, not written into the unmapped ring
+    CHECK(pub.publish(frame(2), 2) == Status::kNotOpen);
+    RingFilePublisher never_opened;
+    CHECK(never_opened.publish(frame(3), 3) == Status::kNotOpen);
 }
