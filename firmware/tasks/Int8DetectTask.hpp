@@ -46,6 +46,9 @@ public:
     uint32_t inferences() const noexcept { return m_inferences; }
     uint32_t slices() const noexcept { return m_slices; }
     uint32_t lastDetections() const noexcept { return m_lastCount; }
+    // The camera sequence of the frame the last published result ran on (0: none yet). The
+    // camera may have taken newer frames while the engine worked on that one.
+    uint32_t lastResultSequence() const noexcept { return m_lastResultSequence; }
     uint32_t preprocessErrors() const noexcept { return m_preprocessErrors; }
 
 private:
@@ -80,6 +83,7 @@ private:
     uint32_t m_inferences = 0;
     uint32_t m_slices = 0;
     uint32_t m_lastCount = 0;
+    uint32_t m_lastResultSequence = 0;
     uint32_t m_preprocessErrors = 0;
 };
 

@@ -94,7 +94,9 @@ public:
         if (m_opt.vision) (void)m_writer.publish(image, t_us);
     }
     // The boxes the App's int8 detector published for its last frame, decoded again from the
-    // engine's heads with the same decoder settings (the App keeps no copy of its output).
+    // engine's heads with the same decoder settings (the App keeps no copy of its output). In
+    // lockstep every engine step runs a whole inference, so the heads are those of the last
+    // published result even when the detector has begun the next frame.
     bool takeOnboardDetections(OnboardDetections& out) override {
         if (!m_opt.vision || m_app->detect().inferences() == m_inferencesSeen) return false;
         m_inferencesSeen = m_app->detect().inferences();
@@ -102,10 +104,9 @@ public:
         const vision::Model& model = task.model();
         m_dets.clear();
         m_decoder.decode(task.engine().tensorData(model.boxTensor), task.engine().tensorData(model.scoreTensor), m_dets);
-        // The frame it ran on: in lockstep the engine finishes in the minor frame after the one
-        // whose camera task took the frame, before the camera task (every third minor frame)
-        // can take the next, so the camera's last frame is the one the boxes belong to.
-        out.frame_sequence = m_simCamera->lastSequence();
+        // The frame it ran on, as the detector recorded it: the camera's newest frame is another
+        // one whenever the camera took a frame after that inference began.
+        out.frame_sequence = task.lastResultSequence();
         out.boxes.clear();
         for (const vision::Detection& d : m_dets) {
             if (d.classId >= vision::kMaxClasses || std::strncmp(model.classes[d.classId].name, "bird", vision::kClassNameBytes) == 0) continue;

@@ -13,7 +13,8 @@ namespace sim::scenario {
 
 // Scores the firmware's own detector against the truth of the very frame it ran on: a box
 // matches an enemy when their IoU reaches kMatchIou. Frames are remembered by the camera
-// sequence the frame ring gave them.
+// sequence the frame ring gave them; a result names its frame by the sequence the detector
+// recorded when it took it (Int8DetectTask::lastResultSequence), not by the camera's newest.
 class VisionScore {
 public:
     static constexpr float kMatchIou = 0.3f;

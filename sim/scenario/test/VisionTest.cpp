@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -132,6 +133,37 @@ TEST(VisionScore, BoxesAreMatchedToTheTruthOfTheFrameTheyCameFrom) {
     d9.frame_sequence = 9;
     score.onDetections(d9);
     LONGS_EQUAL(1, score.stats().unmatched_frames);
+}
+
+TEST_GROUP(OnboardPairing){};
+
+TEST(OnboardPairing, AResultNamesTheFrameItRanOnNotTheCamerasNewest) {
+    // GIVEN the in-process firmware with the vision detector, and two plain VGA YUYV frames
+    FirmwareOptions fo;
+    fo.vision = true;
+    std::string error;
+    auto fw_side = makeInProcessFirmware(shortHeadOn(1.0), fo, error);
+    CHECK_TEXT(fw_side != nullptr, error.c_str());
+    std::vector<uint8_t> grey(640 * 480 * 2, 128);
+    const hal::sim::Image frame{grey.data(), 640, 480, 1280, hal::PixelFormat::kYuyv};
+    std::vector<uint8_t> out;
+    OnboardDetections d;
+    // WHEN frame 1 is taken (minor frame 0) and its inference finishes (minor frame 1), but the
+    // results are only looked at after the camera has taken frame 2 (minor frame 3)
+    fw_side->cameraFrame(frame, 0);
+    for (int m = 0; m < 3; ++m) fw_side->runUntil(0, out);
+    fw_side->cameraFrame(frame, 33333);
+    fw_side->runUntil(0, out);
+    LONGS_EQUAL(2, fw_side->view().camera_frames);
+    LONGS_EQUAL(1, fw_side->view().onboard_inferences);
+    // THEN the result is paired with frame 1, the frame the detector ran on
+    CHECK(fw_side->takeOnboardDetections(d));
+    LONGS_EQUAL(1, d.frame_sequence);
+    // AND the next result, frame 2's, with frame 2
+    fw_side->runUntil(0, out);
+    CHECK(fw_side->takeOnboardDetections(d));
+    LONGS_EQUAL(2, d.frame_sequence);
+    CHECK_FALSE(fw_side->takeOnboardDetections(d));
 }
 
 TEST_GROUP(VisionInTheLoop){};
