@@ -20,6 +20,11 @@ void fillCentre(const BoxDetection& box, float w_i, float h_i, CameraMeasurement
     m.class_id = box.class_id;
 }
 
+// Angle between two rays (stable for the small angles a box subtends).
+float angleBetween(const Vec3f& a, const Vec3f& b) noexcept {
+    return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
 bool boxUsable(const BoxDetection& box, float confidence_min) noexcept {
     return std::isfinite(box.x_min) && std::isfinite(box.x_max) && std::isfinite(box.y_min) &&
            std::isfinite(box.y_max) && box.x_max > box.x_min && box.y_max > box.y_min &&
@@ -87,10 +92,17 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
         return m;
     }
     const ClassSize& cls = p.class_size[box.class_id];
-    const float w_n = a1 - a0;
-    const float h_n = b1 - b0;
-    // Fronto-parallel target of width W at depth z subtends W / z in normalised units, so
-    // width and height each give a range; the two log-ranges are weighed by inverse variance.
+    // The angles the box subtends, between the rays through its edge midpoints. A multirotor
+    // is about as deep as it is wide, so its extent across the line of sight, not across the
+    // optical axis, is its class size wherever it is in the frame: a target of size W at range
+    // r subtends 2 atan(W / 2r). The planar form (W over the box width in normalised units,
+    // exact only for a flat target facing the optical axis) read an off-axis target short by
+    // the cosine of its bearing: -7 % median on the simulator's pairs, -13 % at 2-5 m.
+    const float th_w = angleBetween(Vec3f(a0, c.y(), 1.0f), Vec3f(a1, c.y(), 1.0f));
+    const float th_h = angleBetween(Vec3f(c.x(), b0, 1.0f), Vec3f(c.x(), b1, 1.0f));
+    const float r_w = 0.5f * cls.width_m / std::tan(0.5f * th_w);
+    const float r_h = 0.5f * cls.height_m / std::tan(0.5f * th_h);
+    // Width and height each give a range; the two log-ranges are weighed by inverse variance.
     // Both sides carry sqrt(2) sigma_px of edge noise, so each one's relative error is
     // inversely proportional to the pixels it spans. The height has a second error the width
     // lacks: a multirotor tilts to accelerate (height_tilt_deg, 15 degrees is ordinary), which
@@ -99,15 +111,15 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
     // carried its noise and tilt into every range (25-35 % median error in the closed loop).
     // The variances use the expected side lengths (from the width's range), not the measured
     // ones, so a side inflated by noise does not pull the estimate toward itself.
-    const float z_w = cls.width_m / w_n;
-    const float z_h = cls.height_m / h_n;
+    const float ray_len = ray.norm();
+    const float z_w = r_w / ray_len;  // depths: what the pixel noise scales with
     const float s_px = 1.41421356f * p.pixel_sigma_px * z_w;
     const float sw = s_px / (cls.width_m * cam.fx());
     const float sh = s_px / (cls.height_m * cam.fy());
     const float tilt = std::sin(p.height_tilt_deg * kPi / 180.0f) * cls.width_m / cls.height_m;
     const float iw = 1.0f / (sw * sw);
     const float ih = 1.0f / (sh * sh + tilt * tilt);
-    const float z = std::exp((iw * std::log(z_w) + ih * std::log(z_h)) / (iw + ih));
+    const float z = std::exp((iw * std::log(r_w) + ih * std::log(r_h)) / (iw + ih)) / ray_len;
     m.p_cam_m = ray * z;
     m.range_valid = true;
     m.range_m = m.p_cam_m.norm();
@@ -126,7 +138,7 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
     const float rel =
         std::sqrt(p.class_size_rel_sigma * p.class_size_rel_sigma + rel_white * rel_white);
     const float sigma_z = rel * z;
-    m.sigma_range_m = sigma_z * ray.norm();
+    m.sigma_range_m = sigma_z * ray_len;
     return m;
 }
 

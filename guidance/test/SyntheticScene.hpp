@@ -14,17 +14,25 @@
 namespace guidance {
 namespace test {
 
-// Box of a fronto-parallel width x height rectangle centred at p_cam_m, through the lens
-// (edge midpoints, the extremes of a barrel-distorted outline). Optional edge noise in px.
+// Box of a target centred at p_cam_m whose extent across the line of sight is width x height
+// (a multirotor is about as deep as it is wide, so it shows that extent from any bearing),
+// through the lens (edge midpoints, the extremes of a barrel-distorted outline). Optional edge
+// noise in px.
 inline BoxDetection renderBox(const CameraModel& cam, const Vec3f& p_cam_m, float width_m,
                               float height_m, uint8_t class_id = 1, float noise_px = 0.0f,
                               std::mt19937* rng = nullptr) {
-    const float hw = 0.5f * width_m;
-    const float hh = 0.5f * height_m;
-    const float u0 = cam.project(p_cam_m + Vec3f(-hw, 0.0f, 0.0f)).x();
-    const float u1 = cam.project(p_cam_m + Vec3f(hw, 0.0f, 0.0f)).x();
-    const float v0 = cam.project(p_cam_m + Vec3f(0.0f, -hh, 0.0f)).y();
-    const float v1 = cam.project(p_cam_m + Vec3f(0.0f, hh, 0.0f)).y();
+    const Vec3f right = Vec3f::UnitY().cross(p_cam_m).normalized();  // across the LOS, level
+    const Vec3f down = p_cam_m.normalized().cross(right);
+    const Vec3f hw = right * (0.5f * width_m);
+    const Vec3f hh = down * (0.5f * height_m);
+    // Centred on the centre's image, so the box's centre is the target's bearing exactly.
+    const Vec2f c = cam.project(p_cam_m);
+    const float half_u = 0.5f * (cam.project(p_cam_m + hw).x() - cam.project(p_cam_m - hw).x());
+    const float half_v = 0.5f * (cam.project(p_cam_m + hh).y() - cam.project(p_cam_m - hh).y());
+    const float u0 = c.x() - half_u;
+    const float u1 = c.x() + half_u;
+    const float v0 = c.y() - half_v;
+    const float v1 = c.y() + half_v;
     float e[4] = {u0, u1, v0, v1};
     if (rng != nullptr && noise_px > 0.0f) {
         std::normal_distribution<float> n(0.0f, noise_px);

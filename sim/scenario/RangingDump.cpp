@@ -21,7 +21,63 @@ world::SizeClass sizeClassOf(int i) {
     return i == 0 ? world::SizeClass::kSmall : (i == 1 ? world::SizeClass::kMedium : world::SizeClass::kLarge);
 }
 
+// One row of a box: jittered and clamped as the oracle detector reports it.
+void writeBox(FILE* f, const render::CameraModel& cam, const TruthBox& b, float aspect, std::mt19937& rng,
+              std::normal_distribution<float>& jitter) {
+    const float w = static_cast<float>(cam.width_px), h = static_cast<float>(cam.height_px);
+    float x0 = std::clamp(b.x0_px + jitter(rng), 0.0f, w), x1 = std::clamp(b.x1_px + jitter(rng), 0.0f, w);
+    float y0 = std::clamp(b.y0_px + jitter(rng), 0.0f, h), y1 = std::clamp(b.y1_px + jitter(rng), 0.0f, h);
+    if (x1 - x0 < 1.0f) x1 = std::min(w, x0 + 1.0f), x0 = x1 - 1.0f;
+    if (y1 - y0 < 1.0f) y1 = std::min(h, y0 + 1.0f), y0 = y1 - 1.0f;
+    std::fprintf(f, "%d,%d,%.3f,%.3f,%.3f,%.3f,%d,%.4f,%d,%.1f", cam.width_px, cam.height_px, x0, y0, x1, y1,
+                 b.size_class, b.range_m, b.clipped ? 1 : 0, aspect);
+}
+
+bool writeTracks(const RangingDumpOptions& o, const std::string& path, std::string* error) {
+    FILE* f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) {
+        if (error) *error = "cannot write " + path;
+        return false;
+    }
+    const render::CameraModel cam = render::CameraModel::piCameraV2(o.width_px, o.height_px);
+    std::mt19937 rng(o.seed * 7919u + 17u);
+    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
+    std::normal_distribution<float> jitter(0.0f, o.jitter_px);
+    const uint32_t n = o.sequences != 0 ? o.sequences : std::max(20u, o.count / 250u);
+    std::fprintf(f, "image_w_px,image_h_px,x0_px,y0_px,x1_px,y1_px,class,range_m,truth_clipped,aspect_deg,"
+                    "seq,t_s,cam_n_m,cam_e_m,cam_d_m\n");
+    const Eigen::Quaternionf level = Eigen::Quaternionf::Identity();  // heading north, level
+    for (uint32_t s = 0; s < n; ++s) {
+        const float v_ally = uni(0.0f, 5.0f), v_enemy = uni(3.0f, 8.0f);
+        const Eigen::Vector3f start(40.0f, uni(-3.0f, 3.0f), -20.0f + uni(-2.0f, 2.0f));
+        world::World scene;
+        scene.enemies.emplace_back(sizeClassOf(static_cast<int>(s % 3)),
+                                   world::Trajectory::constantVelocity(start, Eigen::Vector3f(-v_enemy, 0.0f, 0.0f)));
+        const GroundTruth truth(cam, scene);
+        for (uint32_t k = 0;; ++k) {
+            const double t = k / 30.0;
+            const Eigen::Vector3f p_cam(v_ally * static_cast<float>(t), 0.0f, -20.0f);
+            const std::vector<TruthBox> boxes =
+                truth.compute(world::cameraPoseFromVehicle(p_cam, level, 0.0f), t, std::vector<bool>{true});
+            if (boxes.empty() || boxes[0].range_m < 1.5f || !boxes[0].visible) break;
+            writeBox(f, cam, boxes[0], 180.0f, rng, jitter);
+            std::fprintf(f, ",%u,%.4f,%.3f,%.3f,%.3f\n", s, t, p_cam.x(), p_cam.y(), p_cam.z());
+        }
+    }
+    if (std::fclose(f) != 0) {
+        if (error) *error = "cannot write " + path;
+        return false;
+    }
+    return true;
+}
+
 }  // namespace
+
+std::string tracksPathOf(const std::string& path) {
+    const size_t dot = path.rfind(".csv");
+    return (dot == std::string::npos ? path : path.substr(0, dot)) + "_tracks.csv";
+}
 
 bool dumpRanging(const RangingDumpOptions& o, std::string* error) {
     FILE* f = std::fopen(o.path.c_str(), "w");
@@ -57,20 +113,15 @@ bool dumpRanging(const RangingDumpOptions& o, std::string* error) {
         const GroundTruth truth(cam, scene);
         const std::vector<TruthBox> boxes = truth.compute(pose, 0.0, std::vector<bool>{true});
         if (boxes.empty() || !boxes[0].visible) continue;  // draw again: every row is a box
-        const TruthBox& b = boxes[0];
-        float x0 = std::clamp(b.x0_px + jitter(rng), 0.0f, w), x1 = std::clamp(b.x1_px + jitter(rng), 0.0f, w);
-        float y0 = std::clamp(b.y0_px + jitter(rng), 0.0f, h), y1 = std::clamp(b.y1_px + jitter(rng), 0.0f, h);
-        if (x1 - x0 < 1.0f) x1 = std::min(w, x0 + 1.0f), x0 = x1 - 1.0f;  // as the oracle does
-        if (y1 - y0 < 1.0f) y1 = std::min(h, y0 + 1.0f), y0 = y1 - 1.0f;
-        std::fprintf(f, "%d,%d,%.3f,%.3f,%.3f,%.3f,%d,%.4f,%d,%.1f\n", cam.width_px, cam.height_px, x0, y0, x1, y1,
-                     b.size_class, b.range_m, b.clipped ? 1 : 0, aspect);
+        writeBox(f, cam, boxes[0], aspect, rng, jitter);
+        std::fputc('\n', f);
         ++written;
     }
     if (std::fclose(f) != 0) {
         if (error) *error = "cannot write " + o.path;
         return false;
     }
-    return true;
+    return writeTracks(o, tracksPathOf(o.path), error);
 }
 
 }  // namespace sim::scenario

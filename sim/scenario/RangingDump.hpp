@@ -14,6 +14,8 @@ struct RangingDumpOptions {
     float jitter_px = 1.0f;    // sigma of each box edge: the oracle detector's default
     float min_range_m = 1.5f;
     float max_range_m = 40.0f;
+    // Approach sequences written beside the pairs (tracks_path): 0 = count / 250, at least 20.
+    uint32_t sequences = 0;
 };
 
 // Labelled (box, true range) pairs from the simulator's ground truth for tools/calibrate: each
@@ -23,7 +25,12 @@ struct RangingDumpOptions {
 // flies, seen by the Pi Camera V2 model; its box is the truth box (the mesh's extent, clamped to
 // the frame) with the oracle's edge jitter. Columns (header row first):
 //   image_w_px,image_h_px,x0_px,y0_px,x1_px,y1_px,class,range_m,truth_clipped,aspect_deg
-// Returns false with *error set when the file cannot be written.
+// Beside it, PATH with "_tracks" before ".csv": head-on approach sequences for the tracker, each
+// an enemy from 40 m ahead flying its own attitude toward an ally on its mission (closing 3-13
+// m/s, a few metres off the line), one row per 30 Hz camera frame, the columns above and then
+//   seq,t_s,cam_n_m,cam_e_m,cam_d_m   (the camera level, looking north, at that NED position)
+// Returns false with *error set when a file cannot be written.
 bool dumpRanging(const RangingDumpOptions& options, std::string* error);
+std::string tracksPathOf(const std::string& path);
 
 }  // namespace sim::scenario

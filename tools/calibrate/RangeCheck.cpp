@@ -14,19 +14,24 @@
 #include "firmware/params/GuidanceParamTable.hpp"
 #include "guidance/CameraModel.hpp"
 #include "guidance/TargetPositioning.hpp"
+#include "guidance/Tracker.hpp"
 #include "hal/params/ParamFile.hpp"
 #include "mavlink_gen/services/ParamServer.hpp"
 
 namespace {
 
 const char kUsage[] =
-    "usage: kestrel-range-check PAIRS.csv [--params FILE]\n"
+    "usage: kestrel-range-check PAIRS.csv [--params FILE] [--tracks SEQUENCES.csv]\n"
     "  PAIRS.csv      image_w_px,image_h_px,x0_px,y0_px,x1_px,y1_px,class,range_m[,...] with a header\n"
-    "  --params FILE  the firmware's parameters (.params), e.g. what tools/calibrate wrote\n";
+    "  --params FILE  the firmware's parameters (.params), e.g. what tools/calibrate wrote\n"
+    "  --tracks FILE  approach sequences (kestrel-sim --dump-ranging's *_tracks.csv): the tracker's\n"
+    "                 filtered range against the single-frame one on the same frames\n";
 
 struct Pair {
     float w, h, x0, y0, x1, y1, range;
     int cls;
+    int seq = -1;  // approach sequences only: which one, its time and the camera's NED position
+    float t_s = 0, n_m = 0, e_m = 0, d_m = 0;
 };
 
 bool readPairs(const std::string& path, std::vector<Pair>& out, std::string& error) {
@@ -34,14 +39,15 @@ bool readPairs(const std::string& path, std::vector<Pair>& out, std::string& err
     if (!in) return error = "cannot open " + path, false;
     std::string line;
     std::getline(in, line);
-    const char* want[] = {"image_w_px", "image_h_px", "x0_px", "y0_px", "x1_px", "y1_px", "class", "range_m"};
+    const char* want[] = {"image_w_px", "image_h_px", "x0_px", "y0_px", "x1_px", "y1_px", "class", "range_m",
+                          "seq", "t_s", "cam_n_m", "cam_e_m", "cam_d_m"};
     std::vector<std::string> head;
     for (std::stringstream s(line); std::getline(s, line, ',');) head.push_back(line);
-    int col[8];
-    for (int k = 0; k < 8; ++k) {
+    int col[13];
+    for (int k = 0; k < 13; ++k) {
         const auto it = std::find(head.begin(), head.end(), want[k]);
-        if (it == head.end()) return error = path + ":1: header lacks " + want[k], false;
-        col[k] = static_cast<int>(it - head.begin());
+        if (it == head.end() && k < 8) return error = path + ":1: header lacks " + want[k], false;
+        col[k] = it == head.end() ? -1 : static_cast<int>(it - head.begin());
     }
     for (size_t n = 2; std::getline(in, line); ++n) {
         if (line.empty()) continue;
@@ -49,7 +55,9 @@ bool readPairs(const std::string& path, std::vector<Pair>& out, std::string& err
         for (std::stringstream s(line); std::getline(s, line, ',');) f.push_back(std::atof(line.c_str()));
         if (f.size() != head.size()) return error = path + ":" + std::to_string(n) + ": wrong field count", false;
         auto at = [&](int k) { return static_cast<float>(f[static_cast<size_t>(col[k])]); };
-        out.push_back({at(0), at(1), at(2), at(3), at(4), at(5), at(7), static_cast<int>(at(6))});
+        Pair p{at(0), at(1), at(2), at(3), at(4), at(5), at(7), static_cast<int>(at(6))};
+        if (col[8] >= 0) p.seq = static_cast<int>(at(8)), p.t_s = at(9), p.n_m = at(10), p.e_m = at(11), p.d_m = at(12);
+        out.push_back(p);
     }
     return true;
 }
@@ -97,6 +105,39 @@ void corrected(const std::vector<Pair>& pairs, guidance::Params prm, float scale
     }
 }
 
+// Each approach through the tracker, frame by frame: single-frame and filtered range error on
+// the same unclipped frames, by band.
+void tracks(const std::vector<Pair>& rows, const guidance::Params& prm) {
+    const float bands[][2] = {{2, 20}, {2, 10}, {10, 20}, {20, 40}};
+    Stats single[4], filtered[4];
+    const guidance::CameraModel cam(prm.camera);
+    for (size_t i = 0; i < rows.size();) {
+        guidance::Tracker trk(prm.tracker, prm.camera, prm.t_r_s);
+        const int seq = rows[i].seq;
+        for (; i < rows.size() && rows[i].seq == seq; ++i) {
+            const Pair& p = rows[i];
+            guidance::VehicleState veh;
+            veh.time_us = static_cast<uint64_t>(p.t_s * 1e6f);
+            veh.p_ned_m = guidance::Vec3f(p.n_m, p.e_m, p.d_m);
+            const guidance::CameraMeasurement m = guidance::positionCorrected(boxOf(p), cam, prm.positioning);
+            trk.step(veh, common::Span<const guidance::CameraMeasurement>(&m, m.valid ? 1u : 0u));
+            const guidance::TargetState t = trk.primary(veh);
+            if (!m.range_valid || !t.valid) continue;
+            for (size_t b = 0; b < 4; ++b) {
+                if (p.range < bands[b][0] || p.range > bands[b][1]) continue;
+                single[b].add(100.0 * std::fabs(m.range_m - p.range) / p.range);
+                filtered[b].add(100.0 * std::fabs(t.range_m - p.range) / p.range);
+            }
+        }
+    }
+    std::printf("approach sequences through the tracker (frames with a confirmed track, unclipped):\n");
+    for (size_t b = 0; b < 4; ++b) {
+        std::printf("  %4.0f-%-4.0f m  %6zu frames  single frame median %5.1f %% p95 %5.1f %%   filtered median %5.1f %% p95 "
+                    "%5.1f %%\n", bands[b][0], bands[b][1], single[b].v.size(), single[b].pct(50), single[b].pct(95),
+                    filtered[b].pct(50), filtered[b].pct(95));
+    }
+}
+
 void paper(const std::vector<Pair>& pairs, const guidance::Params& prm) {
     const float within[] = {2.5f, 5.0f, 20.0f};
     std::printf("paper (Algorithm 1), absolute error of unclipped boxes:\n");
@@ -117,10 +158,11 @@ void paper(const std::vector<Pair>& pairs, const guidance::Params& prm) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string csv, params_path;
+    std::string csv, params_path, tracks_path;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--params" && i + 1 < argc) params_path = argv[++i];
+        else if (a == "--tracks" && i + 1 < argc) tracks_path = argv[++i];
         else if (a == "--help" || a == "-h") return std::fputs(kUsage, stdout), 0;
         else if (csv.empty() && a[0] != '-') csv = a;
         else return std::fprintf(stderr, "kestrel-range-check: unknown option '%s'\n%s", a.c_str(), kUsage), 2;
@@ -144,5 +186,10 @@ int main(int argc, char** argv) {
     corrected(pairs, prm, 1.25f, "the enemy 20 % smaller than its class (table x 1.25)");
     corrected(pairs, prm, 0.8f, "the enemy 25 % larger than its class (table x 0.8)");
     paper(pairs, prm);
+    if (!tracks_path.empty()) {
+        std::vector<Pair> rows;
+        if (!readPairs(tracks_path, rows, error)) return std::fprintf(stderr, "kestrel-range-check: %s\n", error.c_str()), 2;
+        tracks(rows, prm);
+    }
     return 0;
 }

@@ -7,9 +7,11 @@ firmware loads (`kestrel --params FILE`).
 
 Two fits, both by default (--fit sizes|paper|both):
   sizes  the corrected profile's class size table, CLS{0,1,2}_W_M and CLS{0,1,2}_H_M: the
-         pinhole law w = f W / z (z the depth, w the box width in pixels), least squares in the
-         pixel domain, where the detector's edge noise is (so the fit is unbiased by it);
-         boxes within CLIP_MARGIN_PX of the frame edge are rejected, as the firmware does.
+         firmware's law, a target of size W at range r subtends 2 atan(W / 2r) between the rays
+         through its box's edge midpoints (the pinhole law range = f W / w on the axis), fitted
+         by least squares on the subtended size, where the detector's edge noise is (so the fit
+         is unbiased by it); boxes within CLIP_MARGIN_PX of the frame edge are rejected, as
+         the firmware does.
   paper  Algorithm 1's three-piece depth law on the box area fraction, PAP_A{0,1,2} and
          PAP_B{0,1,2} (z_D = a size + b per piece, breaks PAP_S1 and PAP_S2 kept): ordinary
          least squares on the depth per piece; a piece with fewer than 3 pairs keeps its values.
@@ -156,29 +158,38 @@ class Camera:
         return nx, ny
 
 
+def subtended(a, b):
+    """2 tan(angle / 2) between two rays (x, y, 1): what a target of size S at range r gives as S / r."""
+    ax, ay, bx, by = a[0], a[1], b[0], b[1]
+    cx, cy, cz = ay - by, bx - ax, ax * by - ay * bx  # a x b with z = 1 for both
+    angle = math.atan2(math.sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + 1.0)
+    return 2.0 * math.tan(0.5 * angle)
+
+
 def geometry(p, cfg, cams):
-    """Angular width and height of the box (normalised units), the depth of its target, clipped."""
+    """Subtended width and height of the box (as the firmware measures them), the target's range
+    and depth, and whether the box is clipped."""
     key = (p["image_w_px"], p["image_h_px"])
     if key not in cams:
         cams[key] = Camera(cfg, *key)
     cam = cams[key]
     u0, u1, v0, v1 = p["x0_px"], p["x1_px"], p["y0_px"], p["y1_px"]
     uc, vc = 0.5 * (u0 + u1), 0.5 * (v0 + v1)
-    w_n = cam.normalise(u1, vc)[0] - cam.normalise(u0, vc)[0]
-    h_n = cam.normalise(uc, v1)[1] - cam.normalise(uc, v0)[1]
     a, b = cam.normalise(uc, vc)
+    w_n = subtended((cam.normalise(u0, vc)[0], b), (cam.normalise(u1, vc)[0], b))
+    h_n = subtended((a, cam.normalise(uc, v0)[1]), (a, cam.normalise(uc, v1)[1]))
     depth = p["range_m"] / math.sqrt(1.0 + a * a + b * b)
     # Scaled like the intrinsics, so the margin means the same on any frame size.
     m = cfg["CLIP_MARGIN_PX"] * p["image_w_px"] / cfg["CAM_WIDTH_PX"]
     clipped = u0 <= m or v0 <= m or u1 >= p["image_w_px"] - m or v1 >= p["image_h_px"] - m
-    return w_n, h_n, depth, clipped, cam
+    return w_n, h_n, p["range_m"], depth, clipped
 
 
 # ---------------------------------------------------------------------------------------------
 # Fits
 
 def fit_size(obs):
-    """Least squares of s_i = S / d_i (s the angular size, d the depth): S = sum(s/d) / sum(1/d^2).
+    """Least squares of s_i = S / r_i (s the subtended size, r the range): S = sum(s/r) / sum(1/r^2).
     Then once more without the pairs OUTLIER_MADS median deviations off (a mislabelled box)."""
     def solve(rows):
         den = sum(1.0 / (d * d) for _, d in rows)
@@ -204,14 +215,14 @@ def fit_sizes(pairs, cfg, cams, min_range, max_range, report):
     rejected_clip = rejected_range = 0
     per_class = {c: [] for c in range(CLASS_COUNT)}
     for p in pairs:
-        w_n, h_n, depth, clipped, _ = geometry(p, cfg, cams)
+        w_n, h_n, rng, _, clipped = geometry(p, cfg, cams)
         if clipped:
             rejected_clip += 1
             continue
         if not min_range <= p["range_m"] <= max_range:
             rejected_range += 1
             continue
-        per_class[p["class"]].append((w_n, h_n, depth, p["range_m"]))
+        per_class[p["class"]].append((w_n, h_n, rng))
     report.append("size table: %d pairs, %d rejected as clipped by the frame edge, %d outside %.1f-%.1f m" % (
         len(pairs), rejected_clip, rejected_range, min_range, max_range))
     for c in range(CLASS_COUNT):
@@ -223,7 +234,7 @@ def fit_sizes(pairs, cfg, cams, min_range, max_range, report):
         w, nw, ow = fit_size([(r[0], r[2]) for r in rows])
         h, nh, oh = fit_size([(r[1], r[2]) for r in rows])
         out["CLS%d_W_M" % c], out["CLS%d_H_M" % c] = w, h
-        err = [abs(w / r[0] * r[3] / r[2] - r[3]) / r[3] for r in rows]  # width-only range
+        err = [abs(w / r[0] - r[2]) / r[2] for r in rows]  # width-only range
         report.append("  class %d: W %.4f m (%d pairs, %d outliers), H %.4f m (%d, %d); width range error "
                       "median %.1f %%, p95 %.1f %%" % (c, w, nw, ow, h, nh, oh,
                                                       100 * statistics.median(err), 100 * percentile(err, 95)))
@@ -234,7 +245,7 @@ def fit_paper(pairs, cfg, cams, report):
     s1, s2 = cfg["PAP_S1"], cfg["PAP_S2"]
     pieces = {0: [], 1: [], 2: []}
     for p in pairs:
-        _, _, depth, clipped, _ = geometry(p, cfg, cams)
+        _, _, _, depth, clipped = geometry(p, cfg, cams)
         size = (p["x1_px"] - p["x0_px"]) * (p["y1_px"] - p["y0_px"]) / (p["image_w_px"] * p["image_h_px"])
         if clipped or not size < 0.5:  # the paper computes no depth at or above 0.5
             continue

@@ -24,4 +24,5 @@ calibrate: $(BUILD)/kestrel-sim $(BUILD)/kestrel-range-check
 	@if [ -z "$(CALIBRATE_PAIRS)" ]; then $(BUILD)/kestrel-sim --dump-ranging $(CALIBRATE_COUNT) --out $(CALIBRATE_OUT); fi
 	/usr/bin/python3 tools/calibrate/calibrate.py $(or $(CALIBRATE_PAIRS),$(CALIBRATE_OUT)/ranging.csv) \
 	  --out $(CALIBRATE_OUT)/kestrel.params
-	$(BUILD)/kestrel-range-check $(or $(CALIBRATE_PAIRS),$(CALIBRATE_OUT)/ranging.csv) --params $(CALIBRATE_OUT)/kestrel.params
+	$(BUILD)/kestrel-range-check $(or $(CALIBRATE_PAIRS),$(CALIBRATE_OUT)/ranging.csv) --params $(CALIBRATE_OUT)/kestrel.params \
+	  $(if $(CALIBRATE_PAIRS),,--tracks $(CALIBRATE_OUT)/ranging_tracks.csv)

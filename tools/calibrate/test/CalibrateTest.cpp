@@ -35,15 +35,21 @@ int runCommand(const std::string& cmd, std::string& output) {
     return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-// A width x height target at p_cam through the firmware's camera (as in guidance's tests),
-// with edge noise, as one CSV row; the range is the distance to its centre.
+// A target at p_cam whose extent across the line of sight is w x h, through the firmware's
+// camera (as guidance's tests render it), with edge noise, as one CSV row; the range is the
+// distance to its centre.
 std::string row(const guidance::CameraModel& cam, const guidance::Vec3f& p, float w_m, float h_m, int cls,
                 std::mt19937& rng, float noise_px) {
     std::normal_distribution<float> n(0.0f, noise_px);
-    const float u0 = cam.project(p + guidance::Vec3f(-0.5f * w_m, 0, 0)).x() + n(rng);
-    const float u1 = cam.project(p + guidance::Vec3f(0.5f * w_m, 0, 0)).x() + n(rng);
-    const float v0 = cam.project(p + guidance::Vec3f(0, -0.5f * h_m, 0)).y() + n(rng);
-    const float v1 = cam.project(p + guidance::Vec3f(0, 0.5f * h_m, 0)).y() + n(rng);
+    const guidance::Vec3f right = guidance::Vec3f::UnitY().cross(p).normalized();
+    const guidance::Vec3f down = p.normalized().cross(right);
+    const guidance::Vec2f c = cam.project(p);
+    const float hu = 0.5f * (cam.project(p + right * (0.5f * w_m)).x() - cam.project(p - right * (0.5f * w_m)).x());
+    const float hv = 0.5f * (cam.project(p + down * (0.5f * h_m)).y() - cam.project(p - down * (0.5f * h_m)).y());
+    const float u0 = c.x() - hu + n(rng);
+    const float u1 = c.x() + hu + n(rng);
+    const float v0 = c.y() - hv + n(rng);
+    const float v1 = c.y() + hv + n(rng);
     char line[160];
     std::snprintf(line, sizeof line, "640,480,%.3f,%.3f,%.3f,%.3f,%d,%.4f\n", u0, v0, u1, v1, cls, p.norm());
     return line;
