@@ -9,6 +9,6 @@ TEST_SUITES += guidance_tests
 guidance_tests_SRCS := test/TestMain.cpp guidance/test/PaperErrorsTest.cpp \
   guidance/test/PositioningTest.cpp guidance/test/TrackerTest.cpp \
   guidance/test/ClosedLoopTest.cpp guidance/test/SafetyLimitsTest.cpp \
-  guidance/test/ModeManagerTest.cpp guidance/test/ParamsTest.cpp guidance/test/PipelineTest.cpp \
+  guidance/test/ModeManagerTest.cpp guidance/test/ModeManagerEncounterTest.cpp guidance/test/ParamsTest.cpp guidance/test/PipelineTest.cpp \
   guidance/test/FramesTest.cpp guidance/test/EngagementTest.cpp
 guidance_tests_PORTABLE := 1

@@ -4,88 +4,14 @@
 #include <cstring>
 
 #include "guidance/ModeManager.hpp"
+#include "guidance/test/ModeHarness.hpp"
 
 // CppUTest last: its operator new macros must not reach the placement new in Eigen.
 #include "CppUTest/TestHarness.h"
 
 using namespace guidance;
-
-namespace {
-
-constexpr uint64_t kStepUs = 10000;  // the manager runs at 100 Hz here; it streams at 20 Hz
-
-// A flying vehicle on its mission, a target and an avoidance law output.
-struct Harness {
-    Params params;
-    ModeManager mm;
-    ModeInput in;
-    uint32_t streamed = 0;
-    uint32_t requests = 0;
-    ModeOutput last;
-
-    explicit Harness(bool has_net = false) : params(makeParams(has_net)), mm(params) {
-        in.ap.link_ok = true;
-        in.ap.armed = true;
-        in.ap.landed = false;
-        setMode(px4::kMainAuto, px4::kSubMission);
-        in.ap.p_ned_m = Vec3f(0.0f, 0.0f, -20.0f);
-        in.law.valid = true;
-        in.law.mode = has_net ? LawMode::kTrack : LawMode::kAvoid;
-        in.law.sp.v_ned_mps = Vec3f(0.0f, 2.0f, 0.0f);
-        in.law.threat = !has_net;  // the target is on a collision course
-        in.law.threat_nominal = !has_net;
-    }
-    static Params makeParams(bool has_net) {
-        Params p;
-        p.has_net = has_net;
-        return p;
-    }
-    void setMode(uint8_t main_mode, uint8_t sub_mode) {
-        in.ap.main_mode = main_mode;
-        in.ap.sub_mode = sub_mode;
-    }
-    // One step; cmd_result is delivered with it and then cleared.
-    ModeOutput step(CommandResult r = CommandResult::kNone) {
-        in.cmd_result = r;
-        last = mm.step(in);
-        in.cmd_result = CommandResult::kNone;
-        in.time_us += kStepUs;
-        if (last.stream) ++streamed;
-        if (last.request != ModeRequest::kNone) ++requests;
-        return last;
-    }
-    // Run until the manager asks for a mode (or give up after max_steps).
-    bool runUntilRequest(int max_steps) {
-        for (int i = 0; i < max_steps; ++i) {
-            if (step().request != ModeRequest::kNone) return true;
-        }
-        return false;
-    }
-    void see(bool fresh = true) {
-        in.target_confirmed = true;
-        in.target_fresh = fresh;
-    }
-    void lose() {
-        in.target_confirmed = false;
-        in.target_fresh = false;
-    }
-    // Confirmed target -> PREROLL -> OFFBOARD accepted -> commanding.
-    void engage() {
-        see();
-        step();
-        CHECK(runUntilRequest(100));
-        step(CommandResult::kAccepted);
-        setMode(px4::kMainOffboard, 0);
-    }
-    bool hasEvent(EventKind k) const {
-        for (size_t i = 0; i < last.event_count; ++i) {
-            if (last.events[i].kind == k) return true;
-        }
-        return false;
-    }
-};
-
-}  // namespace
+using guidance::test::Harness;
+using guidance::test::kStepUs;
 
 TEST_GROUP(ModeManager){};
 
@@ -420,74 +346,4 @@ TEST(ModeManager, EveryTransitionIsReportedAndCounted) {
         e.value = 4000;
         CHECK(formatEvent(e, text, sizeof text) < 50);
     }
-}
-
-TEST(ModeManager, AReturnedFromTargetSeenAgainDoesNotReenterButAnotherTargetDoes) {
-    // GIVEN an encounter with target 7 that ended in RETURN -> MISSION (accepted)
-    Harness h;
-    h.in.target_id = 7;
-    h.step();
-    h.engage();
-    h.see(false);
-    CHECK(h.runUntilRequest(300));
-    CHECK(h.last.request == ModeRequest::kMission);
-    h.step(CommandResult::kAccepted);
-    h.setMode(px4::kMainAuto, px4::kSubMission);
-    CHECK(h.mm.state() == GncState::kMission);
-    // WHEN the same target is detected again (a passed threat seen over the shoulder)
-    h.see(true);
-    for (int i = 0; i < 50; ++i) h.step();
-    // THEN there is no second preroll for the same encounter
-    CHECK(h.mm.state() == GncState::kMission);
-    LONGS_EQUAL(1, h.mm.transitions(GncState::kMission, GncState::kPreroll));
-    // AND a different target engages at once
-    h.in.target_id = 8;
-    h.step();
-    CHECK(h.mm.state() == GncState::kPreroll);
-    LONGS_EQUAL(2, h.mm.transitions(GncState::kMission, GncState::kPreroll));
-}
-
-TEST(ModeManager, AfterAnEncounterANewTrackEngagesOnlyAsANominalThreatUntilTheSkyIsClear) {
-    // GIVEN an encounter with target 7 that ended in RETURN -> MISSION, its track then lost
-    Harness h;
-    h.in.target_id = 7;
-    h.step();
-    h.engage();
-    h.see(false);
-    CHECK(h.runUntilRequest(300));
-    h.step(CommandResult::kAccepted);
-    h.setMode(px4::kMainAuto, px4::kSubMission);
-    h.lose();
-    for (int i = 0; i < 10; ++i) h.step();
-    // WHEN the passed threat is found again on a new track (9): receding on its estimated
-    // speed, a threat only at the worst case of its still unknown speed
-    h.in.target_id = 9;
-    h.in.law.threat = true;
-    h.in.law.threat_nominal = false;
-    h.see(true);
-    for (int i = 0; i < 50; ++i) h.step();
-    // THEN it does not re-enter Offboard
-    CHECK(h.mm.state() == GncState::kMission);
-    LONGS_EQUAL(1, h.mm.transitions(GncState::kMission, GncState::kPreroll));
-    // AND a target that closes on its estimated speed does
-    h.in.law.threat_nominal = true;
-    h.step();
-    CHECK(h.mm.state() == GncState::kPreroll);
-    // AND once the sky has been clear for t_R, any confirmed target engages again
-    Harness g;
-    g.in.target_id = 7;
-    g.step();
-    g.engage();
-    g.see(false);
-    CHECK(g.runUntilRequest(300));
-    g.step(CommandResult::kAccepted);
-    g.setMode(px4::kMainAuto, px4::kSubMission);
-    g.lose();
-    for (int i = 0; i < 210; ++i) g.step();  // 2.1 s > t_R
-    g.in.target_id = 9;
-    g.in.law.threat = false;
-    g.in.law.threat_nominal = false;
-    g.see(true);
-    g.step();
-    CHECK(g.mm.state() == GncState::kPreroll);
 }
