@@ -20,9 +20,29 @@ void fillCentre(const BoxDetection& box, float w_i, float h_i, CameraMeasurement
     m.class_id = box.class_id;
 }
 
-// Angle between two rays (stable for the small angles a box subtends).
-float angleBetween(const Vec3f& a, const Vec3f& b) noexcept {
-    return std::atan2(a.cross(b).norm(), a.dot(b));
+// Range at which a target of size_m subtends the angle between two rays (atan2: stable for
+// the small angles a box subtends).
+float rangeOfSize(float size_m, const Vec3f& a, const Vec3f& b) noexcept {
+    const float angle = std::atan2(a.cross(b).norm(), a.dot(b));
+    return 0.5f * size_m / std::tan(0.5f * angle);
+}
+
+// Frame-to-frame covariance and total range uncertainty of a stadiametric position z (a, b, 1)
+// whose range has relative white noise rel_white.
+void fillNoise(const Vec3f& ray, float z, float rel_white, const CameraModel& cam,
+               const PositioningParams& p, CameraMeasurement& m) noexcept {
+    const float sigma_z_white = rel_white * z;
+    const float sigma_ang = p.pixel_sigma_px / (0.5f * (cam.fx() + cam.fy()));
+    // The covariance (what the tracker weighs each frame by) holds the frame-to-frame noise
+    // only: p = z (a, b, 1), range noise along the ray, centre noise across it. The class-size
+    // spread is a fixed scale error of one airframe, not noise that averages out, so it is in
+    // sigma_range_m (the honest range uncertainty) but not in the covariance.
+    m.cov_cam_m2 = ray * ray.transpose() * (sigma_z_white * sigma_z_white);
+    m.cov_cam_m2(0, 0) += z * z * sigma_ang * sigma_ang;
+    m.cov_cam_m2(1, 1) += z * z * sigma_ang * sigma_ang;
+    const float rel =
+        std::sqrt(p.class_size_rel_sigma * p.class_size_rel_sigma + rel_white * rel_white);
+    m.sigma_range_m = rel * z * ray.norm();
 }
 
 bool boxUsable(const BoxDetection& box, float confidence_min) noexcept {
@@ -98,17 +118,16 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
     // r subtends 2 atan(W / 2r). The planar form (W over the box width in normalised units,
     // exact only for a flat target facing the optical axis) read an off-axis target short by
     // the cosine of its bearing: -7 % median on the simulator's pairs, -13 % at 2-5 m.
-    const float th_w = angleBetween(Vec3f(a0, c.y(), 1.0f), Vec3f(a1, c.y(), 1.0f));
-    const float th_h = angleBetween(Vec3f(c.x(), b0, 1.0f), Vec3f(c.x(), b1, 1.0f));
-    const float r_w = 0.5f * cls.width_m / std::tan(0.5f * th_w);
-    const float r_h = 0.5f * cls.height_m / std::tan(0.5f * th_h);
+    const float r_w = rangeOfSize(cls.width_m, Vec3f(a0, c.y(), 1.0f), Vec3f(a1, c.y(), 1.0f));
+    const float r_h = rangeOfSize(cls.height_m, Vec3f(c.x(), b0, 1.0f), Vec3f(c.x(), b1, 1.0f));
     // Width and height each give a range; the two log-ranges are weighed by inverse variance.
     // Both sides carry sqrt(2) sigma_px of edge noise, so each one's relative error is
     // inversely proportional to the pixels it spans. The height has a second error the width
     // lacks: a multirotor tilts to accelerate (height_tilt_deg, 15 degrees is ordinary), which
     // adds about W sin(tilt) to its apparent height. For the simulated quads (H = 0.28 W, 15
-    // degrees) that leaves the height 1 % of the weight; the area form sqrt(W H / (w h)) gave it half the weight and
-    // carried its noise and tilt into every range (25-35 % median error in the closed loop).
+    // degrees) that leaves the height 1 % of the weight; the area form sqrt(W H / (w h)) gave it
+    // half the weight and carried its noise and tilt into every range (25-35 % median error in
+    // the closed loop).
     // The variances use the expected side lengths (from the width's range), not the measured
     // ones, so a side inflated by noise does not pull the estimate toward itself.
     const float ray_len = ray.norm();
@@ -125,20 +144,7 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
     m.range_m = m.p_cam_m.norm();
     // Relative noise of the combination: it grows with range twice over, z grows and 1 / w
     // grows with it.
-    const float rel_white = 1.0f / std::sqrt(iw + ih);
-    const float sigma_z_white = rel_white * z;
-    const float sigma_ang = p.pixel_sigma_px / (0.5f * (cam.fx() + cam.fy()));
-    // The covariance (what the tracker weighs each frame by) holds the frame-to-frame noise
-    // only: p = z (a, b, 1), range noise along the ray, centre noise across it. The class-size
-    // spread is a fixed scale error of one airframe, not noise that averages out, so it is in
-    // sigma_range_m (the honest range uncertainty) but not in the covariance.
-    m.cov_cam_m2 = ray * ray.transpose() * (sigma_z_white * sigma_z_white);
-    m.cov_cam_m2(0, 0) += z * z * sigma_ang * sigma_ang;
-    m.cov_cam_m2(1, 1) += z * z * sigma_ang * sigma_ang;
-    const float rel =
-        std::sqrt(p.class_size_rel_sigma * p.class_size_rel_sigma + rel_white * rel_white);
-    const float sigma_z = rel * z;
-    m.sigma_range_m = sigma_z * ray_len;
+    fillNoise(ray, z, 1.0f / std::sqrt(iw + ih), cam, p, m);
     return m;
 }
 
