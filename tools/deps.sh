@@ -2,13 +2,14 @@
 # SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages kestrel needs. Idempotent: silent and quick when everything is
 # present; a clear message when something is missing and we are not root.
-#   tools/deps.sh host    compilers, CppUTest, Eigen, Python plotting
+#   tools/deps.sh host    compilers, CppUTest, Eigen, OpenCV, Python plotting and training (PyTorch)
 #   tools/deps.sh cross   the Raspberry Pi cross toolchains, qemu-user, CppUTest for armhf/arm64
 set -euo pipefail
 what=${1:-host}
 
 host_pkgs=(g++ make cpputest libcpputest-dev libeigen3-dev python3 python3-matplotlib
-           clang libclang-rt-14-dev file binutils libopencv-dev libyaml-cpp-dev)
+           clang libclang-rt-14-dev file binutils libopencv-dev libyaml-cpp-dev
+           python3-numpy python3-pil python3-tqdm python3-torch python3-torchvision)
 cross_pkgs=(crossbuild-essential-armhf crossbuild-essential-arm64 qemu-user
             libcpputest-dev:armhf libcpputest-dev:arm64)
 foreign_archs=()

@@ -1,0 +1,125 @@
+# SPDX-License-Identifier: MIT
+"""Training data: YOLO-labelled image folders decoded once into a uint8 cache at the model's
+input size (so an epoch costs no JPEG decoding), batches with augmentation that suits a
+forward camera (mirror left-right, light, contrast, colour and noise; never upside down).
+
+Two sources: the simulator's dump (`kestrel-sim --dump-dataset`, lists train.txt / val.txt /
+test.txt) and drone-real-a (`images/<split>_<name>.jpg`, `labels/<same>.txt`, splits train,
+valid, test). Boxes are YOLO (cx, cy, w, h) normalised, which survives the resize to 320x240.
+"""
+import hashlib
+import os
+from multiprocessing import Pool
+
+import numpy as np
+from PIL import Image
+
+from net import INPUT_H, INPUT_W
+
+
+def _read_labels(path):
+    boxes = []
+    if os.path.exists(path):
+        with open(path) as f:
+            for n, line in enumerate(f, 1):
+                parts = line.split()
+                if not parts:
+                    continue
+                if len(parts) != 5:
+                    raise ValueError(f"{path}:{n}: expected 'class cx cy w h', got {line.strip()!r}")
+                cx, cy, w, h = (float(v) for v in parts[1:])
+                if w > 0 and h > 0:
+                    boxes.append((cx, cy, w, h))
+    return np.array(boxes, dtype=np.float32).reshape(-1, 4)
+
+
+def synthetic_split(root, split):
+    """(image paths, label paths) of one split of a simulator dump."""
+    with open(os.path.join(root, f"{split}.txt")) as f:
+        images = [os.path.join(root, line.strip()) for line in f if line.strip()]
+    labels = [p.replace("/images/", "/labels/").rsplit(".", 1)[0] + ".txt" for p in images]
+    return images, labels
+
+
+def real_split(root, split):
+    """drone-real-a: split is train, valid or test."""
+    names = sorted(n for n in os.listdir(os.path.join(root, "images")) if n.startswith(split + "_"))
+    images = [os.path.join(root, "images", n) for n in names]
+    labels = [os.path.join(root, "labels", n.rsplit(".", 1)[0] + ".txt") for n in names]
+    return images, labels
+
+
+def _decode(path):
+    im = Image.open(path)
+    im.draft("RGB", (INPUT_W, INPUT_H))  # JPEG DCT scaling: a box filter, like the 2:1 bilinear
+    im = im.convert("RGB")
+    if im.size != (INPUT_W, INPUT_H):
+        im = im.resize((INPUT_W, INPUT_H), Image.BILINEAR)
+    return np.asarray(im, dtype=np.uint8)
+
+
+class Cached:
+    """Images of one split as an N x H x W x 3 uint8 memmap plus per-image box arrays."""
+
+    def __init__(self, images, labels, cache_dir, tag, workers=2, progress=None):
+        self.paths = images
+        self.boxes = [_read_labels(p) for p in labels]
+        key = hashlib.sha256("\n".join(images).encode()).hexdigest()[:16]
+        os.makedirs(cache_dir, exist_ok=True)
+        path = os.path.join(cache_dir, f"{tag}-{key}-{INPUT_H}x{INPUT_W}.u8")
+        shape = (len(images), INPUT_H, INPUT_W, 3)
+        if not os.path.exists(path):
+            tmp = path + ".part"
+            mm = np.memmap(tmp, dtype=np.uint8, mode="w+", shape=shape)
+            with Pool(workers) as pool:
+                it = pool.imap(_decode, images, chunksize=32)
+                if progress is not None:
+                    it = progress(it, total=len(images), desc=f"cache {tag}", unit="img")
+                for i, arr in enumerate(it):
+                    mm[i] = arr
+            mm.flush()
+            del mm
+            os.replace(tmp, path)
+        self.pixels = np.memmap(path, dtype=np.uint8, mode="r", shape=shape)
+
+    def __len__(self):
+        return len(self.paths)
+
+    def digest(self):
+        """sha256 over the image and label files' names and sizes (cheap, order-stable)."""
+        h = hashlib.sha256()
+        for p, b in zip(self.paths, self.boxes):
+            h.update(os.path.basename(p).encode())
+            h.update(str(os.path.getsize(p)).encode())
+            h.update(b.tobytes())
+        return h.hexdigest()
+
+
+def augment(pixels, boxes, rng):
+    """pixels: B x H x W x 3 uint8 -> float32 B x 3 x H x W in the model's real input range;
+    boxes: list of (n, 4) YOLO arrays, mirrored with the image."""
+    x = pixels.astype(np.float32)
+    out_boxes = []
+    for i in range(x.shape[0]):
+        b = boxes[i].copy()
+        if rng.random() < 0.5:
+            x[i] = x[i, :, ::-1]
+            if len(b):
+                b[:, 0] = 1.0 - b[:, 0]
+        gain = rng.uniform(0.6, 1.4)                    # exposure
+        mean = x[i].mean()
+        contrast = rng.uniform(0.7, 1.3)
+        colour = rng.uniform(0.9, 1.1, size=3).astype(np.float32)
+        x[i] = ((x[i] - mean) * contrast + mean) * gain * colour
+        if rng.random() < 0.3:
+            x[i] += rng.normal(0.0, rng.uniform(2, 8), size=x[i].shape).astype(np.float32)
+        out_boxes.append(b)
+    np.clip(x, 0, 255, out=x)
+    x = (x - 127.5) / 127.5
+    return np.ascontiguousarray(x.transpose(0, 3, 1, 2)), out_boxes
+
+
+def to_input(pixels):
+    """No augmentation: uint8 B x H x W x 3 -> float32 B x 3 x H x W."""
+    x = (pixels.astype(np.float32) - 127.5) / 127.5
+    return np.ascontiguousarray(x.transpose(0, 3, 1, 2))

@@ -1,0 +1,225 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""Turns a trained float detector into the engine's int8 blob, its ONNX twin and a manifest.
+
+Quantisation follows the engine's arithmetic (vision/README.md) exactly, the way TFLite's
+post-training calibration does: batch norm folded into the convolutions; weights int8 per
+output channel, symmetric; activations int8 per tensor from the ranges seen on calibration
+frames (ReLU6 tensors keep zero point -128 and cover [0, min(6, observed max)]); int32 biases
+at the accumulator's scale; requantisation multipliers as Q31 + shift; residual adds at a
+common 2^20 point. The heads of one kind share one quantisation, so their concat is a copy.
+
+  export.py --checkpoint final.pt --calibration DIR (a simulator dump) --out DIR [--name N]
+"""
+import argparse
+import hashlib
+import json
+import os
+import struct
+import sys
+
+import numpy as np
+import torch
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "model"))
+import data  # noqa: E402
+import kmodel  # noqa: E402
+import net as netmod  # noqa: E402
+import onnx_export  # noqa: E402
+
+CALIBRATION_FRAMES = 96
+INPUT_SCALE, INPUT_ZP = 1.0 / 128.0, 0
+
+
+class Graph:
+    def __init__(self):
+        self.tensors, self.layers, self.macs = [], [], 0
+
+    def tensor(self, h, w, c, scale, zp):
+        self.tensors.append((h, w, c, float(scale), int(zp), 0.0))
+        return len(self.tensors) - 1
+
+
+def fold(conv):
+    """(weights (O, I/g, k, k), bias (O,)) with batch norm folded in, float64."""
+    w = conv.conv.weight.detach().double()
+    b = conv.conv.bias.detach().double() if conv.conv.bias is not None else torch.zeros(w.shape[0], dtype=torch.float64)
+    if conv.bn is not None:
+        bn = conv.bn
+        g = bn.weight.detach().double() / torch.sqrt(bn.running_var.double() + bn.eps)
+        w = w * g.view(-1, 1, 1, 1)
+        b = (b - bn.running_mean.double()) * g + bn.bias.detach().double()
+    return w, b
+
+
+def linear_quant(lo, hi):
+    lo, hi = min(lo, 0.0), max(hi, 0.0)
+    scale = max(hi - lo, 1e-6) / 255.0
+    zp = int(np.clip(round(-128 - lo / scale), -128, 127))
+    return scale, zp
+
+
+class Calibration:
+    """Per recorded tensor id: the (min, max) over the calibration frames."""
+
+    def __init__(self, model, pixels):
+        self.lo, self.hi = {}, {}
+        model.eval()
+        with torch.no_grad():
+            for i in range(0, len(pixels), 16):
+                x = torch.from_numpy(data.to_input(np.asarray(pixels[i:i + 16])))
+                with netmod.Recorder() as rec:
+                    model(x)
+                for t, v in enumerate(rec.values):
+                    lo, hi = float(v.min()), float(v.max())
+                    self.lo[t] = min(lo, self.lo.get(t, lo))
+                    self.hi[t] = max(hi, self.hi.get(t, hi))
+        self.rec = rec  # the graph (the same every pass)
+
+
+def build_graph(model, cal):
+    rec = cal.rec
+    g = Graph()
+    tid = {}
+    shape = lambda t: tuple(rec.values[t].shape[1:])  # C, H, W
+    c, h, w = shape(rec.input_id)
+    tid[rec.input_id] = g.tensor(h, w, c, INPUT_SCALE, INPUT_ZP)
+    head_outputs = {b for b, _ in rec.heads} | {s for _, s in rec.heads}
+    # heads of one kind share a quantisation (a copy-only concat)
+    shared = {}
+    for kind, ids in (("box", [b for b, _ in rec.heads]), ("score", [s for _, s in rec.heads])):
+        q = linear_quant(min(cal.lo[t] for t in ids), max(cal.hi[t] for t in ids))
+        for t in ids:
+            shared[t] = q
+    for node in rec.nodes:
+        out = node["output"]
+        c, h, w = shape(out)
+        if node["kind"] == "add":
+            a, b = (tid[t] for t in node["inputs"])
+            so, zo = linear_quant(cal.lo[out], cal.hi[out])
+            y = g.tensor(h, w, c, so, zo)
+            sa, sb = g.tensors[a][3], g.tensors[b][3]
+            left, twice = 20, 2.0 * max(sa, sb)
+            q = [left]
+            for real in (sa / twice, sb / twice, twice / ((1 << left) * so)):
+                q.extend(kmodel.quantize_multiplier(real))
+            g.layers.append(dict(op=kmodel.OP_ADD, inputs=[a, b], output=y, act=(-128, 127), quant=q))
+            tid[out] = y
+            continue
+        m = node["module"]
+        x = tid[node["inputs"][0]]
+        s_in = g.tensors[x][3]
+        if m.relu6:
+            top = min(6.0, max(cal.hi[out], 1e-3))
+            so, zo = top / 255.0, -128
+            act = (-128, min(127, -128 + int(round(6.0 / so))))
+        elif out in head_outputs:
+            (so, zo), act = shared[out], (-128, 127)
+        else:
+            (so, zo), act = linear_quant(cal.lo[out], cal.hi[out]), (-128, 127)
+        y = g.tensor(h, w, c, so, zo)
+        wf, bf = fold(m)
+        s_w = wf.abs().reshape(wf.shape[0], -1).max(1).values.clamp(min=1e-12) / 127.0
+        wq = torch.clamp(torch.round(wf / s_w.view(-1, 1, 1, 1)), -127, 127).to(torch.int8)
+        if m.depthwise:      # (C, 1, k, k) -> HWC
+            flat = wq[:, 0].permute(1, 2, 0).contiguous()
+        else:                # OIHW -> OHWI
+            flat = wq.permute(0, 2, 3, 1).contiguous()
+        acc_scale = s_in * s_w
+        bias = [int(v) for v in torch.round(bf / acc_scale).clamp(-(1 << 30), 1 << 30).tolist()]
+        mults, shifts = [], []
+        for r in (acc_scale / so).tolist():
+            mm, sh = kmodel.quantize_multiplier(r)
+            mults.append(mm)
+            shifts.append(sh)
+        dot = m.k * m.k * (1 if m.depthwise else g.tensors[x][2])
+        g.macs += h * w * c * dot
+        g.layers.append(dict(op=kmodel.OP_DW if m.depthwise else kmodel.OP_CONV, kernel=m.k,
+                             stride=m.stride, inputs=[x], output=y, act=act,
+                             weights=flat.numpy().tobytes(), bias=bias, quant=mults + shifts))
+        tid[out] = y
+    boxes, scores = [], []
+    for (b, s) in rec.heads:
+        for t, width, dest in ((b, 4, boxes), (s, len(netmod.CLASSES), scores)):
+            h, w, c, sc, zp, _ = g.tensors[tid[t]]
+            r = g.tensor(h * w * c // width, 1, width, sc, zp)
+            g.layers.append(dict(op=kmodel.OP_RESHAPE, inputs=[tid[t]], output=r, act=(-128, 127)))
+            dest.append(r)
+    outs = []
+    for parts in (boxes, scores):
+        rows = sum(g.tensors[p][0] for p in parts)
+        _, _, cols, sc, zp, _ = g.tensors[parts[0]]
+        y = g.tensor(rows, 1, cols, sc, zp)
+        q = []
+        for _ in parts:
+            q.extend(kmodel.quantize_multiplier(1.0))
+        g.layers.append(dict(op=kmodel.OP_CONCAT, inputs=parts, output=y, act=(-128, 127), quant=q, axis=0))
+        outs.append(y)
+    return g, tid[rec.input_id], outs[0], outs[1]
+
+
+def sha256(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
+
+
+def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone"):
+    ck = torch.load(checkpoint)
+    model = netmod.Detector(fine_head=bool(ck.get("fine_head", False)))
+    model.load_state_dict(ck["model"])
+    model.eval()
+    n = min(CALIBRATION_FRAMES, len(calibration_cached))
+    cal = Calibration(model, calibration_cached.pixels[:n])
+    g, inp, box, score = build_graph(model, cal)
+    import anchors as anc
+    table = ck["anchors"] if "anchors" in ck else anc.build(model, ck["shapes"])
+    anchors = [tuple(float(v) for v in a) for a in table]
+    assert len(anchors) == g.tensors[box][0], (len(anchors), g.tensors[box][0])
+    blob = kmodel.serialise(g, inp, box, score, anchors, netmod.CLASSES)
+    os.makedirs(out_dir, exist_ok=True)
+    paths = {k: os.path.join(out_dir, f"{name}.{k}") for k in ("kmodel", "onnx")}
+    with open(paths["kmodel"], "wb") as f:
+        f.write(blob)
+    with open(paths["onnx"], "wb") as f:
+        f.write(onnx_export.export(g, inp, box, score))
+    summary = ck.get("summary", {})
+    manifest = {
+        "name": name,
+        "format": "kestrel int8 blob v1 (vision/ModelFormat.hpp)",
+        "files": {os.path.basename(p): {"sha256": sha256(p), "bytes": os.path.getsize(p)} for p in paths.values()},
+        "input": {"height": netmod.INPUT_H, "width": netmod.INPUT_W, "channels": 3, "order": "RGB",
+                  "mean": 127.5, "std": 127.5, "int8_scale": INPUT_SCALE, "int8_zero_point": INPUT_ZP,
+                  "resize": "whole frame, bilinear, to 320x240"},
+        "anchors": {"count": len(anchors), "per_cell": netmod.ANCHORS_PER_CELL,
+                    "maps": [list(m[:2]) for m in anc.map_geometry(model)],
+                    "shapes_px_w_h": ck["shapes"], "variances": list(kmodel.VARIANCES)},
+        "classes": [{"name": c, "width_m": w, "height_m": h} for c, w, h in netmod.CLASSES],
+        "macs_per_frame": g.macs,
+        "layers": len(g.layers),
+        "calibration_frames": n,
+        "training": summary,
+        "metrics": {},
+    }
+    with open(os.path.join(out_dir, f"{name}.manifest.json"), "w") as f:
+        json.dump(manifest, f, indent=2)
+    print(f"export: {paths['kmodel']} ({len(blob)} B, {g.macs / 1e6:.1f} MMAC, {len(g.layers)} layers), {paths['onnx']}")
+    return paths
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--checkpoint", required=True)
+    p.add_argument("--calibration", required=True, help="simulator dump (its train split)")
+    p.add_argument("--cache", default="")
+    p.add_argument("--out", required=True)
+    p.add_argument("--name", default="kestrel-drone")
+    a = p.parse_args(argv)
+    cached = data.Cached(*data.synthetic_split(a.calibration, "train"), a.cache or os.path.join(a.out, "cache"), "syn-train")
+    export_from(a.checkpoint, cached, a.out, a.name)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

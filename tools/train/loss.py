@@ -1,0 +1,63 @@
+# SPDX-License-Identifier: MIT
+"""SSD matching and the multibox loss with hard-negative mining.
+
+Matching: an anchor is positive for the box it overlaps best when IoU >= 0.45; each box also
+takes its best three anchors when they overlap it at all (IoU >= 0.1), because a drone 4 px
+wide overlaps even the smallest anchor by little and must not go unmatched. Anchors between
+0.3 and the positive threshold are neither positive nor negative. Negatives: the hardest by
+loss, three per positive (at least 16 per image, so empty frames teach too)."""
+import torch
+import torch.nn.functional as F
+from torchvision.ops import box_iou
+
+import anchors as anc
+
+POS_IOU, IGNORE_IOU, TOPK, TOPK_MIN_IOU = 0.45, 0.3, 3, 0.1
+NEG_PER_POS, MIN_NEG = 3, 16
+
+
+def yolo_corners(b):
+    return torch.stack([b[:, 0] - b[:, 2] / 2, b[:, 1] - b[:, 3] / 2,
+                        b[:, 0] + b[:, 2] / 2, b[:, 1] + b[:, 3] / 2], 1)
+
+
+def match(gt, anchors, anchor_corners):
+    """gt: (G, 4) YOLO. Returns labels (A,) long in {-1 ignore, 0 background, 1 drone} and
+    (A, 4) regression targets (valid where label 1)."""
+    a = anchors.shape[0]
+    labels = torch.zeros(a, dtype=torch.long)
+    targets = torch.zeros(a, 4)
+    if gt.shape[0] == 0:
+        return labels, targets
+    iou = box_iou(yolo_corners(gt), anchor_corners)          # G x A
+    best_iou, best_gt = iou.max(0)
+    labels[best_iou >= IGNORE_IOU] = -1
+    pos = best_iou >= POS_IOU
+    topv, topi = iou.topk(TOPK, dim=1)
+    for g in range(gt.shape[0]):
+        for j in range(TOPK):
+            if j == 0 or topv[g, j] >= TOPK_MIN_IOU:
+                pos[topi[g, j]] = True
+                best_gt[topi[g, j]] = g
+    labels[pos] = 1
+    idx = pos.nonzero().squeeze(1)
+    targets[idx] = anc.encode(gt[best_gt[idx]], anchors[idx])
+    return labels, targets
+
+
+def multibox(pred_boxes, pred_logits, labels, targets):
+    """Returns (total, box part, class part), each normalised by the number of positives."""
+    pos = labels > 0
+    num_pos = pos.sum().clamp(min=1).float()
+    box_loss = F.smooth_l1_loss(pred_boxes[pos], targets[pos], reduction="sum", beta=1.0)
+    ce = F.cross_entropy(pred_logits.reshape(-1, pred_logits.shape[-1]),
+                         labels.clamp(min=0).reshape(-1), reduction="none").view(labels.shape)
+    with torch.no_grad():
+        neg_loss = ce.clone()
+        neg_loss[labels != 0] = -1.0
+        order = neg_loss.argsort(1, descending=True)
+        rank = order.argsort(1)
+        keep = (NEG_PER_POS * pos.sum(1, keepdim=True)).clamp(min=MIN_NEG)
+        neg = (rank < keep) & (labels == 0)
+    cls_loss = ce[pos | neg].sum()
+    return (box_loss + cls_loss) / num_pos, box_loss / num_pos, cls_loss / num_pos

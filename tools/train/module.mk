@@ -1,0 +1,42 @@
+# tools/train + tools/eval: the detector made again (make model) and scored (make eval).
+# Host only; Python on Debian's PyTorch (make deps). The data live under build/, never in git;
+# drone-real-a is used when ../shared/datasets/drone-real-a exists.
+MODEL_DATA ?= build/data/synth
+MODEL_COUNT ?= 20000
+MODEL_SEED ?= 1
+MODEL_STEPS ?= 3200
+MODEL_OUT ?= build/model
+MODEL_NAME := kestrel-drone
+REAL_DATA ?= ../shared/datasets/drone-real-a
+EVAL_MODEL ?= models/$(MODEL_NAME).kmodel
+EVAL_OUT ?= build/eval
+EVAL_SWEEP ?= build/data/sweep
+TRAIN_ENV := OMP_WAIT_POLICY=PASSIVE
+
+.PHONY: model model-install eval
+
+$(MODEL_DATA)/test.txt:
+	@$(MAKE) --no-print-directory build/host/kestrel-sim
+	build/host/kestrel-sim --dump-dataset $(MODEL_COUNT) --out $(MODEL_DATA) --seed $(MODEL_SEED)
+
+$(EVAL_SWEEP)/sweep.csv:
+	@$(MAKE) --no-print-directory build/host/kestrel-range-sweep
+	build/host/kestrel-range-sweep --out $(EVAL_SWEEP) --count 1600
+
+# Retrains from scratch (or resumes from $(MODEL_OUT)/checkpoint.pt) and exports the blob, the
+# ONNX twin and the manifest into $(MODEL_OUT); make model-install copies them into models/.
+model: deps $(MODEL_DATA)/test.txt
+	$(TRAIN_ENV) /usr/bin/python3 tools/train/train.py --synthetic $(MODEL_DATA) --real $(REAL_DATA) \
+	  --out $(MODEL_OUT) --steps $(MODEL_STEPS) --seed $(MODEL_SEED) --resume
+
+model-install:
+	@test -f $(MODEL_OUT)/$(MODEL_NAME).kmodel || { echo "model-install: run make model first"; exit 1; }
+	cp $(MODEL_OUT)/$(MODEL_NAME).kmodel $(MODEL_OUT)/$(MODEL_NAME).onnx $(MODEL_OUT)/$(MODEL_NAME).manifest.json models/
+	@echo "model-install: now run make eval EVAL_UPDATE=1 and make golden, then commit models/"
+
+EVAL_UPDATE ?=
+eval: deps $(MODEL_DATA)/test.txt $(EVAL_SWEEP)/sweep.csv
+	@$(MAKE) --no-print-directory build/host/kestrel-detect
+	/usr/bin/python3 tools/eval/eval.py --model $(EVAL_MODEL) --detect build/host/kestrel-detect \
+	  --out $(EVAL_OUT) --synthetic $(MODEL_DATA) --real $(REAL_DATA) --sweep $(EVAL_SWEEP) \
+	  $(if $(EVAL_UPDATE),--update-manifest)

@@ -1,0 +1,204 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""Trains the kestrel drone detector (net.Detector) on the simulator's dump and, when present,
+drone-real-a; checkpoints as it goes (resume with --resume); at the end calibrates, quantises
+and exports the engine's int8 blob, the ONNX twin and the manifest (export.py).
+
+  train.py --synthetic DIR [--real DIR] --out DIR [--steps N] [--batch B] [--seed S] [--resume]
+
+Reproducible from the seed on the same machine and thread count (CPU kernels are
+deterministic here; data order, augmentation and initialisation all come from the seed)."""
+import argparse
+import json
+import math
+import os
+import random
+import sys
+import time
+
+import numpy as np
+import torch
+from torchvision.ops import nms
+from tqdm import tqdm
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import anchors as anc  # noqa: E402
+import data  # noqa: E402
+import loss as lossmod  # noqa: E402
+import metrics  # noqa: E402
+import net as netmod  # noqa: E402
+
+REAL_FRACTION = 0.25  # of each batch, when drone-real-a is there
+
+
+def seed_all(seed):
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def load_sources(a, progress):
+    syn = {s: data.Cached(*data.synthetic_split(a.synthetic, s), a.cache, f"syn-{s}", progress=progress)
+           for s in ("train", "val", "test")}
+    real = None
+    if a.real and os.path.isdir(os.path.join(a.real, "images")):
+        real = {s: data.Cached(*data.real_split(a.real, s), a.cache, f"real-{s}", progress=progress)
+                for s in ("train", "valid", "test")}
+    return syn, real
+
+
+def box_sizes_px(cached):
+    b = np.concatenate([x for x in cached.boxes if len(x)] or [np.zeros((0, 4), np.float32)])
+    return np.stack([b[:, 2] * netmod.INPUT_W, b[:, 3] * netmod.INPUT_H], 1)
+
+
+def predict(model, pixels, anchors_t, threshold=0.05, batch=32):
+    """Float detections per image: (boxes (n, 4) normalised, scores (n,))."""
+    model.eval()
+    out = []
+    with torch.no_grad():
+        for i in range(0, len(pixels), batch):
+            x = torch.from_numpy(data.to_input(np.asarray(pixels[i:i + batch])))
+            x = x.contiguous(memory_format=torch.channels_last)
+            tb, tl = model(x)
+            boxes = anc.decode(tb, anchors_t)
+            probs = torch.softmax(tl, -1)[..., 1]
+            for k in range(x.shape[0]):
+                keep = probs[k] >= threshold
+                b, s = boxes[k][keep], probs[k][keep]
+                idx = nms(b, s, 0.45)[:32]
+                out.append((b[idx].numpy(), s[idx].numpy()))
+    model.train()
+    return out
+
+
+def yolo_to_corners(boxes):
+    return [np.stack([b[:, 0] - b[:, 2] / 2, b[:, 1] - b[:, 3] / 2, b[:, 0] + b[:, 2] / 2,
+                      b[:, 1] + b[:, 3] / 2], 1) if len(b) else np.zeros((0, 4)) for b in boxes]
+
+
+def evaluate_split(model, cached, anchors_t, limit=None):
+    n = len(cached) if limit is None else min(limit, len(cached))
+    preds = predict(model, cached.pixels[:n], anchors_t)
+    gts = yolo_to_corners(cached.boxes[:n])
+    return {"map50": metrics.average_precision(preds, gts, 0.5), "map50_95": metrics.map_coco(preds, gts)}
+
+
+def batches(rng, syn_n, real_n, batch):
+    """Endless (source, index) lists: a shuffled pass over each source, real ones mixed in."""
+    n_real = int(round(batch * REAL_FRACTION)) if real_n else 0
+    syn_order, real_order = [], []
+    while True:
+        if len(syn_order) < batch:
+            syn_order += list(rng.permutation(syn_n))
+        if n_real and len(real_order) < n_real:
+            real_order += list(rng.permutation(real_n))
+        pick = [("syn", syn_order.pop()) for _ in range(batch - n_real)]
+        pick += [("real", real_order.pop()) for _ in range(n_real)]
+        yield pick
+
+
+def lr_at(step, steps, base):
+    warm = min(300, steps // 10)
+    if step < warm:
+        return base * (step + 1) / warm
+    return base * 0.5 * (1 + math.cos(math.pi * (step - warm) / max(1, steps - warm)))
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--synthetic", required=True)
+    p.add_argument("--real", default="")
+    p.add_argument("--out", required=True)
+    p.add_argument("--cache", default="")
+    p.add_argument("--steps", type=int, default=4000)
+    p.add_argument("--batch", type=int, default=16)
+    p.add_argument("--lr", type=float, default=3e-3)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--checkpoint-every", type=int, default=250)
+    p.add_argument("--resume", action="store_true")
+    p.add_argument("--no-export", action="store_true")
+    p.add_argument("--fine-head", type=int, default=1, help="1: a head on the stride-4 map too")
+    a = p.parse_args(argv)
+    a.cache = a.cache or os.path.join(a.out, "cache")
+    os.makedirs(a.out, exist_ok=True)
+    torch.set_num_threads(a.threads)
+    seed_all(a.seed)
+
+    syn, real = load_sources(a, tqdm)
+    model = netmod.Detector(fine_head=bool(a.fine_head))
+    sizes = box_sizes_px(syn["train"])
+    if real is not None:
+        sizes = np.concatenate([sizes, box_sizes_px(real["train"])])
+    shapes = anc.fit_shapes(sizes, seed=a.seed, maps=len(model.box_heads))
+    anchors_np = anc.build(model, shapes)
+    anchors_t = torch.from_numpy(anchors_np)
+    anchor_corners = anc.corners(anchors_t)
+    model = model.to(memory_format=torch.channels_last)
+    opt = torch.optim.AdamW(model.parameters(), lr=a.lr, weight_decay=1e-4)
+    ckpt_path = os.path.join(a.out, "checkpoint.pt")
+    rng = np.random.default_rng(a.seed)
+    step, history = 0, []
+    if a.resume and os.path.exists(ckpt_path):
+        ck = torch.load(ckpt_path)
+        model.load_state_dict(ck["model"])
+        opt.load_state_dict(ck["opt"])
+        step, history = ck["step"], ck["history"]
+        rng.bit_generator.state = ck["rng"]
+        torch.set_rng_state(ck["torch_rng"])
+        print(f"resumed at step {step}")
+    # A resumed run draws its batches from the saved generator state: deterministic, though not
+    # the very batches the uninterrupted run would have drawn after that step.
+    gen = batches(rng, len(syn["train"]), len(real["train"]) if real else 0, a.batch)
+    bar = tqdm(total=a.steps, initial=step, desc="train", unit="step", dynamic_ncols=True)
+    t0 = time.time()
+    while step < a.steps:
+        pick = next(gen)
+        pixels = np.stack([(syn["train"] if s == "syn" else real["train"]).pixels[i] for s, i in pick])
+        boxes = [(syn["train"] if s == "syn" else real["train"]).boxes[i] for s, i in pick]
+        x, boxes = data.augment(pixels, boxes, rng)
+        x = torch.from_numpy(x).contiguous(memory_format=torch.channels_last)
+        lab, tgt = zip(*(lossmod.match(torch.from_numpy(b), anchors_t, anchor_corners) for b in boxes))
+        for g in opt.param_groups:
+            g["lr"] = lr_at(step, a.steps, a.lr)
+        pb, pl = model(x)
+        total, lb, lc = lossmod.multibox(pb, pl, torch.stack(lab), torch.stack(tgt))
+        opt.zero_grad()
+        total.backward()
+        torch.nn.utils.clip_grad_norm_(model.parameters(), 10.0)
+        opt.step()
+        step += 1
+        bar.update(1)
+        bar.set_postfix(loss=f"{total.item():.3f}", box=f"{lb.item():.3f}", cls=f"{lc.item():.3f}")
+        history.append((step, float(total), float(lb), float(lc)))
+        if step % a.checkpoint_every == 0 or step == a.steps:
+            torch.save(dict(model=model.state_dict(), opt=opt.state_dict(), step=step, history=history,
+                            rng=rng.bit_generator.state, torch_rng=torch.get_rng_state(),
+                            shapes=shapes, seed=a.seed, fine_head=model.fine_head), ckpt_path + ".tmp")
+            os.replace(ckpt_path + ".tmp", ckpt_path)
+    bar.close()
+    elapsed = time.time() - t0
+    val = {"synthetic": evaluate_split(model, syn["val"], anchors_t, limit=800)}
+    if real is not None:
+        val["real"] = evaluate_split(model, real["valid"], anchors_t)
+    summary = dict(steps=a.steps, batch=a.batch, seed=a.seed, fine_head=model.fine_head,
+                   train_seconds=round(elapsed, 1),
+                   anchor_shapes_px=shapes, val_float=val,
+                   data={"synthetic_train_sha256": syn["train"].digest(),
+                         "real_train_sha256": real["train"].digest() if real else None,
+                         "synthetic_images": len(syn["train"]), "real_images": len(real["train"]) if real else 0})
+    torch.save(dict(model=model.state_dict(), shapes=shapes, anchors=anchors_np, summary=summary,
+                    fine_head=model.fine_head),
+               os.path.join(a.out, "final.pt"))
+    with open(os.path.join(a.out, "train_summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    print("val (float):", json.dumps(val))
+    if not a.no_export:
+        import export
+        export.export_from(os.path.join(a.out, "final.pt"), syn["train"], a.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
