@@ -5,7 +5,7 @@
 
 // The kestrel int8 model blob, version 1. All fields little-endian; every table offset counts
 // from the blob's first byte and is 4-aligned; the last 4 bytes are the CRC-32 (IEEE) of all
-// bytes before them. tools/model/make_random_model.py writes this layout; keep the two in step.
+// bytes before them. tools/model/kmodel.py writes this layout; keep the two in step.
 //
 // Header (kHeaderBytes):
 //   0 u32 magic 'KSTM'      4 u16 version         6 u16 header bytes   8 u32 total bytes

@@ -24,20 +24,22 @@ else
 endif
 CORE_SRCS += $(VISION_SRCS)
 
-# The default model: random weights of the real architecture until the trained one lands,
-# generated at build time (deterministic seed) and embedded as a const array.
+# The default model: the trained detector committed under models/ (tools/train: make model,
+# make model-install), embedded as a const array; its float ONNX twin (same graph, dequantised
+# weights, written by the same export) is copied beside it for OpenCV DNN (hal/opencv).
 VISION_GEN := $(BUILD)/gen/vision
+VISION_MODEL_SRC := models/kestrel-drone.kmodel
+VISION_MODEL_SRC_ONNX := models/kestrel-drone.onnx
 VISION_MODEL_BLOB := $(VISION_GEN)/default_model.kmodel
 VISION_MODEL_CPP := $(VISION_GEN)/DefaultModel.cpp
-# Its float ONNX twin (same graph, dequantised weights) comes from the same run, for OpenCV DNN
-# (hal/opencv): the two files cannot drift apart.
 VISION_MODEL_ONNX := $(VISION_GEN)/default_model.onnx
-$(VISION_MODEL_CPP): tools/model/make_random_model.py tools/model/onnx_export.py \
-    tools/model/onnx_writer.py
+$(VISION_MODEL_CPP): $(VISION_MODEL_SRC) $(VISION_MODEL_SRC_ONNX) tools/model/embed_model.py \
+    tools/model/kmodel.py
 	@mkdir -p $(@D)
 	@echo "  GEN     $@"
-	@/usr/bin/python3 tools/model/make_random_model.py --blob $(VISION_MODEL_BLOB) --cpp $@ \
-	  --onnx $(VISION_MODEL_ONNX)
+	@/usr/bin/python3 tools/model/embed_model.py --blob $(VISION_MODEL_SRC) --cpp $@
+	@cp $(VISION_MODEL_SRC) $(VISION_MODEL_BLOB)
+	@cp $(VISION_MODEL_SRC_ONNX) $(VISION_MODEL_ONNX)
 $(VISION_MODEL_BLOB) $(VISION_MODEL_ONNX): $(VISION_MODEL_CPP)
 CORE_SRCS += $(VISION_MODEL_CPP)
 

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""The float ONNX twin of a kestrel int8 graph (make_random_model.Graph): the same layers with
+"""The float ONNX twin of a kestrel int8 graph (a kmodel graph): the same layers with
 the dequantised weights, for OpenCV DNN (FP32 on the CPU, FP16 on the NCS2).
 
   weight = w_int8 * real_c * out_scale / in_scale,  bias = bias_int32 * real_c * out_scale

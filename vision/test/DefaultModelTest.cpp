@@ -19,7 +19,7 @@ alignas(16) uint8_t g_arenaRef[kArenaBytes];
 alignas(16) uint8_t g_arenaOpt[kArenaBytes];
 Engine g_ref;
 Engine g_opt;
-constexpr uint32_t kGoldenOutputCrc = 0x6BEC1475u;
+constexpr uint32_t kGoldenOutputCrc = 0xCBE5C124u;  // models/kestrel-drone.kmodel (re-pin with the model)
 
 void loadDefault() {
     ErrorText e;
@@ -44,8 +44,8 @@ TEST(DefaultModel, IsAnSsdOfTheRealInputShapeWithinTheMacBudget) {
     LONGS_EQUAL(320, in.w);
     LONGS_EQUAL(3, in.c);
     CHECK(g_model.macs <= 300000000u);
-    CHECK(g_model.macs >= 100000000u);  // a real backbone, not a toy
-    LONGS_EQUAL(3, g_model.numClasses);
+    CHECK(g_model.macs >= 50000000u);  // a real backbone, not a toy
+    LONGS_EQUAL(2, g_model.numClasses);  // background, drone (birds are negatives)
     STRCMP_EQUAL("drone", g_model.classes[1].name);
     CHECK(g_model.classes[1].width_m > 0.0f);
 }
