@@ -98,6 +98,14 @@ void Int8DetectTask::quantiseHead(const hal::TensorView& src, uint16_t tensor, i
     }
 }
 
+common::Status Int8DetectTask::setScoreThreshold(float threshold) noexcept {
+    if (!m_ready) return common::Status::kNotOpen;
+    vision::DecoderConfig c;
+    c.scoreThreshold = threshold;
+    if (!(threshold > 0.0f && threshold <= 1.0f)) return common::Status::kInvalid;
+    return m_decoder.init(m_model, c);
+}
+
 bool Int8DetectTask::pollAccelerator() noexcept {
     hal::OutputSet out;
     const hal::PollResult r = m_accel->poll(out);

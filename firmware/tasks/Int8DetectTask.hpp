@@ -37,6 +37,10 @@ public:
     void run(const Tick& tick) noexcept override;
     // An accelerator that takes the model's int8 input and returns float heads (nullptr: none).
     void setAccelerator(hal::InferenceDevice* device) noexcept { m_accel = device; }
+    // The decoder's score floor (default 0.5), after init (before: kNotOpen); out of (0, 1] is
+    // refused (kInvalid) and the old floor kept. Guidance applies its own confidence threshold
+    // on top.
+    common::Status setScoreThreshold(float threshold) noexcept;
     bool accelerated() const noexcept { return m_accel != nullptr; }
     uint32_t acceleratorFailures() const noexcept { return m_accelFailures; }
 

@@ -79,6 +79,9 @@ struct Slot {
         detect = std::make_unique<fw::Int8DetectTask>(clock, *cam, frame, out, 2000);
         vision::ErrorText e;
         CHECK(detect->init(vision::defaultModelBlob(), common::ByteSpan(arena.get(), kArena), e) == common::Status::kOk);
+        // The trained model sees no drone in the test pattern; a low floor still gives boxes
+        // to compare.
+        CHECK(detect->setScoreThreshold(0.02f) == common::Status::kOk);
     }
     // Runs minor frames until one inference has been published.
     fw::DetectionFrame oneFrame() {
@@ -108,7 +111,7 @@ TEST(DetectAccelerator, AcceleratorHeadsGiveTheSameBoxesAsTheInt8Engine) {
     const fw::DetectionFrame b = acc->oneFrame();
     CHECK(device.submits >= 1);
     CHECK(acc->detect->accelerated());
-    CHECK(a.count > 0);  // the random-weight model reports boxes, so the comparison has content
+    CHECK(a.count > 0);  // boxes above the low floor, so the comparison has content
     LONGS_EQUAL(a.count, b.count);
     for (size_t i = 0; i < a.count; ++i) {
         DOUBLES_EQUAL(a.boxes[i].x_min, b.boxes[i].x_min, 1e-6);

@@ -20,6 +20,6 @@ opencv_dnn_tests_SRCS := test/SimTestMain.cpp hal/opencv/test/OpenCvDnnDeviceTes
   hal/opencv/test/OnnxParityTest.cpp hal/opencv/OpenCvDnnDevice.cpp
 opencv_dnn_tests_LDFLAGS := $(OPENCV_LDLIBS)
 $(addprefix $(BUILD)/obj/hal/opencv/test/,OpenCvDnnDeviceTest.o OnnxParityTest.o): \
-  TEST_FLAGS += -DKESTREL_DEFAULT_ONNX='"$(BUILD)/gen/vision/default_model.onnx"'
+  TEST_FLAGS += -DKESTREL_DEFAULT_ONNX='"$(BUILD)/gen/vision/default_model.onnx"' -isystem /usr/include/opencv4
 $(BUILD)/test/opencv_dnn_tests: $(BUILD)/gen/vision/default_model.onnx
 endif

@@ -7,6 +7,9 @@
 #include <thread>
 #include <vector>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "CppUTest/TestHarness.h"
 #include "hal/opencv/OpenCvDnnDevice.hpp"
 #include "vision/DefaultModel.hpp"
@@ -22,19 +25,14 @@ alignas(16) uint8_t g_arena[kArenaBytes];
 vision::Model g_model;
 vision::Engine g_engine;
 
-// A 640x480 RGB scene: sky gradient, a dark blob and a bright bar, so activations vary.
+// A rendered 640x480 frame with a drone at 5 m (the committed golden frame), as RGB: the
+// trained model's activations on what it was made for.
 std::vector<uint8_t> testFrame() {
-    std::vector<uint8_t> rgb(640 * 480 * 3);
-    for (uint32_t y = 0; y < 480; ++y)
-        for (uint32_t x = 0; x < 640; ++x) {
-            uint8_t* p = &rgb[(y * 640 + x) * 3];
-            p[0] = static_cast<uint8_t>(90 + y / 4);
-            p[1] = static_cast<uint8_t>(120 + y / 5);
-            p[2] = static_cast<uint8_t>(200 - x / 8);
-            if ((x - 300) * (x - 300) + (y - 200) * (y - 200) < 900) p[0] = p[1] = p[2] = 30;
-            if (x > 450 && x < 600 && y > 350 && y < 370) p[0] = p[1] = p[2] = 250;
-        }
-    return rgb;
+    const cv::Mat bgr = cv::imread("models/golden/near_5m.jpg", cv::IMREAD_COLOR);
+    CHECK_TEXT(!bgr.empty() && bgr.cols == 640 && bgr.rows == 480, "cannot read models/golden/near_5m.jpg");
+    cv::Mat rgb;
+    cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+    return std::vector<uint8_t>(rgb.data, rgb.data + 640 * 480 * 3);
 }
 
 struct Outputs {
@@ -107,10 +105,11 @@ TEST(OnnxParity, FloatHeadsHaveTheBlobsShapeAndAnchorCount) {
     LONGS_EQUAL(g_model.numClasses, dev.classes());
 }
 
-// Each int8 layer rounds its output to a step and the error compounds through ~60 layers, so
-// exact agreement is not expected; measured on this frame: 95% of box and 99% of score values
-// within 3 steps, 99.6% / 100% within 6, worst 9.5 / 5.7 steps, against a box spread of 29
-// steps RMS (a wrong weight layout or anchor order lands most values tens of steps off).
+// Each int8 layer rounds its output to a step and the error compounds through ~50 layers, so
+// exact agreement is not expected; measured with the trained model on this frame: 89 % of box
+// and 99.97 % of score values within 3 steps, 97 % / 100 % within 6, worst 22.7 / 3.3 steps
+// (the worst box offsets sit at background anchors, whose boxes are never decoded). A wrong
+// weight layout or anchor order lands most values tens of steps off.
 TEST(OnnxParity, Int8HeadsFollowTheFloatHeadsWithinInt8Error) {
     const Outputs f = runDnn(dev);
     const vision::TensorInfo& bi = g_model.tensors[g_model.boxTensor];
@@ -118,12 +117,12 @@ TEST(OnnxParity, Int8HeadsFollowTheFloatHeadsWithinInt8Error) {
     const int8_t* bq = g_engine.tensorData(g_model.boxTensor);
     const int8_t* sq = g_engine.tensorData(g_model.scoreTensor);
     double worst_box = 0.0, worst_score = 0.0;
-    CHECK(shareWithin(bq, bi, f.boxes, 3.0, &worst_box) >= 0.90);
-    CHECK(shareWithin(sq, si, f.scores, 3.0, &worst_score) >= 0.95);
-    CHECK(shareWithin(bq, bi, f.boxes, 6.0, &worst_box) >= 0.99);
-    CHECK(shareWithin(sq, si, f.scores, 6.0, &worst_score) >= 0.99);
-    CHECK(worst_box <= 16.0);
-    CHECK(worst_score <= 16.0);
+    CHECK(shareWithin(bq, bi, f.boxes, 3.0, &worst_box) >= 0.85);
+    CHECK(shareWithin(sq, si, f.scores, 3.0, &worst_score) >= 0.99);
+    CHECK(shareWithin(bq, bi, f.boxes, 6.0, &worst_box) >= 0.95);
+    CHECK(shareWithin(sq, si, f.scores, 6.0, &worst_score) >= 0.999);
+    CHECK(worst_box <= 40.0);
+    CHECK(worst_score <= 8.0);
 }
 
 // The float heads quantised onto the blob's head quantisation go through the firmware's decoder.
@@ -135,14 +134,16 @@ TEST(OnnxParity, BothDecodeToTheSameTopDetections) {
     hal::opencv::quantise(f.boxes.data(), f.boxes.size(), bi.scale, bi.zeroPoint, bq.data());
     hal::opencv::quantise(f.scores.data(), f.scores.size(), si.scale, si.zeroPoint, sq.data());
     vision::SsdDecoder decoder;
-    CHECK(decoder.init(g_model, vision::DecoderConfig{0.5f, 0.45f}) == common::Status::kOk);
+    // A low floor, so weak candidates take part too, not only the drone.
+    CHECK(decoder.init(g_model, vision::DecoderConfig{0.02f, 0.45f}) == common::Status::kOk);
     common::FixedVector<vision::Detection, vision::kMaxDetections> a, b;
     decoder.decode(g_engine.tensorData(g_model.boxTensor), g_engine.tensorData(g_model.scoreTensor), a);
     decoder.decode(bq.data(), sq.data(), b);
-    LONGS_EQUAL(a.size(), b.size());
-    CHECK(a.size() >= 10);
-    // The random weights saturate many scores near 0.98, so near-ties may swap places; what
-    // must hold is that the same boxes come out (measured: top 10 all, 31 of 32 overall).
-    LONGS_EQUAL(10, matched(a, b, 10));
-    CHECK(matched(a, b, a.size()) + 3 >= a.size());
+    // The trained model is sure of this frame: the drone and a weak candidate or two (measured:
+    // 2 and 2, both matched). A candidate near the floor may fall on either side of it.
+    CHECK(a.size() >= 1);
+    CHECK(a[0].score >= 0.5f);  // the drone
+    CHECK(b.size() + 1 >= a.size() && a.size() + 1 >= b.size());
+    LONGS_EQUAL(1, matched(a, b, 1));
+    CHECK(matched(a, b, a.size()) + 1 >= a.size());
 }
