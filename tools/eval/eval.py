@@ -1,0 +1,204 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
+"""make eval: the detector scored the way it flies. The int8 figures come from the C++ engine
+(kestrel-detect --engine int8), the float ones from OpenCV DNN FP32 on the ONNX twin
+(kestrel-detect --engine opencv), never from PyTorch.
+
+  eval.py --model M.kmodel --detect build/host/kestrel-detect --out DIR
+          [--synthetic DUMP] [--real drone-real-a] [--sweep SWEEP] [--limit N] [--threshold 0.5]
+
+Writes DIR/metrics.json, DIR/pr.png (precision-recall), DIR/recall_vs_range.png, and copies the
+metrics into the model's manifest (M's name with .manifest.json) when --update-manifest."""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+from PIL import Image
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "train"))
+import metrics  # noqa: E402
+
+MODEL_W, MODEL_H = 320, 240
+
+
+def yolo_boxes(label_path):
+    out = []
+    if os.path.exists(label_path):
+        for line in open(label_path):
+            p = line.split()
+            if len(p) == 5:
+                cx, cy, w, h = map(float, p[1:])
+                out.append((cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2))
+    return np.array(out, dtype=np.float64).reshape(-1, 4)
+
+
+def run_detect(detect, model, engine, images, out_json, threshold):
+    if os.path.exists(out_json) and os.path.getmtime(out_json) > os.path.getmtime(model):
+        pass  # reuse: same model, already scored
+    else:
+        cmd = [detect, "--model", model, "--engine", engine, "--threshold", str(threshold),
+               "--json", out_json] + images
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    preds = {}
+    sizes = {}
+    for line in open(out_json):
+        r = json.loads(line)
+        f = r["file"]
+        if f not in sizes:
+            sizes[f] = Image.open(f).size
+        w, h = sizes[f]
+        b = np.array([[x["x0"] / w, x["y0"] / h, x["x1"] / w, x["y1"] / h] for x in r["boxes"]]).reshape(-1, 4)
+        s = np.array([x["score"] for x in r["boxes"]])
+        preds[f] = (b, s)
+    return [preds.get(f, (np.zeros((0, 4)), np.zeros(0))) for f in images]
+
+
+def split_metrics(preds, gts):
+    res = {"images": len(gts), "boxes": int(sum(len(g) for g in gts)),
+           "map50": metrics.average_precision(preds, gts, 0.5), "map50_95": metrics.map_coco(preds, gts),
+           "by_size": {}}
+    for name, masks in metrics.size_masks(gts, MODEL_W, MODEL_H).items():
+        n = int(sum(m.sum() for m in masks))
+        if n:
+            res["by_size"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks)}
+    return res
+
+
+def recall_at(preds, gts, threshold, iou_thr):
+    hit = []
+    for (b, s), g in zip(preds, gts):
+        keep = b[s >= threshold]
+        iou = metrics.iou_matrix(g, keep)
+        hit.append(bool(len(keep)) and float(iou.max()) >= iou_thr)
+    return np.array(hit)
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--model", required=True)
+    p.add_argument("--detect", required=True)
+    p.add_argument("--out", required=True)
+    p.add_argument("--synthetic", default="")
+    p.add_argument("--real", default="")
+    p.add_argument("--sweep", default="")
+    p.add_argument("--limit", type=int, default=0)
+    p.add_argument("--threshold", type=float, default=0.5)
+    p.add_argument("--engines", default="int8,opencv")
+    p.add_argument("--update-manifest", action="store_true")
+    a = p.parse_args(argv)
+    os.makedirs(a.out, exist_ok=True)
+    engines = a.engines.split(",")
+    sets = {}
+    if a.synthetic:
+        lst = [os.path.join(a.synthetic, l.strip()) for l in open(os.path.join(a.synthetic, "test.txt")) if l.strip()]
+        sets["synthetic_test"] = lst[:a.limit] if a.limit else lst
+    if a.real and os.path.isdir(os.path.join(a.real, "images")):
+        sets["real_test"] = sorted(os.path.join(a.real, "images", n) for n in os.listdir(os.path.join(a.real, "images"))
+                                   if n.startswith("test_"))
+    label_of = lambda f: f.replace("/images/", "/labels/").rsplit(".", 1)[0] + ".txt"
+    results = {"model": os.path.basename(a.model), "threshold": a.threshold}
+    curves = {}
+    for name, images in sets.items():
+        gts = [yolo_boxes(label_of(f)) for f in images]
+        for eng in engines:
+            preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"{name}-{eng}.jsonl"), 0.05)
+            results.setdefault(name, {})[eng] = split_metrics(preds, gts)
+            sc, tp, total = metrics.match_scores(preds, gts, 0.5)
+            curves[(name, eng)] = metrics.pr_curve(sc, tp, total)
+    if a.sweep:
+        rows = list(csv.DictReader(open(os.path.join(a.sweep, "sweep.csv"))))
+        images = [os.path.join(a.sweep, r["file"]) for r in rows]
+        ranges = np.array([float(r["range_m"]) for r in rows])
+        gts = [yolo_boxes(label_of(f)) for f in images]
+        sweep = {"frames": len(rows), "bins_m": []}
+        for eng in engines:
+            preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"sweep-{eng}.jsonl"), 0.05)
+            for iou_thr in (0.5, 0.3):
+                hit = recall_at(preds, gts, a.threshold, iou_thr)
+                edges = np.arange(0, 42, 2.0)
+                per = []
+                for lo, hi in zip(edges[:-1], edges[1:]):
+                    m = (ranges >= lo) & (ranges < hi)
+                    if m.any():
+                        per.append([float(lo), float(hi), int(m.sum()), float(hit[m].mean())])
+                sweep[f"{eng}_iou{iou_thr}"] = per
+                far = hit[ranges <= 20.0]
+                sweep[f"{eng}_iou{iou_thr}_recall_to_20m"] = float(far.mean()) if len(far) else None
+                # the farthest range out to which every 2 m bin still reaches 0.9
+                reach = 0.0
+                for lo, hi, n, r in per:
+                    if r < 0.9:
+                        break
+                    reach = hi
+                sweep[f"{eng}_iou{iou_thr}_reach_0.9_m"] = reach
+        results["range_sweep_0.35m"] = sweep
+    with open(os.path.join(a.out, "metrics.json"), "w") as f:
+        json.dump(results, f, indent=2)
+    plots(a.out, curves, results)
+    if a.update_manifest:
+        man = a.model.rsplit(".", 1)[0] + ".manifest.json"
+        m = json.load(open(man))
+        m["metrics"] = results
+        with open(man, "w") as f:
+            json.dump(m, f, indent=2)
+    print_summary(results)
+    return 0
+
+
+def plots(out, curves, results):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    if curves:
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        for (name, eng), (prec, rec, _) in curves.items():
+            ax.plot(rec, prec, label=f"{name} {eng} (AP50 {results[name][eng]['map50']:.3f})")
+        ax.set_xlabel("recall")
+        ax.set_ylabel("precision")
+        ax.set_xlim(0, 1)
+        ax.set_ylim(0, 1.02)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="lower left")
+        ax.set_title("kestrel detector, IoU 0.5")
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "pr.png"), dpi=110)
+        plt.close(fig)
+    sw = results.get("range_sweep_0.35m")
+    if sw:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for key, style in (("int8_iou0.5", "-o"), ("int8_iou0.3", "--o"), ("opencv_iou0.5", "-s")):
+            if key in sw:
+                per = sw[key]
+                ax.plot([(lo + hi) / 2 for lo, hi, _, _ in per], [r for *_, r in per], style, ms=3, label=key.replace("_", " "))
+        ax.axhline(0.9, color="grey", lw=0.8, ls=":")
+        ax.set_xlabel("range to a 0.35 m quadcopter (m)")
+        ax.set_ylabel(f"detection probability (score >= {results['threshold']})")
+        ax.set_ylim(0, 1.02)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "recall_vs_range.png"), dpi=110)
+        plt.close(fig)
+
+
+def print_summary(r):
+    for name in ("synthetic_test", "real_test"):
+        for eng, m in r.get(name, {}).items():
+            sizes = ", ".join(f"{k}: {v['map50']:.3f} ({v['boxes']})" for k, v in m["by_size"].items())
+            print(f"eval: {name} {eng}: mAP@0.5 {m['map50']:.3f}, mAP@0.5:0.95 {m['map50_95']:.3f} "
+                  f"on {m['images']} images / {m['boxes']} boxes; by size {sizes}")
+    sw = r.get("range_sweep_0.35m")
+    if sw:
+        for eng in ("int8", "opencv"):
+            if f"{eng}_iou0.5_recall_to_20m" in sw:
+                print(f"eval: sweep {eng}: recall (score >= {r['threshold']}, IoU >= 0.5) 1-20 m "
+                      f"{sw[f'{eng}_iou0.5_recall_to_20m']:.3f}, >= 0.9 out to {sw[f'{eng}_iou0.5_reach_0.9_m']:.0f} m; "
+                      f"IoU >= 0.3: {sw[f'{eng}_iou0.3_recall_to_20m']:.3f}, out to {sw[f'{eng}_iou0.3_reach_0.9_m']:.0f} m")
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
