@@ -19,22 +19,28 @@ test: deps
 	@bash test/run_tests.sh "" $(ALL_SUITE_BINS)
 
 # The main job on a host: fly the default scenario in the simulator, firmware in the loop.
+# The firmware's own int8 detector on the rendered frames (RUN_DETECTOR=oracle: ground truth).
 RUN_SCENARIO ?= sim/scenarios/demo_avoid_then_capture.yaml
 RUN_OUT ?= build/run
+RUN_DETECTOR ?= vision
 run: deps
 	@$(MAKE) --no-print-directory build/host/kestrel-sim build/host/kestrel
-	@build/host/kestrel-sim --scenario $(RUN_SCENARIO) --out $(RUN_OUT); status=$$?; \
+	@build/host/kestrel-sim --scenario $(RUN_SCENARIO) --out $(RUN_OUT) --detector $(RUN_DETECTOR); status=$$?; \
 	  [ $$status -le 1 ] || exit $$status; \
 	  echo "== metrics ($(RUN_OUT)/metrics.json)"; cat $(RUN_OUT)/metrics.json; \
 	  echo "video: $(RUN_OUT)/run.avi"; echo "plot:  $(RUN_OUT)/trajectory.png"; \
 	  echo "tlog:  $(RUN_OUT)/telemetry.tlog (QGroundControl: Analyze > Log Replay)"; \
 	  [ $$status -eq 0 ] || echo "run: the scenario missed expectations (listed above); the outputs are complete"
 
-# Every scenario in sim/scenarios with the oracle detector; a table, non-zero if one misses.
+# Every scenario in sim/scenarios; a table, non-zero if one misses. DETECTOR=vision flies them on
+# the firmware's own detector and rendered frames (about a minute of CPU per scenario).
 PROFILE ?= corrected
+DETECTOR ?= oracle
+SUITE_OUT ?= build/suite-$(PROFILE)$(if $(filter vision,$(DETECTOR)),-vision)
 suite: deps
 	@$(MAKE) --no-print-directory build/host/kestrel-sim
-	build/host/kestrel-sim --suite sim/scenarios --out build/suite-$(PROFILE) --profile $(PROFILE) --no-video
+	build/host/kestrel-sim --suite sim/scenarios --out $(SUITE_OUT) --profile $(PROFILE) --no-video \
+	  --detector $(DETECTOR)
 
 cross: deps-cross
 	@$(MAKE) --no-print-directory TARGET=$(ARCH) build/$(ARCH)/kestrel
