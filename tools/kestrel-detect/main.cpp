@@ -30,12 +30,11 @@ const char* kUsage =
     "stdout): {\"file\", \"frame\", \"boxes\": [{\"x0\",\"y0\",\"x1\",\"y1\" (input pixels), \"score\",\n"
     "\"class\", \"range_m\" (null: no range)}]}, and with --out annotated copies (videos as\n"
     "NAME_detect.avi). An unreadable input is reported and skipped; the exit status is then 1.\n"
-    "  --model      model blob (default: the embedded model)\n"
+    "  --model      model blob (default: the embedded model, models/kestrel-drone.kmodel)\n"
     "  --onnx       its ONNX twin for --engine opencv (default: the model's name with .onnx)\n"
     "  --engine     int8 (the onboard engine, default) or opencv (OpenCV DNN FP32, CPU)\n"
     "  --threshold  score threshold (default 0.5)\n"
-    "Note: the default model has random weights until the trained one lands; its boxes mean\n"
-    "nothing about what is in the image.\n";
+    "The embedded model is the trained detector (background, drone); make eval scores it.\n";
 
 struct Options {
     std::string model, onnx, out_dir, json;

@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::printf("model: %s, %u layers, %u anchors, %.1f MMAC/frame\n",
-                model_path ? model_path : "default (random weights)", g_model.numLayers,
+                model_path ? model_path : "default (models/kestrel-drone.kmodel)", g_model.numLayers,
                 g_model.numAnchors, static_cast<double>(g_model.macs) / 1e6);
     std::printf("memory: activations %llu B + weights blob %zu B; best set here: %s\n",
                 static_cast<unsigned long long>(g_engine.arenaBytesNeeded()), blob_bytes,

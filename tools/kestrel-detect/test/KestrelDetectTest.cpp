@@ -127,7 +127,7 @@ TEST(KestrelDetect, AMissingFileIsReportedAndTheRestRuns) {
 TEST(KestrelDetect, BadOptionsPrintTheUsage) {
     LONGS_EQUAL(2, runTool("--engine fp16 x.png", dir / "err.txt"));
     CHECK(slurp(dir / "err.txt").find("usage: kestrel-detect") != std::string::npos);
-    CHECK(slurp(dir / "err.txt").find("random weights") != std::string::npos);
+    CHECK(slurp(dir / "err.txt").find("--threshold") != std::string::npos);
 }
 
 TEST(KestrelDetect, LongInputsShowAProgressBarShortOnesDoNot) {
