@@ -73,10 +73,17 @@ struct FirmwareOptions {
     bool vision = false;
     std::string model_file;             // in process: a .kmodel for the App (empty: the embedded one)
     std::string camera_ring;            // real time: the ring file (default hal::sim::kDefaultRingPath)
+    // In process: a QGroundControl .params file loaded through the firmware's own loader over
+    // the simulator's table (empty: none). Real time: kestrel loads its own (kestrel --params).
+    std::string params_file;
 };
 
-// nullptr with `error` set when the firmware cannot start (bad parameters, ports in use).
-std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const FirmwareOptions& o, std::string& error);
+// nullptr with `error` set when the firmware cannot start (bad parameters, ports in use, a
+// params file that cannot be read). `params_report` receives what loading o.params_file said:
+// one "PATH:LINE: message" per refused line (that parameter keeps the simulator's value), then
+// a summary line.
+std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const FirmwareOptions& o, std::string& error,
+                                                    std::vector<std::string>* params_report = nullptr);
 std::unique_ptr<FirmwareSide> makeRealtimeFirmware(const FirmwareOptions& o, std::string& error);
 
 }  // namespace sim::scenario

@@ -11,6 +11,7 @@
 #include "hal/fake/BytePipe.hpp"
 #include "hal/fake/DatagramPipe.hpp"
 #include "hal/fake/SteppedClock.hpp"
+#include "hal/params/ParamFile.hpp"
 #include "hal/sim/FrameRing.hpp"
 #include "hal/sim/SimCamera.hpp"
 #include "sim/scenario/FirmwareSide.hpp"
@@ -42,6 +43,8 @@ public:
         cfg.guidance.profile = o.profile == "paper" ? guidance::Profile::kPaper : guidance::Profile::kCorrected;
         cfg.guidance.has_net = sc.has_net;
         cfg.guidance.camera.mount_pitch_deg = static_cast<float>(sc.camera_pitch_deg);
+        // The simulator's table: what the App starts from. A --params file loaded before init()
+        // overrides any of these rows, as it overrides the defaults on board.
         for (size_t c = 0; c < guidance::kClassCount; ++c) {
             // The simulated quadcopter seen level from the side: rotor-tip span wide, 0.28 span tall.
             const float span = c == 0 ? 0.25f : (c == 1 ? 0.35f : 0.6f);
@@ -66,6 +69,28 @@ public:
     ~InProcessFirmware() override {
         if (m_opt.print_budget) printBudget();
         fw::setLogSink(nullptr, nullptr);
+    }
+    // kestrel --params FILE's path: the firmware's loader through the parameter server's
+    // checked set, before init(). A refused line keeps the simulator's value and is reported.
+    bool loadParams(const std::string& path, std::vector<std::string>& report, std::string& error) {
+        if (m_app->initParams() != common::Status::kOk) {
+            error = "the firmware's parameter table is unusable";
+            return false;
+        }
+        const hal::params::ParamLoadResult r = hal::params::loadParamFile(path, m_app->paramServer());
+        for (const hal::params::ParamFileError& e : r.errors) {
+            // Line 0 is the file as a whole: not opened, or a read that failed part way.
+            if (e.line == 0) {
+                error = "cannot read the parameter file '" + path + "': " + e.message;
+                return false;
+            }
+            report.push_back("params: " + hal::params::describe(e, path));
+            fw::logLine(fw::Severity::kWarning, "%s", report.back().c_str());
+        }
+        report.push_back("params: " + std::to_string(r.applied) + " values from " + path + " (" +
+                         std::to_string(r.errors.size()) + " lines refused)");
+        fw::logLine(fw::Severity::kInfo, "%s", report.back().c_str());
+        return true;
     }
     bool init() {
         if (m_app->init() != common::Status::kOk) return false;
@@ -164,7 +189,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const FirmwareOptions& o, std::string& error) {
+std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const FirmwareOptions& o, std::string& error,
+                                                    std::vector<std::string>* params_report) {
     std::vector<uint8_t> model;
     if (o.vision && !o.model_file.empty()) {
         std::ifstream f(o.model_file, std::ios::binary);
@@ -175,6 +201,9 @@ std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const Fi
         model.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
     }
     auto f = std::make_unique<InProcessFirmware>(sc, o, std::move(model));
+    std::vector<std::string> report;
+    if (!o.params_file.empty() && !f->loadParams(o.params_file, report, error)) return nullptr;
+    if (params_report != nullptr) *params_report = report;
     if (!f->init()) {
         error = o.vision && !o.model_file.empty()
                     ? "the firmware refused its configuration or the model " + o.model_file + " (see --verbose)"

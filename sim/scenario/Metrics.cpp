@@ -29,6 +29,7 @@ std::string Metrics::toJson() const {
     j << "  \"scenario\": " << str(scenario) << ",\n";
     j << "  \"profile\": " << str(profile) << ",\n";
     j << "  \"detector\": " << str(detector) << ",\n";
+    j << "  \"params_file\": " << (params_file.empty() ? "null" : str(params_file)) << ",\n";
     j << "  \"seed\": " << seed << ",\n";
     j << "  \"has_net\": " << (has_net ? "true" : "false") << ",\n";
     j << "  \"duration_s\": " << num(duration_s) << ",\n";

@@ -33,6 +33,7 @@ struct Metrics {
     std::string scenario;
     std::string profile;
     std::string detector;
+    std::string params_file;  // the .params file the firmware loaded (kestrel-sim --params); empty: none
     uint32_t seed = 0;
     bool has_net = false;
     double duration_s = 0;

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <fstream>
 #include <memory>
 #include <sys/stat.h>
 
@@ -41,7 +44,23 @@ bool inNetZone(const Eigen::Vector3d& rel_body) {
 
 }  // namespace
 
+std::string checkParamFile(const std::string& path) {
+    const std::string what = "cannot read the parameter file '" + path + "': ";
+    std::ifstream in(path);
+    if (!in.is_open()) return what + std::strerror(errno);
+    errno = 0;
+    (void)in.peek();  // a folder opens, and fails at its first read (EISDIR)
+    if (in.bad()) return what + std::strerror(errno != 0 ? errno : EIO);
+    return "";
+}
+
 RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
+    if (!opt.params_file.empty() && (opt.realtime || opt.vehicle_external)) {
+        // The firmware is a separate kestrel there: it loads its own (kestrel --params FILE).
+        RunResult r;
+        r.verdicts.push_back({"firmware start: --params is for the in-process firmware; give kestrel --params", false});
+        return r;
+    }
     if (opt.vehicle_external) return runExternalScenario(sc, opt);
     const auto wall0 = std::chrono::steady_clock::now();
     const uint32_t seed = opt.seed_given ? opt.seed : sc.seed;
@@ -50,6 +69,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     m.scenario = sc.name;
     m.profile = opt.profile;
     m.detector = opt.detector;
+    m.params_file = opt.params_file;
     m.seed = seed;
     m.has_net = sc.has_net;
     m.duration_s = sc.duration_s;
@@ -78,9 +98,10 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     fo.vision = vision;
     fo.model_file = opt.model_file;
     fo.camera_ring = opt.camera_ring;
+    fo.params_file = opt.params_file;
     std::string fw_error;
-    std::unique_ptr<FirmwareSide> firmware =
-        opt.realtime ? makeRealtimeFirmware(fo, fw_error) : makeInProcessFirmware(sc, fo, fw_error);
+    std::unique_ptr<FirmwareSide> firmware = opt.realtime ? makeRealtimeFirmware(fo, fw_error)
+                                                          : makeInProcessFirmware(sc, fo, fw_error, &result.params_report);
     if (!firmware) {
         result.verdicts.push_back({"firmware start: " + fw_error, false});
         return result;

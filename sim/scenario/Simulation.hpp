@@ -17,6 +17,7 @@ struct RunOptions {
     std::string detector = "oracle";    // oracle | vision (rendered frames into the firmware's own detector)
     std::string model_file;             // vision: a .kmodel for the firmware (empty: its embedded model)
     std::string camera_ring;            // vision in real time: the shared ring file (empty: the default)
+    std::string params_file;            // --params: a .params file the in-process firmware loads (empty: none)
     bool video = true;
     double video_fps = 15.0;
     int video_width_px = 640;
@@ -37,12 +38,18 @@ struct RunResult {
         return true;
     }
     std::vector<std::string> files;  // what was written
+    // What loading params_file said: "params: PATH:LINE: message" per refused line, then a summary.
+    std::vector<std::string> params_report;
 };
 
 // Flies one scenario in lockstep: the firmware's App on a stepped clock, the PX4-like vehicle,
 // the scripted world and the detector advance together in 10 ms frames, and every byte between
 // App and vehicle goes through the MAVLink codec. Same scenario, seed and options: same bytes.
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+// Empty when `path` can be opened and read as a .params file; else the reason, naming the file
+// (kestrel-sim refuses such a --params before flying anything).
+std::string checkParamFile(const std::string& path);
 
 // The expectations of the scenario against what the run measured.
 std::vector<Verdict> checkExpectations(const Scenario& s, const Metrics& m);

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <set>
 #include <string>
 
 #include "sim/scenario/DatasetDump.hpp"
@@ -25,6 +26,9 @@ const char kUsage[] =
     "  --camera-ring PATH       vision in real time: the shared frame ring kestrel reads with\n"
     "                           --camera sim:PATH (default /dev/shm/kestrel-camera)\n"
     "  --profile paper|corrected  the guidance profile the firmware runs (default corrected)\n"
+    "  --params FILE            the in-process firmware loads this .params file (QGroundControl format,\n"
+    "                           e.g. make calibrate's build/calibrate/kestrel.params) as kestrel --params\n"
+    "                           does; --suite: every scenario. Real time: give it to kestrel instead\n"
     "  --no-video               skip the annotated video (faster)\n"
     "  --realtime               fly against a kestrel process over UDP in real time: start\n"
     "                           kestrel --mavlink udpin:14540 --detections udpin:14600 first;\n"
@@ -94,7 +98,7 @@ int main(int argc, char** argv) {
             if (v == nullptr || *end != '\0' || ranging_count <= 0 || ranging_count > 10000000) return usage("bad pair count", v ? v : "");
         } else if (a == "--scenario" || a == "--suite" || a == "--out" || a == "--seed" || a == "--detector" ||
                    a == "--profile" || a == "--video-fps" || a == "--model" || a == "--camera-ring" ||
-                   a == "--vehicle" || a == "--external") {
+                   a == "--vehicle" || a == "--external" || a == "--params") {
             const char* v = value(a.c_str());
             if (v == nullptr) return usage("option needs a value:", a.c_str());
             if (a == "--scenario") scenario_file = v;
@@ -119,6 +123,9 @@ int main(int argc, char** argv) {
                 opt.external = v;
             } else if (a == "--model") {
                 opt.model_file = v;
+            } else if (a == "--params") {
+                if (*v == '\0') return usage("option needs a value:", a.c_str());
+                opt.params_file = v;
             } else if (a == "--camera-ring") {
                 opt.camera_ring = v;
             } else if (a == "--profile") {
@@ -144,6 +151,19 @@ int main(int argc, char** argv) {
         }
     }
     if (opt.out_dir.empty()) return usage("--out DIR is required", "");
+    if (!opt.params_file.empty()) {
+        // A separate kestrel (real time, external vehicle) loads its own: kestrel --params FILE.
+        if (opt.realtime || opt.vehicle_external) {
+            return usage("--params is for the in-process firmware; give it to kestrel (kestrel --params FILE):",
+                         opt.params_file.c_str());
+        }
+        if (ranging_count > 0 || dataset_count > 0) return usage("--params flies scenarios; not used by", "--dump-*");
+        const std::string why = sim::scenario::checkParamFile(opt.params_file);
+        if (!why.empty()) {
+            std::fprintf(stderr, "kestrel-sim: %s\n%s", why.c_str(), kUsage);
+            return 2;
+        }
+    }
     if (ranging_count > 0) {
         sim::scenario::RangingDumpOptions d;
         d.path = opt.out_dir + "/ranging.csv";
@@ -183,6 +203,7 @@ int main(int argc, char** argv) {
     const std::string out_root = opt.out_dir;
     if (!suite_dir.empty()) std::system(("mkdir -p '" + out_root + "'").c_str());
     int failed = 0, errors = 0;
+    std::set<std::string> reported;  // --suite: one file for every scenario, its report once
     printHeader();
     for (const auto& f : files) {
         sim::scenario::Scenario sc;
@@ -195,6 +216,9 @@ int main(int argc, char** argv) {
         sim::scenario::RunOptions o = opt;
         if (!suite_dir.empty()) o.out_dir = out_root + "/" + sc.name;
         const auto r = sim::scenario::runScenario(sc, o);
+        for (const auto& line : r.params_report) {
+            if (reported.insert(line).second) std::fprintf(stderr, "kestrel-sim: %s\n", line.c_str());
+        }
         printRow(r);
         if (!r.passed()) ++failed;
         if (suite_dir.empty()) {

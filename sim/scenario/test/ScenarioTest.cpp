@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "firmware/detect/DetectionDatagram.hpp"
 #include "sim/scenario/DatasetDump.hpp"
+#include "sim/scenario/FirmwareSide.hpp"
 #include "sim/scenario/Scenario.hpp"
 #include "sim/scenario/Simulation.hpp"
 // CppUTest last: its leak-detector macros must not see the standard headers.
@@ -174,4 +178,159 @@ TEST(Suite, EveryScenarioMeetsItsExpectationsWithTheOracle) {
         const RunResult r = runScenario(s, o);
         for (const auto& v : r.verdicts) CHECK_TEXT(v.pass, (s.name + ": " + v.what).c_str());
     }
+}
+
+// kestrel-sim --params: the in-process firmware loads a .params file through the firmware's own
+// loader, over the simulator's class size table.
+TEST_GROUP(Params) {
+    const std::string dir = "build/host/test-out/params";
+    void setup() override { std::system(("mkdir -p " + dir).c_str()); }
+    // A QGroundControl .params file with the given data rows under its header.
+    std::string write(const std::string& name, const std::string& rows) {
+        const std::string path = dir + "/" + name;
+        std::ofstream(path) << "# Onboard parameters for Vehicle 1\n# Vehicle-Id Component-Id Name Value Type\n" << rows;
+        return path;
+    }
+    RunResult fly(const std::string& out, const std::string& params_file) {
+        Scenario s;
+        std::string error;
+        CHECK_TEXT(loadScenario("sim/scenarios/headon_08mps.yaml", s, error), error.c_str());
+        RunOptions o;
+        o.video = false;
+        o.out_dir = dir + "/" + out;
+        o.params_file = params_file;
+        return runScenario(s, o);
+    }
+    // metrics.json without its params_file line: what the run measured.
+    std::string measured(const std::string& out) {
+        std::string j = slurp(dir + "/" + out + "/metrics.json");
+        const size_t at = j.find("  \"params_file\": ");
+        CHECK(at != std::string::npos);
+        return j.erase(at, j.find('\n', at) + 1 - at);
+    }
+    // The medium class (every enemy of headon_08mps) as `scale` times the simulator's quad.
+    std::string mediumScaled(const std::string& name, double scale) {
+        char rows[160];
+        std::snprintf(rows, sizeof rows, "1\t191\tCLS1_W_M\t%.6f\t9\n1\t191\tCLS1_H_M\t%.6f\t9\n", 0.35 * scale,
+                      0.28 * 0.35 * scale);
+        return write(name, rows);
+    }
+};
+
+TEST(Params, AnEmptyFileFliesExactlyTheSimulatorsTableAndIsRecorded) {
+    // GIVEN a file with only the header
+    const std::string empty = write("empty.params", "");
+    // WHEN the same scenario flies without and with it
+    const RunResult a = fly("none", "");
+    const RunResult b = fly("empty", empty);
+    // THEN every measured byte and every telemetry frame is the same; metrics.json names the file
+    CHECK(a.passed() && b.passed());
+    CHECK(measured("none") == measured("empty"));
+    CHECK(slurp(dir + "/none/telemetry.tlog") == slurp(dir + "/empty/telemetry.tlog"));
+    STRCMP_CONTAINS("\"params_file\": null,", slurp(dir + "/none/metrics.json").c_str());
+    STRCMP_CONTAINS(("\"params_file\": \"" + empty + "\",").c_str(), slurp(dir + "/empty/metrics.json").c_str());
+    CHECK(a.params_report.empty());
+    STRCMP_CONTAINS("0 values from", b.params_report.back().c_str());
+}
+
+TEST(Params, ALargerMediumClassMakesTheFirmwarePlaceTheSameBoxFarther) {
+    // GIVEN the in-process firmware with the simulator's table and with the medium class 1.5
+    // times the simulated quad, each shown the same medium box (20 px wide, mid frame) at 20 Hz
+    auto rangeOf = [&](const std::string& params_file) {
+        Scenario s;
+        std::string error;
+        CHECK(loadScenario("sim/scenarios/headon_08mps.yaml", s, error));
+        FirmwareOptions fo;
+        fo.params_file = params_file;
+        std::unique_ptr<FirmwareSide> f = makeInProcessFirmware(s, fo, error);
+        CHECK_TEXT(f != nullptr, error.c_str());
+        fw::DetectionFrame frame;
+        frame.count = 1;
+        frame.boxes[0].class_id = 1;
+        frame.boxes[0].confidence = 0.9f;
+        frame.boxes[0].x_min = 310.0f / 640, frame.boxes[0].x_max = 330.0f / 640;
+        frame.boxes[0].y_min = 237.0f / 480, frame.boxes[0].y_max = 242.6f / 480;
+        std::vector<uint8_t> out;
+        for (uint32_t minor = 0; minor < 100; ++minor) {
+            if (minor % 5 == 0) {
+                char text[256];
+                frame.sequence = minor / 5 + 1;
+                f->detections(text, fw::formatDetectionDatagram(frame, 640, 480, text, sizeof text));
+            }
+            f->runUntil(minor * 10000ull, out);
+        }
+        CHECK(f->view().target_valid);
+        return f->view().target_range_m;
+    };
+    const double base_m = rangeOf("");
+    const double larger_m = rangeOf(mediumScaled("larger.params", 1.5));
+    // THEN its range estimate is 1.5 times as far (the pinhole range goes as the size)
+    DOUBLES_EQUAL(9.3, base_m, 1.0);
+    DOUBLES_EQUAL(1.5, larger_m / base_m, 0.03);
+}
+
+TEST(Params, TheMediumClassSizeMovesTheRangeErrorAndTheManoeuvreOfAScenario) {
+    // GIVEN headon_08mps (a medium enemy) with the medium class 1.5 times and 1/1.5 times the quad
+    const RunResult base = fly("base", "");
+    const RunResult larger = fly("larger", mediumScaled("larger.params", 1.5));
+    const RunResult smaller = fly("smaller", mediumScaled("smaller.params", 1.0 / 1.5));
+    STRCMP_CONTAINS("2 values from", larger.params_report.back().c_str());
+    // THEN where the simulator's table ranges it within a few per cent, the firmware's range is
+    // off by tens of per cent (1.5 times as far: about 50 %)
+    CHECK(base.metrics.range_samples > 20 && larger.metrics.range_samples > 20 && smaller.metrics.range_samples > 20);
+    CHECK(base.metrics.range_error_median_pct < 10.0);
+    DOUBLES_EQUAL(50.0, larger.metrics.range_error_median_pct, 10.0);
+    CHECK(smaller.metrics.range_error_median_pct > 25.0);
+    // AND an enemy thought farther is dodged later and closer, one thought nearer sooner and wider
+    CHECK(larger.metrics.min_separation_m < base.metrics.min_separation_m - 1.0);
+    CHECK(smaller.metrics.min_separation_m > base.metrics.min_separation_m + 1.0);
+}
+
+TEST(Params, ABadLineIsReportedByNumberAndItsParameterKeepsTheSimulatorsValue) {
+    // GIVEN a file whose line 3 is out of range, line 4 unknown and line 5 good (the value the
+    // simulator uses, so a run that took only line 5 measures what the default run measures)
+    const std::string path = write("bad.params", "1\t191\tCLS1_W_M\t99\t9\n1\t191\tNO_SUCH_PARAM\t1\t9\n"
+                                                 "1\t191\tTRK_GATE_CHI2\t11.34\t9\n");
+    // WHEN a scenario flies with it
+    const RunResult r = fly("bad", path);
+    (void)fly("default", "");
+    // THEN both bad lines are reported by number, the good one is applied, and the run flies
+    // the simulator's medium class as before
+    LONGS_EQUAL(3, r.params_report.size());
+    STRCMP_CONTAINS((path + ":3: CLS1_W_M refused").c_str(), r.params_report[0].c_str());
+    STRCMP_CONTAINS((path + ":4: unknown parameter 'NO_SUCH_PARAM'").c_str(), r.params_report[1].c_str());
+    STRCMP_CONTAINS("1 values from", r.params_report[2].c_str());
+    STRCMP_CONTAINS("(2 lines refused)", r.params_report[2].c_str());
+    CHECK(r.passed());
+    CHECK(measured("default") == measured("bad"));
+}
+
+TEST(Params, AMissingOrUnreadableFileIsRefusedByName) {
+    // GIVEN a path that does not exist and a folder
+    const std::string missing = dir + "/no_such.params";
+    // THEN the check names each file and why
+    STRCMP_CONTAINS(("'" + missing + "': No such file or directory").c_str(), checkParamFile(missing).c_str());
+    STRCMP_CONTAINS(("'" + dir + "': Is a directory").c_str(), checkParamFile(dir).c_str());
+    STRCMP_EQUAL("", checkParamFile(write("ok.params", "")).c_str());
+    // AND a run given the missing file does not fly: the firmware does not start, nothing is written
+    std::system(("rm -rf " + dir + "/missing").c_str());
+    const RunResult r = fly("missing", missing);
+    CHECK_FALSE(r.passed());
+    LONGS_EQUAL(1, r.verdicts.size());
+    STRCMP_CONTAINS(("firmware start: cannot read the parameter file '" + missing + "'").c_str(), r.verdicts[0].what.c_str());
+    CHECK(slurp(dir + "/missing/metrics.json").empty());
+}
+
+TEST(Params, RealTimeLeavesTheParamsToKestrel) {
+    // GIVEN real time, where the firmware is a separate kestrel process
+    Scenario s;
+    std::string error;
+    CHECK(loadScenario("sim/scenarios/headon_08mps.yaml", s, error));
+    RunOptions o;
+    o.realtime = true;
+    o.params_file = write("rt.params", "");
+    // THEN the run refuses to start rather than fly without the file
+    const RunResult r = runScenario(s, o);
+    CHECK_FALSE(r.passed());
+    STRCMP_CONTAINS("give kestrel --params", r.verdicts.at(0).what.c_str());
 }
