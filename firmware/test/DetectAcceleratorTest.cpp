@@ -57,8 +57,8 @@ private:
     bool m_fail;
     bool m_pending = false;
     std::unique_ptr<uint8_t[]> m_arena{new uint8_t[kArena]};
-    std::unique_ptr<float[]> m_boxes{new float[8192 * 4]};
-    std::unique_ptr<float[]> m_scores{new float[8192 * 8]};
+    std::unique_ptr<float[]> m_boxes{new float[20480 * 4]};
+    std::unique_ptr<float[]> m_scores{new float[20480 * 8]};
     vision::Model m_model;
     vision::Engine m_engine;
 };

@@ -106,8 +106,8 @@ TEST(OnnxParity, FloatHeadsHaveTheBlobsShapeAndAnchorCount) {
 }
 
 // Each int8 layer rounds its output to a step and the error compounds through ~50 layers, so
-// exact agreement is not expected; measured with the trained model on this frame: 89 % of box
-// and 99.97 % of score values within 3 steps, 97 % / 100 % within 6, worst 22.7 / 3.3 steps
+// exact agreement is not expected; measured with the trained model on this frame: 95 % of box
+// and 99.99 % of score values within 3 steps, 99.5 % / 100 % within 6, worst 14.5 / 3.3 steps
 // (the worst box offsets sit at background anchors, whose boxes are never decoded). A wrong
 // weight layout or anchor order lands most values tens of steps off.
 TEST(OnnxParity, Int8HeadsFollowTheFloatHeadsWithinInt8Error) {
@@ -139,11 +139,12 @@ TEST(OnnxParity, BothDecodeToTheSameTopDetections) {
     common::FixedVector<vision::Detection, vision::kMaxDetections> a, b;
     decoder.decode(g_engine.tensorData(g_model.boxTensor), g_engine.tensorData(g_model.scoreTensor), a);
     decoder.decode(bq.data(), sq.data(), b);
-    // The trained model is sure of this frame: the drone and a weak candidate or two (measured:
-    // 2 and 2, both matched). A candidate near the floor may fall on either side of it.
-    CHECK(a.size() >= 1);
+    // Above the floor: the drone and many weak candidates (measured: 32 and 32, the decoder's
+    // cap; the drone first in both; 25 of 32 matched, the rest near the floor, where a step of
+    // int8 error moves a candidate's box or rank; the same holds at 0.1, where only the drone
+    // is left).
+    CHECK(a.size() >= 2);
     CHECK(a[0].score >= 0.5f);  // the drone
-    CHECK(b.size() + 1 >= a.size() && a.size() + 1 >= b.size());
     LONGS_EQUAL(1, matched(a, b, 1));
-    CHECK(matched(a, b, a.size()) + 1 >= a.size());
+    CHECK(3 * matched(a, b, a.size()) >= 2 * a.size());
 }
