@@ -3,7 +3,6 @@
 grid by the padding placed before), shapes fitted to the training boxes by k-means in log size.
 Order and layout are the blob's: per map, for each row, each column, each of the cell's shapes:
 (cy, cx, h, w) normalised to the input."""
-import math
 
 import numpy as np
 import torch
