@@ -20,29 +20,16 @@ import numpy as np
 from PIL import Image
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "train"))
+import labels  # noqa: E402
 import metrics  # noqa: E402
 
 MODEL_W, MODEL_H = 320, 240
 
 
-def yolo_boxes(label_path):
-    out = []
-    if os.path.exists(label_path):
-        for line in open(label_path):
-            p = line.split()
-            if len(p) == 5:
-                cx, cy, w, h = map(float, p[1:])
-                out.append((cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2))
-    return np.array(out, dtype=np.float64).reshape(-1, 4)
-
-
 def run_detect(detect, model, engine, images, out_json, threshold):
-    if os.path.exists(out_json) and os.path.getmtime(out_json) > os.path.getmtime(model):
-        pass  # reuse: same model, already scored
-    else:
-        cmd = [detect, "--model", model, "--engine", engine, "--threshold", str(threshold),
-               "--json", out_json] + images
-        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    cmd = [detect, "--model", model, "--engine", engine, "--threshold", str(threshold),
+           "--json", out_json] + images
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     preds = {}
     sizes = {}
     for line in open(out_json):
@@ -99,11 +86,11 @@ def main(argv):
     if a.real and os.path.isdir(os.path.join(a.real, "images")):
         sets["real_test"] = sorted(os.path.join(a.real, "images", n) for n in os.listdir(os.path.join(a.real, "images"))
                                    if n.startswith("test_"))
-    label_of = lambda f: f.replace("/images/", "/labels/").rsplit(".", 1)[0] + ".txt"
+    truth = lambda f: labels.corners(labels.read_yolo(labels.label_path(f)))
     results = {"model": os.path.basename(a.model), "threshold": a.threshold}
     curves = {}
     for name, images in sets.items():
-        gts = [yolo_boxes(label_of(f)) for f in images]
+        gts = [truth(f) for f in images]
         for eng in engines:
             preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"{name}-{eng}.jsonl"), 0.05)
             results.setdefault(name, {})[eng] = split_metrics(preds, gts)
@@ -113,7 +100,7 @@ def main(argv):
         rows = list(csv.DictReader(open(os.path.join(a.sweep, "sweep.csv"))))
         images = [os.path.join(a.sweep, r["file"]) for r in rows]
         ranges = np.array([float(r["range_m"]) for r in rows])
-        gts = [yolo_boxes(label_of(f)) for f in images]
+        gts = [truth(f) for f in images]
         sweep = {"frames": len(rows), "bins_m": []}
         for eng in engines:
             preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"sweep-{eng}.jsonl"), 0.05)

@@ -14,23 +14,8 @@ from multiprocessing import Pool
 import numpy as np
 from PIL import Image
 
+from labels import label_path, read_yolo
 from net import INPUT_H, INPUT_W
-
-
-def _read_labels(path):
-    boxes = []
-    if os.path.exists(path):
-        with open(path) as f:
-            for n, line in enumerate(f, 1):
-                parts = line.split()
-                if not parts:
-                    continue
-                if len(parts) != 5:
-                    raise ValueError(f"{path}:{n}: expected 'class cx cy w h', got {line.strip()!r}")
-                cx, cy, w, h = (float(v) for v in parts[1:])
-                if w > 0 and h > 0:
-                    boxes.append((cx, cy, w, h))
-    return np.array(boxes, dtype=np.float32).reshape(-1, 4)
 
 
 def synthetic_split(root, split):
@@ -45,8 +30,7 @@ def real_split(root, split):
     """drone-real-a: split is train, valid or test."""
     names = sorted(n for n in os.listdir(os.path.join(root, "images")) if n.startswith(split + "_"))
     images = [os.path.join(root, "images", n) for n in names]
-    labels = [os.path.join(root, "labels", n.rsplit(".", 1)[0] + ".txt") for n in names]
-    return images, labels
+    return images, [label_path(p) for p in images]
 
 
 def _decode(path):
@@ -63,7 +47,7 @@ class Cached:
 
     def __init__(self, images, labels, cache_dir, tag, workers=2, progress=None):
         self.paths = images
-        self.boxes = [_read_labels(p) for p in labels]
+        self.boxes = [read_yolo(p) for p in labels]
         key = hashlib.sha256("\n".join(images).encode()).hexdigest()[:16]
         os.makedirs(cache_dir, exist_ok=True)
         path = os.path.join(cache_dir, f"{tag}-{key}-{INPUT_H}x{INPUT_W}.u8")

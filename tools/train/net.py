@@ -181,27 +181,3 @@ class Detector(nn.Module):
             boxes.append(b[0].permute(0, 2, 3, 1).reshape(n, -1, 4))
             scores.append(s[0].permute(0, 2, 3, 1).reshape(n, -1, self.num_classes))
         return torch.cat(boxes, 1), torch.cat(scores, 1)
-
-
-def map_shapes(h=INPUT_H, w=INPUT_W, fine_head=False):
-    """Feature-map sizes the detector produces for an h x w input."""
-    with torch.no_grad():
-        net = Detector(fine_head=fine_head)
-        taps = net.feature_maps((torch.zeros(1, 3, h, w), None))
-    return [tuple(t[0].shape[-2:]) for t in taps]
-
-
-def macs(net, h=INPUT_H, w=INPUT_W):
-    total = 0
-
-    def hook(m, inp, out):
-        nonlocal total
-        k = m.kernel_size[0] * m.kernel_size[1] * (m.in_channels // m.groups)
-        total += out.numel() * k
-
-    hs = [m.register_forward_hook(hook) for m in net.modules() if isinstance(m, nn.Conv2d)]
-    with torch.no_grad():
-        net(torch.zeros(1, 3, h, w))
-    for x in hs:
-        x.remove()
-    return total

@@ -24,6 +24,7 @@ from tqdm import tqdm
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import anchors as anc  # noqa: E402
 import data  # noqa: E402
+import labels  # noqa: E402
 import loss as lossmod  # noqa: E402
 import metrics  # noqa: E402
 import net as netmod  # noqa: E402
@@ -72,15 +73,10 @@ def predict(model, pixels, anchors_t, threshold=0.05, batch=32):
     return out
 
 
-def yolo_to_corners(boxes):
-    return [np.stack([b[:, 0] - b[:, 2] / 2, b[:, 1] - b[:, 3] / 2, b[:, 0] + b[:, 2] / 2,
-                      b[:, 1] + b[:, 3] / 2], 1) if len(b) else np.zeros((0, 4)) for b in boxes]
-
-
 def evaluate_split(model, cached, anchors_t, limit=None):
     n = len(cached) if limit is None else min(limit, len(cached))
     preds = predict(model, cached.pixels[:n], anchors_t)
-    gts = yolo_to_corners(cached.boxes[:n])
+    gts = [labels.corners(b) for b in cached.boxes[:n]]
     return {"map50": metrics.average_precision(preds, gts, 0.5), "map50_95": metrics.map_coco(preds, gts)}
 
 
