@@ -3,7 +3,6 @@
 // the ones embedded in the firmware, and the firmware's detect pipeline reproduces the stored
 // golden detections on the committed rendered frames (models/golden/), each of which finds the
 // drone its label holds. KESTREL_WRITE_GOLDEN=1 rewrites golden.txt instead (make golden).
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -17,6 +16,7 @@
 #include "mavlink_gen/Sha256.hpp"
 #include "tools/kestrel-detect/Detector.hpp"
 #include "vision/DefaultModel.hpp"
+#include "vision/SsdDecoder.hpp"
 
 #include "CppUTest/TestHarness.h"
 
@@ -58,11 +58,8 @@ std::string manifestSha(const std::string& json, const std::string& name) {
     return key == std::string::npos ? "" : json.substr(key + 11, 64);
 }
 
-struct TruthBox {
-    float x0, y0, x1, y1;
-};
-
-TruthBox truthOf(const std::string& label, int w, int h) {
+// The label's box in image pixels.
+vision::Box truthOf(const std::string& label, int w, int h) {
     std::ifstream f(label);
     int cls = 0;
     float cx = 0, cy = 0, bw = 0, bh = 0;
@@ -71,12 +68,8 @@ TruthBox truthOf(const std::string& label, int w, int h) {
             (cx + bw / 2) * static_cast<float>(w), (cy + bh / 2) * static_cast<float>(h)};
 }
 
-float iou(const kdetect::Box& a, const TruthBox& b) {
-    const float ix = std::fmin(a.x1, b.x1) - std::fmax(a.x0, b.x0);
-    const float iy = std::fmin(a.y1, b.y1) - std::fmax(a.y0, b.y0);
-    if (ix <= 0 || iy <= 0) return 0.0f;
-    const float inter = ix * iy;
-    return inter / ((a.x1 - a.x0) * (a.y1 - a.y0) + (b.x1 - b.x0) * (b.y1 - b.y0) - inter);
+float iouWithTruth(const kdetect::Box& a, const vision::Box& truth) {
+    return vision::iou(vision::Box{a.x0, a.y0, a.x1, a.y1}, truth);
 }
 
 std::vector<kdetect::Box> detectFrame(kdetect::Detector& d, const std::string& frame, cv::Mat& rgb) {
@@ -126,9 +119,9 @@ TEST(GoldenFrames, ThePipelineReproducesTheStoredDetectionsAndFindsEachDrone) {
     for (const char* frame : kFrames) {
         cv::Mat rgb;
         const std::vector<kdetect::Box> boxes = detectFrame(d, frame, rgb);
-        const TruthBox truth = truthOf(kModels + "golden/" + frame + ".txt", rgb.cols, rgb.rows);
+        const vision::Box truth = truthOf(kModels + "golden/" + frame + ".txt", rgb.cols, rgb.rows);
         CHECK_TEXT(!boxes.empty(), (std::string("no detection on ") + frame).c_str());
-        CHECK_TEXT(iou(boxes[0], truth) >= 0.5f, (std::string("best box misses the drone on ") + frame).c_str());
+        CHECK_TEXT(iouWithTruth(boxes[0], truth) >= 0.5f, (std::string("best box misses the drone on ") + frame).c_str());
         CHECK(boxes[0].score >= 0.5f);
         for (const auto& b : boxes) {
             char line[160];
