@@ -5,11 +5,9 @@ PROGRAMS += kestrel-range-sweep
 kestrel-range-sweep_SRCS := tools/eval/RangeSweep.cpp
 kestrel-range-sweep_SIM := 1
 kestrel-range-sweep_LDLIBS := -lopencv_imgcodecs -lopencv_imgproc -lopencv_core
-endif
 
 # The committed default model: sha256 against its manifest, the embedded copy, and the golden
 # detections on models/golden/ (make golden rewrites them after make model-install).
-ifeq ($(TARGET),host)
 TEST_SUITES += model_golden_tests
 # (The OpenCV device object is linked directly, as opencv_dnn_tests does: a suite's LDFLAGS come
 # before the archives.)
