@@ -72,6 +72,8 @@ common::Status App::init() noexcept {
         return common::Status::kInvalid;
     }
     m_detect.setAccelerator(m_hal.accelerator);
+    // The decoder follows CONF_MIN as guidance applies it, after an encounter like the rest.
+    m_detect.followConfidenceMin(&m_gnc.pipeline().confidenceMin());
     m_runnables[kSlotMavRx] = &m_mavRx;
     m_runnables[kSlotCamera] = &m_camera;
     m_runnables[kSlotDetect] = &m_detect;

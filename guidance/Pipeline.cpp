@@ -57,14 +57,24 @@ float Pipeline::turnRateAt(uint64_t time_us, const VehicleState& now) const noex
     return a.q_body_to_ned.angularDistance(b.q_body_to_ned) / dt_s;
 }
 
-void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetection> boxes) noexcept {
-    // The boxes show the world as it was latency_s ago: place them from where the vehicle
-    // was and how it was turned then (a 90 deg/s yaw is 4.5 deg of bearing in 50 ms).
+uint64_t Pipeline::frameTime(uint64_t capture_us, uint64_t now_us) noexcept {
+    if (capture_us == 0) return m_latency_us > 0 && now_us > m_latency_us ? now_us - m_latency_us : now_us;
+    if (capture_us > now_us) {
+        ++m_framesFuture;
+        return now_us;
+    }
+    const size_t oldest = (m_historyNext + kHistory - m_historyCount) % kHistory;
+    if (m_historyCount > 0 && capture_us < m_history[oldest].time_us) ++m_framesTooOld;
+    return capture_us;
+}
+
+void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetection> boxes,
+                       uint64_t capture_us) noexcept {
+    // The boxes show the world as it was when the image was taken: place them from where the
+    // vehicle was and how it was turned then (a 90 deg/s yaw is 4.5 deg of bearing in 50 ms).
     remember(veh_now);
-    const VehicleState veh =
-        m_latency_us > 0 && veh_now.time_us > m_latency_us
-            ? stateAt(veh_now.time_us - m_latency_us, veh_now)
-            : veh_now;
+    const uint64_t t_frame_us = frameTime(capture_us, veh_now.time_us);
+    const VehicleState veh = t_frame_us < veh_now.time_us ? stateAt(t_frame_us, veh_now) : veh_now;
     CameraMeasurement meas[kMaxMeasurementsPerScan];
     size_t n = 0;
     for (const BoxDetection& b : boxes) {

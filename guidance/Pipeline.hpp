@@ -19,8 +19,11 @@ class Pipeline {
 public:
     explicit Pipeline(const Params& p) noexcept;
 
-    // One processed frame: every detector box, and the vehicle state at the frame's time.
-    void onFrame(const VehicleState& veh, common::Span<const BoxDetection> boxes) noexcept;
+    // One processed frame: every detector box, the vehicle state now, and when the image was
+    // taken (the module's clock; 0 when the source cannot say, and trk_latency_s stands in).
+    // The boxes are placed with the vehicle's state at that instant, from a short history.
+    void onFrame(const VehicleState& veh_now, common::Span<const BoxDetection> boxes,
+                 uint64_t capture_us = 0) noexcept;
 
     // One guidance tick: what the autopilot shows, the vehicle state now, and the ack of the
     // outstanding mode request if one arrived since the last tick.
@@ -34,9 +37,18 @@ public:
     const LawOutput& lastLaw() const noexcept { return m_law; }
     const TargetState& lastTarget() const noexcept { return m_target; }
     uint32_t framesSeen() const noexcept { return m_frames; }
+    // The confidence threshold positioning applies (a stable address: the detector follows it).
+    const float& confidenceMin() const noexcept { return m_positioning.confidence_min; }
+    // Frames taken before the oldest remembered state (placed with that one), or stamped
+    // after now (a clock fault: placed with the state now).
+    uint32_t framesOlderThanHistory() const noexcept { return m_framesTooOld; }
+    uint32_t framesFromTheFuture() const noexcept { return m_framesFuture; }
 
 private:
-    static constexpr size_t kHistory = 8;  // vehicle states kept for latency compensation
+    // Vehicle states kept for latency compensation: one per tick and frame, so at 20 Hz
+    // guidance and up to 30 Hz frames at least 0.3 s, past the Pi's inference latency.
+    static constexpr size_t kHistory = 16;
+    uint64_t frameTime(uint64_t capture_us, uint64_t now_us) noexcept;
     void remember(const VehicleState& veh) noexcept;
     VehicleState stateAt(uint64_t time_us, const VehicleState& now) const noexcept;
     float turnRateAt(uint64_t time_us, const VehicleState& now) const noexcept;
@@ -60,6 +72,8 @@ private:
     uint16_t m_lastFreshId = 0;
     bool m_freshSinceTick = false;
     uint32_t m_frames = 0;
+    uint32_t m_framesTooOld = 0;
+    uint32_t m_framesFuture = 0;
 };
 
 }  // namespace guidance

@@ -13,7 +13,8 @@ constexpr size_t kMaxBoxesPerFrame = 8;  // = guidance::kMaxMeasurementsPerScan
 // external detector over UDP). Latest-value: a newer frame replaces an unread one (counted).
 struct DetectionFrame {
     uint32_t sequence = 0;
-    uint64_t rx_us = 0;
+    uint64_t rx_us = 0;       // when the boxes arrived (module clock)
+    uint64_t capture_us = 0;  // when the image was taken (module clock); 0: the source cannot say
     size_t count = 0;
     guidance::BoxDetection boxes[kMaxBoxesPerFrame];
 };

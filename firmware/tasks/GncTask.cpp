@@ -89,7 +89,8 @@ void GncTask::run(const Tick&) noexcept {
     const uint64_t now = m_clock.nowUs();
     const guidance::VehicleState veh = vehicleNow(now);
     if (m_links.detections.take(m_frame)) {
-        m_pipeline.onFrame(veh, common::Span<const guidance::BoxDetection>(m_frame.boxes, m_frame.count));
+        m_pipeline.onFrame(veh, common::Span<const guidance::BoxDetection>(m_frame.boxes, m_frame.count),
+                            m_frame.capture_us);
     }
     const guidance::AutopilotState ap = autopilotNow(veh);
     const guidance::ModeOutput out = m_pipeline.onTick(ap, veh, takeModeResult());

@@ -60,6 +60,7 @@ common::Status Int8DetectTask::init(common::ConstByteSpan model_blob, common::By
 }
 
 void Int8DetectTask::begin() noexcept {
+    followGuidanceThreshold();
     const vision::ImageView view{m_frame.data, m_frame.width_px, m_frame.height_px, m_frame.stride_bytes,
                                  layoutOf(m_frame.format)};
     m_camera.setConsumerBusy(true);
@@ -73,6 +74,7 @@ void Int8DetectTask::begin() noexcept {
     m_frameWidth = m_frame.width_px;
     m_frameHeight = m_frame.height_px;
     m_sequence = m_frame.sequence;
+    m_captureUs = m_frame.timestamp_us;
     m_running = true;
     if (m_accel != nullptr) {
         const vision::TensorInfo& in = m_engine.inputInfo();
@@ -103,7 +105,17 @@ common::Status Int8DetectTask::setScoreThreshold(float threshold) noexcept {
     vision::DecoderConfig c;
     c.scoreThreshold = threshold;
     if (!(threshold > 0.0f && threshold <= 1.0f)) return common::Status::kInvalid;
-    return m_decoder.init(m_model, c);
+    const common::Status s = m_decoder.init(m_model, c);
+    if (s == common::Status::kOk) m_scoreThreshold = threshold;
+    return s;
+}
+
+void Int8DetectTask::followGuidanceThreshold() noexcept {
+    if (m_confidenceMin == nullptr) return;
+    const float want = *m_confidenceMin;  // validated by the parameter table: 0..1
+    float floor = want < kDefaultScoreFloor ? want : kDefaultScoreFloor;
+    floor = floor < kMinScoreFloor ? kMinScoreFloor : floor;
+    if (floor != m_scoreThreshold) (void)setScoreThreshold(floor);
 }
 
 bool Int8DetectTask::pollAccelerator() noexcept {
@@ -142,6 +154,7 @@ void Int8DetectTask::publish(const int8_t* boxes, const int8_t* scores) noexcept
     DetectionFrame f;
     f.sequence = m_sequence;
     f.rx_us = m_clock.nowUs();
+    f.capture_us = m_captureUs;
     const float w = static_cast<float>(m_frameWidth), h = static_cast<float>(m_frameHeight);
     for (const vision::Detection& d : m_dets) {
         const uint8_t cls = guidanceClassOf(m_model, d.classId);

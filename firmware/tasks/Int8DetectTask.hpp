@@ -41,6 +41,14 @@ public:
     // refused (kInvalid) and the old floor kept. Guidance applies its own confidence threshold
     // on top.
     common::Status setScoreThreshold(float threshold) noexcept;
+    // Guidance's confidence threshold (CONF_MIN as the pipeline applies it), read before each
+    // frame: a value under the default floor lowers the decoder's floor to it (not under
+    // kMinScoreFloor), so the boxes the operator asked for reach guidance; above it, the boxes
+    // in between still reach logs and metrics. nullptr: the floor stays where it was set.
+    void followConfidenceMin(const float* confidence_min) noexcept { m_confidenceMin = confidence_min; }
+    static constexpr float kDefaultScoreFloor = 0.5f;
+    static constexpr float kMinScoreFloor = 0.05f;  // lower only floods NMS with background
+    float scoreThreshold() const noexcept { return m_scoreThreshold; }
     bool accelerated() const noexcept { return m_accel != nullptr; }
     uint32_t acceleratorFailures() const noexcept { return m_accelFailures; }
 
@@ -57,6 +65,7 @@ public:
 
 private:
     void begin() noexcept;
+    void followGuidanceThreshold() noexcept;
     void finish() noexcept;
     void publish(const int8_t* boxes, const int8_t* scores) noexcept;
     bool pollAccelerator() noexcept;  // true while the accelerator still has the frame
@@ -75,6 +84,9 @@ private:
     common::FixedVector<vision::Detection, vision::kMaxDetections> m_dets;
     vision::TimeSource m_time;
     uint32_t m_frameWidth = 0, m_frameHeight = 0, m_sequence = 0;
+    uint64_t m_captureUs = 0;
+    const float* m_confidenceMin = nullptr;
+    float m_scoreThreshold = kDefaultScoreFloor;  // the processed frame's capture time: guidance places its boxes then
     hal::InferenceDevice* m_accel = nullptr;
     bool m_onAccel = false;
     uint32_t m_accelFailures = 0;

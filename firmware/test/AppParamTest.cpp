@@ -131,3 +131,21 @@ TEST(AppParams, NetParameterSwitchesTheModeManager) {
     g_rig->run(10);
     CHECK_TRUE(g_rig->app.gnc().pipeline().modes().hasNet());
 }
+
+TEST(AppParams, ConfidenceThresholdBelowTheDecoderFloorLowersIt) {
+    // GIVEN the detector at its default floor and CONF_MIN at 0.7
+    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+    // WHEN the operator lowers CONF_MIN under the floor, the decoder's floor follows it
+    g_rig->set("CONF_MIN", 0.3f);
+    g_rig->run(40);
+    DOUBLES_EQUAL(0.3, g_rig->app.gnc().pipeline().confidenceMin(), 1e-6);
+    DOUBLES_EQUAL(0.3, g_rig->app.detect().scoreThreshold(), 1e-6);
+    // THEN a value above the floor restores it (the boxes in between still reach the logs)
+    g_rig->set("CONF_MIN", 0.9f);
+    g_rig->run(40);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+    // AND zero does not open the decoder to every background anchor
+    g_rig->set("CONF_MIN", 0.0f);
+    g_rig->run(40);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kMinScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+}

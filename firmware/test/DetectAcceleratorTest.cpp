@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The detect slot with an accelerator: its float heads give the same boxes as the int8 engine,
-// and when it fails in flight the frame and every later one run on the int8 engine.
+// and when it fails in flight the frame and every later one run on the int8 engine; either way
+// a frame carries its image's capture time.
 #include <cstring>
 #include <memory>
 
@@ -130,4 +131,20 @@ TEST(DetectAccelerator, FailureInFlightFallsBackToTheInt8Engine) {
     slot->oneFrame();
     LONGS_EQUAL(1, device.submits);  // later frames never go to it again
     LONGS_EQUAL(2, slot->detect->inferences());
+}
+
+TEST_GROUP(DetectTiming){};
+
+TEST(DetectTiming, APublishedFrameCarriesItsImagesCaptureTime) {
+    // GIVEN the detect slot on a camera whose frames are stamped every 100 ms
+    auto slot = std::make_unique<Slot>();
+    // WHEN two frames have been processed (inference takes minor frames after the capture)
+    const fw::DetectionFrame first = slot->oneFrame();
+    const fw::DetectionFrame second = slot->oneFrame();
+    // THEN each carries its own image's camera timestamp, not the time it was published, so
+    // guidance can place the boxes with the vehicle's state at that instant
+    CHECK(second.capture_us > first.capture_us);
+    CHECK_EQUAL(0u, second.capture_us % 100000u);
+    CHECK(first.rx_us > first.capture_us);
+    CHECK(second.rx_us > second.capture_us);
 }

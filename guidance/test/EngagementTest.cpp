@@ -320,3 +320,70 @@ TEST(Engagement, BoxesTakenWhileTheVehiclePitchesCarryTheTurnInTheirNoise) {
     CHECK(static_cast<float>(tracks_modelled) < 0.6f * static_cast<float>(tracks_unmodelled));
     CHECK(v_modelled < 0.5f * v_unmodelled);
 }
+
+namespace {
+
+// A vehicle hovering and yawing at 60 deg/s while a quad hovers 25 m away; every frame reaches
+// guidance 150 ms after its capture (a slow frame on the Pi). Returns the primary's bearing
+// error at the end, in degrees, placing each frame at its capture time or at processing time.
+float yawingBearingErrorDeg(bool give_capture_time) {
+    Params p;
+    p.positioning = flatQuadTable();
+    Pipeline pipe(p);
+    const CameraModel cam(p.camera);
+    constexpr float kYawRate_radps = 60.0f * kPi / 180.0f;
+    constexpr uint64_t kLatencyUs = 150000;
+    auto vehicleAtTime = [](uint64_t t_us) {
+        VehicleState v = vehicleAt(t_us);
+        const float t_s = static_cast<float>(t_us) * 1e-6f;
+        v.q_body_to_ned = test::yawQuat(-0.5f + kYawRate_radps * (t_s - 1.0f));
+        return v;
+    };
+    const Vec3f target(25.0f, 0.0f, -20.0f);
+    for (uint64_t k = 20; k < 40; ++k) {  // 20 Hz, t = 1 .. 2 s; the camera sweeps +-30 deg
+        const uint64_t now_us = k * kScanUs;
+        const uint64_t capture_us = now_us - kLatencyUs;
+        const Vec3f p_cam = test::nedToCamera(target, vehicleAtTime(capture_us), p.camera);
+        const BoxDetection b = test::renderBox(cam, p_cam, 0.35f, 0.1f);
+        pipe.onFrame(vehicleAtTime(now_us), common::Span<const BoxDetection>(&b, 1),
+                     give_capture_time ? capture_us : 0u);
+    }
+    const VehicleState veh = vehicleAtTime(40 * kScanUs);
+    const TargetState s = pipe.tracker().primary(veh);
+    if (!s.valid) return 1e9f;
+    const Vec3f truth = target - veh.p_ned_m;
+    const float cosine = s.r_ned_m.normalized().dot(truth.normalized());
+    return std::acos(std::min(1.0f, cosine)) * 180.0f / kPi;
+}
+
+}  // namespace
+
+TEST(Engagement, BoxesArePlacedWithTheVehicleStateAtTheirCaptureTime) {
+    // GIVEN a yawing vehicle whose frames reach guidance 150 ms after capture
+    // WHEN the frames carry their capture time, or do not (placed at processing time)
+    const float with_deg = yawingBearingErrorDeg(true);
+    const float without_deg = yawingBearingErrorDeg(false);
+    if (std::getenv("KESTREL_TEST_REPORT") != nullptr) {
+        std::printf("\n  yaw 60 deg/s, 150 ms frame latency: bearing error %.2f deg placed at capture time, "
+                    "%.2f deg at processing time\n", static_cast<double>(with_deg), static_cast<double>(without_deg));
+    }
+    // THEN the capture-time placement keeps the bearing (9 deg of turn happen in between)
+    CHECK(with_deg < 0.5f);
+    CHECK(without_deg > 5.0f);
+}
+
+TEST(Engagement, FramesOlderThanTheHistoryOrFromTheFutureAreCounted) {
+    // GIVEN a pipeline that has remembered a second of 20 Hz states
+    Params p;
+    p.positioning = flatQuadTable();
+    Pipeline pipe(p);
+    for (uint64_t k = 20; k < 40; ++k) pipe.onFrame(vehicleAt(k * kScanUs), common::Span<const BoxDetection>());
+    CHECK_EQUAL(0u, pipe.framesOlderThanHistory());
+    // WHEN one frame was taken 1 s before the oldest state and one is stamped after now
+    pipe.onFrame(vehicleAt(40 * kScanUs), common::Span<const BoxDetection>(), 1 * kScanUs);
+    pipe.onFrame(vehicleAt(41 * kScanUs), common::Span<const BoxDetection>(), 50 * kScanUs);
+    // THEN each is counted, and both still ran as scans
+    CHECK_EQUAL(1u, pipe.framesOlderThanHistory());
+    CHECK_EQUAL(1u, pipe.framesFromTheFuture());
+    CHECK_EQUAL(22u, pipe.framesSeen());
+}
