@@ -47,12 +47,14 @@ struct PaperDepthLaw {
 
 struct PositioningParams {
     float confidence_min = 0.7f;  // the paper's 70 % boundary
-    ClassSize class_size[kClassCount] = {{0.25f, 0.25f}, {0.35f, 0.35f}, {0.6f, 0.6f}};
+    // Rotor-tip span and side-on height of small, medium and large multirotors (height 0.28
+    // span: a flat airframe; a square box per class read such targets 40 % short).
+    ClassSize class_size[kClassCount] = {{0.25f, 0.07f}, {0.35f, 0.098f}, {0.6f, 0.168f}};
     float class_size_rel_sigma = 0.1f;  // spread of real airframes about the table value
     // Tilt the targets fly with (accelerating multirotors: about 15 deg). It adds about
     // W sin(tilt) to a box's height, so it sets how little the range trusts the height of a
     // flat class; 0 weighs width and height by pixel noise alone.
-    float height_tilt_deg = 0.0f;
+    float height_tilt_deg = 15.0f;
     float pixel_sigma_px = 1.5f;        // box edge noise of the detector
     float clip_margin_px = 2.0f;        // a box edge this close to the frame edge is clipped
     float paper_sigma_m = 1.0f;  // the paper gives no uncertainty; a nominal one for the filter

@@ -49,7 +49,7 @@ TargetState truthState(const Body& ally, const Body& enemy, const CameraModel& c
     const Vec3f p_cam = test::nedToCamera(enemy.p, veh, CameraParams{});
     if (p_cam.z() > 0.3f) {
         t.last_meas =
-            positionCorrected(test::renderBox(cam, p_cam, 0.35f, 0.35f), cam, PositioningParams{});
+            positionCorrected(test::renderBox(cam, p_cam, 0.35f, 0.35f), cam, test::squareTable());
     }
     return t;
 }
@@ -181,7 +181,7 @@ TEST(ClosedLoop, TrackedThreatThroughNoisyBoxesIsAvoided) {
         CameraMeasurement m;
         if (p_cam.z() > 0.5f) {
             m = positionCorrected(test::renderBox(cam, p_cam, 0.35f, 0.35f, 1, 1.5f, &rng), cam,
-                                  PositioningParams{});
+                                  test::squareTable());
         }
         trk.step(veh, common::Span<const CameraMeasurement>(&m, m.valid ? 1u : 0u));
         const TargetState ts = trk.primary(veh);

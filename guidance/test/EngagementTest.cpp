@@ -42,7 +42,7 @@ VehicleState vehicleAt(uint64_t t_us) {
 CameraMeasurement boxAt(const CameraModel& cam, const Vec3f& p_cam, float range_scale) {
     // A 0.35 x 0.35 box whose apparent size is scaled: range_scale 0.5 reads half the range.
     const BoxDetection b = test::renderBox(cam, p_cam, 0.35f / range_scale, 0.35f / range_scale);
-    return positionCorrected(b, cam, PositioningParams{});
+    return positionCorrected(b, cam, test::squareTable());
 }
 
 void confirm(Tracker& trk, const CameraModel& cam, const Vec3f& p_cam, uint64_t& t_us) {
@@ -138,7 +138,7 @@ TEST(Engagement, FlatClassRangesFromTheWidthWhenTheTiltDoublesTheHeight) {
     CHECK(m.range_valid);
     DOUBLES_EQUAL(12.0, m.range_m, 0.36);
     // AND with no tilt allowance a square class still weighs both sides (area form)
-    PositioningParams sq;
+    const PositioningParams sq = test::squareTable();
     const BoxDetection s = test::renderBox(cam, Vec3f(0.0f, 0.0f, 12.0f), 0.35f, 0.7f);
     DOUBLES_EQUAL(12.0 * std::sqrt(0.5), positionCorrected(s, cam, sq).range_m, 0.1);
 }

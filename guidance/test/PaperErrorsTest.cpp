@@ -51,7 +51,7 @@ TEST(PaperErrors, DepthLawIsNegativeAbove04) {
 TEST(PaperErrors, CorrectedRangeIsContinuousAndPositiveAcrossTheBreakPoints) {
     // GIVEN the corrected stadiametric law on the same centred boxes
     const CameraModel cam(CameraParams{});
-    const PositioningParams pp;
+    const PositioningParams pp = test::squareTable();
     const float sizes[] = {0.0399f, 0.0401f, 0.3999f, 0.4001f, 0.45f};
     float ranges[5];
     for (int i = 0; i < 5; ++i) {
@@ -78,7 +78,7 @@ TEST(PaperErrors, TanOfScaledAngleIsNotThePinholeBearing) {
     const CameraParams cp;
     const CameraModel cam(cp);
     const BoxDetection b = test::renderBox(cam, Vec3f(1.5f, 0.0f, 5.0f), 0.35f, 0.35f);
-    const CameraMeasurement m = positionCorrected(b, cam, PositioningParams{});
+    const CameraMeasurement m = positionCorrected(b, cam, test::squareTable());
     const float c = m.centre_x;
     // WHEN Algorithm 1's lateral law is given the true depth
     const float x_paper = std::tan(c * degToRad(31.1f)) * 5.0f;

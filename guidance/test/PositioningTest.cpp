@@ -14,7 +14,7 @@ TEST_GROUP(Positioning){};
 TEST(Positioning, StadiametricRangeWithinOnePercentFrom2To20m) {
     // GIVEN noise-free pinhole boxes of each class at 2..20 m and bearings across the frame
     const CameraModel cam(CameraParams{});
-    const PositioningParams pp;
+    const PositioningParams pp = test::squareTable();
     float worst = 0.0f;
     int cases = 0;
     for (uint8_t cls = 0; cls < kClassCount; ++cls) {
@@ -51,9 +51,9 @@ TEST(Positioning, RadialDistortionIsUndoneBeforeRanging) {
     const Vec3f p(2.5f, -1.5f, 8.0f);
     const BoxDetection b = test::renderBox(cam, p, 0.35f, 0.35f);
     // WHEN ranged with the calibration and without it
-    const CameraMeasurement with = positionCorrected(b, cam, PositioningParams{});
+    const CameraMeasurement with = positionCorrected(b, cam, test::squareTable());
     const CameraMeasurement without =
-        positionCorrected(b, CameraModel(CameraParams{}), PositioningParams{});
+        positionCorrected(b, CameraModel(CameraParams{}), test::squareTable());
     // THEN the calibrated range is within 1 % and the uncalibrated one is worse
     const float err_with = std::fabs(with.range_m - p.norm()) / p.norm();
     const float err_without = std::fabs(without.range_m - p.norm()) / p.norm();
@@ -68,7 +68,7 @@ TEST(Positioning, ClippedBoxIsFlaggedAndGivesBearingOnly) {
     BoxDetection b = test::renderBox(cam, Vec3f(-2.0f, 0.0f, 3.0f), 0.6f, 0.6f, 2);
     b.x_min = 0.0f;
     // WHEN positioned
-    const CameraMeasurement m = positionCorrected(b, cam, PositioningParams{});
+    const CameraMeasurement m = positionCorrected(b, cam, test::squareTable());
     // THEN it is flagged, not ranged, and its ray still points left
     CHECK(m.valid);
     CHECK(m.clipped);
@@ -79,7 +79,7 @@ TEST(Positioning, ClippedBoxIsFlaggedAndGivesBearingOnly) {
 
 TEST(Positioning, UncertaintyGrowsWithRange) {
     const CameraModel cam(CameraParams{});
-    const PositioningParams pp;
+    const PositioningParams pp = test::squareTable();
     float prev = 0.0f;
     for (float z = 2.0f; z <= 20.0f; z += 3.0f) {
         const CameraMeasurement m =
@@ -97,11 +97,11 @@ TEST(Positioning, LowConfidenceOrUnknownClassGivesNothing) {
     const CameraModel cam(CameraParams{});
     BoxDetection b = test::renderBox(cam, Vec3f(0.0f, 0.0f, 5.0f), 0.35f, 0.35f);
     b.confidence = 0.7f;  // the paper's test is "more than" the threshold
-    CHECK_FALSE(positionCorrected(b, cam, PositioningParams{}).valid);
+    CHECK_FALSE(positionCorrected(b, cam, test::squareTable()).valid);
     CHECK_FALSE(positionPaper(b, CameraParams{}, PositioningParams{}).valid);
     b.confidence = 0.9f;
     b.class_id = 7;
-    CHECK_FALSE(positionCorrected(b, cam, PositioningParams{}).valid);
+    CHECK_FALSE(positionCorrected(b, cam, test::squareTable()).valid);
 }
 
 TEST(Positioning, PaperFollowsAlgorithm1) {

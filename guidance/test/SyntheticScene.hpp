@@ -57,6 +57,15 @@ inline Vec3f nedToCamera(const Vec3f& p_target_ned, const VehicleState& veh,
     return r_cb.transpose() * (r_nb.transpose() * (p_target_ned - veh.p_ned_m) - offset);
 }
 
+// The table of the geometry tests' targets: each class as tall as it is wide, flown level, so
+// width and height both carry the range (the defaults hold flat multirotors that tilt).
+inline PositioningParams squareTable() {
+    PositioningParams p;
+    for (ClassSize& c : p.class_size) c.height_m = c.width_m;
+    p.height_tilt_deg = 0.0f;
+    return p;
+}
+
 inline Quatf yawQuat(float yaw_rad) { return Quatf(Eigen::AngleAxisf(yaw_rad, Vec3f::UnitZ())); }
 
 }  // namespace test

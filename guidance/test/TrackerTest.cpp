@@ -20,7 +20,7 @@ CameraMeasurement measure(const CameraModel& cam, const CameraParams& cp, const 
                           const VehicleState& veh, float noise_px, std::mt19937* rng) {
     const Vec3f p_cam = test::nedToCamera(p_target_ned, veh, cp);
     const BoxDetection b = test::renderBox(cam, p_cam, 0.35f, 0.35f, 1, noise_px, rng);
-    return positionCorrected(b, cam, PositioningParams{});
+    return positionCorrected(b, cam, test::squareTable());
 }
 
 VehicleState vehicleAt(uint64_t t_us) {

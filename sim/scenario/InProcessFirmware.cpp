@@ -43,16 +43,9 @@ public:
         cfg.guidance.profile = o.profile == "paper" ? guidance::Profile::kPaper : guidance::Profile::kCorrected;
         cfg.guidance.has_net = sc.has_net;
         cfg.guidance.camera.mount_pitch_deg = static_cast<float>(sc.camera_pitch_deg);
-        // The simulator's table: what the App starts from. A --params file loaded before init()
-        // overrides any of these rows, as it overrides the defaults on board.
-        for (size_t c = 0; c < guidance::kClassCount; ++c) {
-            // The simulated quadcopter seen level from the side: rotor-tip span wide, 0.28 span tall.
-            const float span = c == 0 ? 0.25f : (c == 1 ? 0.35f : 0.6f);
-            cfg.guidance.positioning.class_size[c] = {span, 0.28f * span};
-        }
-        // The simulated enemies tilt about 20 degrees at 10 m/s: their box height is mostly
-        // tilt, so the range leans on the width (the span, at the head-on and crossing aspect).
-        cfg.guidance.positioning.height_tilt_deg = 15.0f;
+        // The class table is the onboard default: the simulated quadcopters' rotor-tip span
+        // wide and 0.28 span tall, tilting about 15 degrees (guidance/Params.hpp). A --params
+        // file loaded before init() overrides any row of it, as it does on board.
         // The oracle's 50 ms, plus on average half a 20 Hz guidance tick waiting for a frame.
         cfg.guidance.tracker.latency_s = 0.075f;
         hal::Camera* camera = &m_camera;

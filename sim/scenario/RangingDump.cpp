@@ -21,10 +21,12 @@ world::SizeClass sizeClassOf(int i) {
     return i == 0 ? world::SizeClass::kSmall : (i == 1 ? world::SizeClass::kMedium : world::SizeClass::kLarge);
 }
 
-// One row of a box: jittered and clamped as the oracle detector reports it.
+// One row of a box: jittered (sigma_px times a unit normal, so 0 gives the exact box) and
+// clamped as the oracle detector reports it.
 void writeBox(FILE* f, const render::CameraModel& cam, const TruthBox& b, float aspect, std::mt19937& rng,
-              std::normal_distribution<float>& jitter) {
+              std::normal_distribution<float>& unit, float sigma_px) {
     const float w = static_cast<float>(cam.width_px), h = static_cast<float>(cam.height_px);
+    auto jitter = [&](std::mt19937& g) { return sigma_px * unit(g); };
     float x0 = std::clamp(b.x0_px + jitter(rng), 0.0f, w), x1 = std::clamp(b.x1_px + jitter(rng), 0.0f, w);
     float y0 = std::clamp(b.y0_px + jitter(rng), 0.0f, h), y1 = std::clamp(b.y1_px + jitter(rng), 0.0f, h);
     if (x1 - x0 < 1.0f) x1 = std::min(w, x0 + 1.0f), x0 = x1 - 1.0f;
@@ -43,7 +45,7 @@ bool writeTracks(const RangingDumpOptions& o, const std::string& path, std::stri
     std::mt19937 rng(o.seed * 7919u + 17u);
     std::uniform_real_distribution<float> u01(0.0f, 1.0f);
     auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
-    std::normal_distribution<float> jitter(0.0f, o.jitter_px);
+    std::normal_distribution<float> unit(0.0f, 1.0f);
     const uint32_t n = o.sequences != 0 ? o.sequences : std::max(20u, o.count / 250u);
     std::fprintf(f, "image_w_px,image_h_px,x0_px,y0_px,x1_px,y1_px,class,range_m,truth_clipped,aspect_deg,"
                     "seq,t_s,cam_n_m,cam_e_m,cam_d_m\n");
@@ -61,7 +63,7 @@ bool writeTracks(const RangingDumpOptions& o, const std::string& path, std::stri
             const std::vector<TruthBox> boxes =
                 truth.compute(world::cameraPoseFromVehicle(p_cam, level, 0.0f), t, std::vector<bool>{true});
             if (boxes.empty() || boxes[0].range_m < 1.5f || !boxes[0].visible) break;
-            writeBox(f, cam, boxes[0], 180.0f, rng, jitter);
+            writeBox(f, cam, boxes[0], 180.0f, rng, unit, o.jitter_px);
             std::fprintf(f, ",%u,%.4f,%.3f,%.3f,%.3f\n", s, t, p_cam.x(), p_cam.y(), p_cam.z());
         }
     }
@@ -89,7 +91,7 @@ bool dumpRanging(const RangingDumpOptions& o, std::string* error) {
     std::mt19937 rng(o.seed);
     std::uniform_real_distribution<float> u01(0.0f, 1.0f);
     auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
-    std::normal_distribution<float> jitter(0.0f, o.jitter_px);
+    std::normal_distribution<float> unit(0.0f, 1.0f);
     const float w = static_cast<float>(cam.width_px), h = static_cast<float>(cam.height_px);
     std::fprintf(f, "image_w_px,image_h_px,x0_px,y0_px,x1_px,y1_px,class,range_m,truth_clipped,aspect_deg\n");
     for (uint32_t written = 0; written < o.count;) {
@@ -113,7 +115,7 @@ bool dumpRanging(const RangingDumpOptions& o, std::string* error) {
         const GroundTruth truth(cam, scene);
         const std::vector<TruthBox> boxes = truth.compute(pose, 0.0, std::vector<bool>{true});
         if (boxes.empty() || !boxes[0].visible) continue;  // draw again: every row is a box
-        writeBox(f, cam, boxes[0], aspect, rng, jitter);
+        writeBox(f, cam, boxes[0], aspect, rng, unit, o.jitter_px);
         std::fputc('\n', f);
         ++written;
     }

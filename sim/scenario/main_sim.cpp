@@ -18,6 +18,8 @@ const char kUsage[] =
     "       kestrel-sim --dump-dataset N --out DIR [--seed N]   synthetic training images + YOLO labels\n"
     "       kestrel-sim --dump-ranging N --out DIR [--seed N]   DIR/ranging.csv: N (box, true range) pairs for\n"
     "                                                           tools/calibrate\n"
+    "  --ranging-jitter PX      --dump-ranging: sigma of each box edge (default 1, the oracle's; 0: exact\n"
+    "                           ground-truth boxes)\n"
     "  --seed N                 override the scenario's seed\n"
     "  --detector oracle        detections from ground truth with the scenario's noise (default)\n"
     "  --detector vision        render every camera frame (640x480, 30 Hz) into the firmware's own\n"
@@ -74,6 +76,7 @@ int main(int argc, char** argv) {
     std::string scenario_file, suite_dir;
     long dataset_count = 0;
     long ranging_count = 0;
+    float ranging_jitter_px = 1.0f;
     sim::scenario::RunOptions opt;
     opt.quiet = true;
     for (int i = 1; i < argc; ++i) {
@@ -96,6 +99,12 @@ int main(int argc, char** argv) {
             char* end = nullptr;
             ranging_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
             if (v == nullptr || *end != '\0' || ranging_count <= 0 || ranging_count > 10000000) return usage("bad pair count", v ? v : "");
+        } else if (a == "--ranging-jitter") {
+            const char* v = value(a.c_str());
+            char* end = nullptr;
+            ranging_jitter_px = v == nullptr ? -1.0f : std::strtof(v, &end);
+            if (v == nullptr || *end != '\0' || !(ranging_jitter_px >= 0.0f && ranging_jitter_px <= 20.0f))
+                return usage("bad edge jitter (0 ... 20 px)", v ? v : "");
         } else if (a == "--scenario" || a == "--suite" || a == "--out" || a == "--seed" || a == "--detector" ||
                    a == "--profile" || a == "--video-fps" || a == "--model" || a == "--camera-ring" ||
                    a == "--vehicle" || a == "--external" || a == "--params") {
@@ -169,6 +178,8 @@ int main(int argc, char** argv) {
         d.path = opt.out_dir + "/ranging.csv";
         d.count = static_cast<uint32_t>(ranging_count);
         d.seed = opt.seed_given ? opt.seed : 1;
+        d.jitter_px = ranging_jitter_px;
+        d.jitter_px = ranging_jitter_px;
         std::string error;
         std::system(("mkdir -p '" + opt.out_dir + "'").c_str());
         if (!sim::scenario::dumpRanging(d, &error)) {

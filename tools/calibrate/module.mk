@@ -13,6 +13,7 @@ kestrel-range-check_SRCS := tools/calibrate/RangeCheck.cpp
 # The fit on synthetic pairs, bad CSVs, and the written file loaded through the firmware's path.
 TEST_SUITES += calibrate_tests
 calibrate_tests_SRCS := test/TestMain.cpp tools/calibrate/test/CalibrateTest.cpp
+calibrate_tests_SIM := 1
 endif
 
 CALIBRATE_PAIRS ?=

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // tools/calibrate/calibrate.py end to end: pairs rendered through guidance's camera model with
 // known sizes are fitted back, the written .params goes through the firmware's own loading path
-// into guidance::Params, and a bad CSV is refused with the line that is wrong.
+// into guidance::Params, a bad CSV is refused with the line that is wrong, and a table fitted to
+// the simulator's exact boxes meets the ranging target on an independent draw.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,11 +13,14 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "firmware/params/GuidanceParamTable.hpp"
 #include "guidance/CameraModel.hpp"
+#include "guidance/TargetPositioning.hpp"
 #include "hal/params/ParamFile.hpp"
 #include "mavlink_gen/services/ParamServer.hpp"
+#include "sim/scenario/RangingDump.hpp"
 // CppUTest last: its operator new macros must not reach the standard headers.
 #include "CppUTest/TestHarness.h"
 
@@ -175,4 +180,84 @@ TEST(Calibrate, ABadCsvIsRefusedWithTheLineThatIsWrong) {
     LONGS_EQUAL(2, runCommand(cmd + "/header.csv --out " + dir + "/x.params", out));
     CHECK_TEXT(out.find("header.csv:1: header lacks column range_m") != std::string::npos, out.c_str());
     CHECK_FALSE(std::filesystem::exists(dir + "/x.params"));
+}
+
+namespace {
+
+// Relative range errors (|estimate - truth| / truth) of the unclipped 2-20 m rows of a
+// --dump-ranging CSV through guidance's corrected positioning with `params`.
+std::vector<float> rangeErrors(const std::string& csv_path, const guidance::Params& params) {
+    std::vector<float> errors;
+    std::ifstream in(csv_path);
+    std::string line;
+    std::getline(in, line);  // header
+    const guidance::CameraModel cam(params.camera);
+    while (std::getline(in, line)) {
+        float w = 0, h = 0, x0 = 0, y0 = 0, x1 = 0, y1 = 0, range = 0;
+        int cls = 0, clipped = 0;
+        if (std::sscanf(line.c_str(), "%f,%f,%f,%f,%f,%f,%d,%f,%d", &w, &h, &x0, &y0, &x1, &y1, &cls, &range,
+                        &clipped) != 9)
+            continue;
+        if (clipped != 0 || range < 2.0f || range > 20.0f) continue;
+        guidance::BoxDetection b;
+        b.class_id = static_cast<uint8_t>(cls);
+        b.confidence = 0.9f;
+        b.x_min = x0 / w;
+        b.y_min = y0 / h;
+        b.x_max = x1 / w;
+        b.y_max = y1 / h;
+        const guidance::CameraMeasurement m = guidance::positionCorrected(b, cam, params.positioning);
+        if (m.valid && m.range_valid) errors.push_back(std::fabs(m.range_m - range) / range);
+    }
+    std::sort(errors.begin(), errors.end());
+    return errors;
+}
+
+float quantile(const std::vector<float>& sorted, float q) {
+    return sorted.empty() ? 1e9f : sorted[static_cast<size_t>(q * static_cast<float>(sorted.size() - 1))];
+}
+
+}  // namespace
+
+TEST(Calibrate, OnTheSimulatorsExactBoxesTheRangeIsWithinFiveAndTenPercent) {
+    // GIVEN (box, true range) pairs from the simulator's ground truth, the exact boxes of the
+    // rendered mesh (no detector jitter), every class, face-on or side-on, tilted as they fly
+    sim::scenario::RangingDumpOptions o;
+    o.path = dir + "/ranging.csv";
+    o.count = 6000;
+    o.seed = 3;
+    o.jitter_px = 0.0f;
+    o.sequences = 1;
+    std::string error;
+    CHECK_TEXT(sim::scenario::dumpRanging(o, &error), error.c_str());
+    // WHEN the tool fits the class table to them and the firmware loads the result
+    std::string out;
+    const int rc = runCommand(std::string("/usr/bin/python3 ") + kScript + " " + o.path + " --out " + dir +
+                                  "/fit.params --fit sizes", out);
+    LONGS_EQUAL_TEXT(0, rc, out.c_str());
+    load(dir + "/fit.params");
+    // THEN corrected positioning ranges the unclipped 2-20 m boxes of a second, independent
+    // draw within 5 % (median) and 10 % (p95), and so does the default table (the simulated
+    // airframe's span and height); a table of square classes is far off
+    o.seed = 4;
+    o.path = dir + "/check.csv";
+    CHECK_TEXT(sim::scenario::dumpRanging(o, &error), error.c_str());
+    guidance::Params square;
+    for (guidance::ClassSize& c : square.positioning.class_size) c.height_m = c.width_m;
+    square.positioning.height_tilt_deg = 0.0f;
+    const std::vector<float> fitted = rangeErrors(o.path, params);
+    const std::vector<float> defaults = rangeErrors(o.path, guidance::Params{});
+    const std::vector<float> squares = rangeErrors(o.path, square);
+    CHECK(fitted.size() > 2000);
+    if (std::getenv("KESTREL_TEST_REPORT") != nullptr) {
+        std::printf("\n  exact boxes 2-20 m (%zu): calibrated median %.1f %% p95 %.1f %%, default table %.1f %% / %.1f %%, "
+                    "square classes median %.1f %%\n", fitted.size(), 100.0 * quantile(fitted, 0.5f),
+                    100.0 * quantile(fitted, 0.95f), 100.0 * quantile(defaults, 0.5f), 100.0 * quantile(defaults, 0.95f),
+                    100.0 * quantile(squares, 0.5f));
+    }
+    CHECK(quantile(fitted, 0.5f) <= 0.05f);
+    CHECK(quantile(fitted, 0.95f) <= 0.10f);
+    CHECK(quantile(defaults, 0.5f) <= 0.05f);
+    CHECK(quantile(defaults, 0.95f) <= 0.10f);
+    CHECK(quantile(squares, 0.5f) > 0.2f);
 }
