@@ -29,7 +29,7 @@ App::App(const AppHal& hal, const AppConfig& config) noexcept
       m_detect(hal.clock, m_camera, m_frame, m_detections, cfg::kDetectSliceUs),
       m_detectionsIn(hal.clock, hal.detections, m_detections),
       m_gnc(hal.clock, config.guidance,
-            GncTask::Links{m_autopilot, m_vehicle, m_commands, m_outbox, m_detections, m_params, m_paramServer}),
+            GncTask::Links{m_autopilot, m_vehicle, m_commands, m_outbox, m_detections, m_window, m_params, m_paramServer}),
       m_heartbeat(m_outbox, m_autopilot.status().link_ok),
       m_mavTx(hal.clock, m_links, m_outbox, MavTxTask::Services{m_commands, m_paramServer, m_paramTx, m_texts},
               config.signing.enabled ? &m_signer : nullptr, config.signing.unix_minus_monotonic_us),
@@ -74,6 +74,7 @@ common::Status App::init() noexcept {
     m_detect.setAccelerator(m_hal.accelerator);
     // The decoder follows CONF_MIN as guidance applies it, after an encounter like the rest.
     m_detect.followConfidenceMin(&m_gnc.pipeline().confidenceMin());
+    m_detect.setWindowHint(&m_window);
     m_runnables[kSlotMavRx] = &m_mavRx;
     m_runnables[kSlotCamera] = &m_camera;
     m_runnables[kSlotDetect] = &m_detect;

@@ -123,6 +123,7 @@ private:
     mavlink_gen::services::ParamServer m_paramServer;
     ParamTx m_paramTx;
     DetectionBuffer m_detections;
+    WindowHint m_window;  // guidance -> detector: where to look at full resolution
     // Tasks, in schedule order.
     MavRxTask m_mavRx;
     CameraTask m_camera;

@@ -13,6 +13,8 @@ const ParamInfo kParams[] = {
      [](Params& p, float v) { p.profile = static_cast<Profile>(static_cast<int>(v)); }},
     {"has_net", 0.0f, 1.0f, true, [](const Params& p) { return p.has_net ? 1.0f : 0.0f; },
      [](Params& p, float v) { p.has_net = v >= 0.5f; }},
+    {"det_windows", 0.0f, 1.0f, true, [](const Params& p) { return p.detect_windows ? 1.0f : 0.0f; },
+     [](Params& p, float v) { p.detect_windows = v >= 0.5f; }},
     {"t_r_s", 0.1f, 60.0f, false, [](const Params& p) { return p.t_r_s; },
      [](Params& p, float v) { p.t_r_s = v; }},
     {"cam_width_px", 16.0f, 8192.0f, false, [](const Params& p) { return p.camera.width_px; },

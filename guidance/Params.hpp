@@ -119,6 +119,9 @@ struct ModeParams {
 struct Params {
     Profile profile = Profile::kCorrected;
     bool has_net = false;
+    // The detector looks at guidance's target through a full-resolution window two frames in
+    // three, and searches windows when nothing is tracked (firmware/detect/WindowSchedule).
+    bool detect_windows = true;
     // Paper t_R, one value for both users: the tracker coasts a track this long without an
     // update before deleting it, and the mode manager returns to the mission after this long
     // without a fresh detection of a confirmed target.

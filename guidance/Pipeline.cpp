@@ -5,6 +5,7 @@ namespace guidance {
 
 Pipeline::Pipeline(const Params& p) noexcept
     : m_profile(p.profile),
+      m_windows(p.detect_windows),
       m_latency_us(static_cast<uint64_t>(p.tracker.latency_s * 1e6f)),
       m_timeSigma_s(p.tracker.time_sigma_s),
       m_positioning(p.positioning),
@@ -57,8 +58,12 @@ float Pipeline::turnRateAt(uint64_t time_us, const VehicleState& now) const noex
     return a.q_body_to_ned.angularDistance(b.q_body_to_ned) / dt_s;
 }
 
-uint64_t Pipeline::frameTime(uint64_t capture_us, uint64_t now_us) noexcept {
-    if (capture_us == 0) return m_latency_us > 0 && now_us > m_latency_us ? now_us - m_latency_us : now_us;
+uint64_t Pipeline::frameTime(const FrameInfo& info, uint64_t now_us) noexcept {
+    uint64_t capture_us = info.capture_us;
+    if (capture_us == 0) {
+        const uint64_t seen_us = info.rx_us != 0 && info.rx_us <= now_us ? info.rx_us : now_us;
+        capture_us = seen_us > m_latency_us ? seen_us - m_latency_us : seen_us;
+    }
     if (capture_us > now_us) {
         ++m_framesFuture;
         return now_us;
@@ -69,11 +74,11 @@ uint64_t Pipeline::frameTime(uint64_t capture_us, uint64_t now_us) noexcept {
 }
 
 void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetection> boxes,
-                       uint64_t capture_us) noexcept {
+                       const FrameInfo& info) noexcept {
     // The boxes show the world as it was when the image was taken: place them from where the
     // vehicle was and how it was turned then (a 90 deg/s yaw is 4.5 deg of bearing in 50 ms).
     remember(veh_now);
-    const uint64_t t_frame_us = frameTime(capture_us, veh_now.time_us);
+    const uint64_t t_frame_us = frameTime(info, veh_now.time_us);
     const VehicleState veh = t_frame_us < veh_now.time_us ? stateAt(t_frame_us, veh_now) : veh_now;
     CameraMeasurement meas[kMaxMeasurementsPerScan];
     size_t n = 0;
@@ -96,13 +101,37 @@ void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetect
         meas[i].cov_cam_m2(0, 0) += z * z * sigma_turn * sigma_turn;
         meas[i].cov_cam_m2(1, 1) += z * z * sigma_turn * sigma_turn;
     }
-    m_tracker.step(veh, common::Span<const CameraMeasurement>(meas, n));
+    m_tracker.step(veh, common::Span<const CameraMeasurement>(meas, n), info.view);
     ++m_frames;
     const TargetState t = m_tracker.primary(veh);
     if (t.valid && t.fresh) {
         m_freshSinceTick = true;
         m_lastFreshId = t.id;
     }
+}
+
+Pipeline::LookPoint Pipeline::lookPoint(const VehicleState& veh) const noexcept {
+    constexpr uint64_t kSeenUs = 300000;
+    const Track* pick = nullptr;
+    const TargetState primary = m_tracker.primary(veh);
+    for (size_t i = 0; i < kTrackCapacity; ++i) {
+        const Track& t = m_tracker.track(i);
+        if (t.status == TrackStatus::kFree) continue;
+        if (primary.valid) {
+            if (t.id == primary.id) pick = &t;  // coasting too: look where it should be
+        } else if (veh.time_us <= t.last_update_us + kSeenUs &&
+                   (pick == nullptr || t.last_update_us > pick->last_update_us)) {
+            pick = &t;
+        }
+    }
+    LookPoint p;
+    if (pick == nullptr || !m_tracker.imagePosition(*pick, veh, p.u, p.v)) return p;
+    if (p.u < 0.0f || p.u > 1.0f || p.v < 0.0f || p.v > 1.0f) return p;
+    const float range_m = (pick->x.head<3>() - veh.p_ned_m).norm();
+    const uint8_t cls = pick->last_meas.class_id < kClassCount ? pick->last_meas.class_id : 1u;
+    if (range_m > 0.1f) p.side = m_positioning.class_size[cls].width_m * m_camera.fx() / range_m / m_camera.width();
+    p.valid = true;
+    return p;
 }
 
 ModeOutput Pipeline::onTick(const AutopilotState& ap, const VehicleState& veh,

@@ -12,6 +12,15 @@
 
 namespace guidance {
 
+// When and where a processed frame was seen: the capture time of its image (the module's
+// clock; 0 when the source cannot say, and then trk_latency_s before rx_us, or before now
+// when rx_us is 0 too), and the part of the frame the detector ran on.
+struct FrameInfo {
+    uint64_t capture_us = 0;
+    uint64_t rx_us = 0;
+    ViewWindow view;
+};
+
 // Positioning -> tracker -> law -> mode manager for the chosen profile: the one object the
 // firmware's guidance task owns. Boxes come in per processed frame, setpoints and mode
 // requests go out per guidance tick. Params must have passed validate().
@@ -19,11 +28,22 @@ class Pipeline {
 public:
     explicit Pipeline(const Params& p) noexcept;
 
-    // One processed frame: every detector box, the vehicle state now, and when the image was
-    // taken (the module's clock; 0 when the source cannot say, and trk_latency_s stands in).
-    // The boxes are placed with the vehicle's state at that instant, from a short history.
+    // One processed frame: every detector box and the vehicle state now. The boxes are placed
+    // with the vehicle's state at the capture time, from a short history.
     void onFrame(const VehicleState& veh_now, common::Span<const BoxDetection> boxes,
-                 uint64_t capture_us = 0) noexcept;
+                 const FrameInfo& info = FrameInfo{}) noexcept;
+
+    // Where the detector should look next (its full-resolution window): the primary target, or
+    // before one is confirmed the newest tentative track the detector saw in the last 0.3 s,
+    // predicted into the image at veh's time; invalid when there is none in view.
+    struct LookPoint {
+        bool valid = false;
+        float u = 0.0f;     // frame fractions, x right, y down
+        float v = 0.0f;
+        float side = 0.0f;  // expected box width, fraction of the frame width
+    };
+    LookPoint lookPoint(const VehicleState& veh) const noexcept;
+    bool windowsEnabled() const noexcept { return m_windows; }
 
     // One guidance tick: what the autopilot shows, the vehicle state now, and the ack of the
     // outstanding mode request if one arrived since the last tick.
@@ -48,12 +68,13 @@ private:
     // Vehicle states kept for latency compensation: one per tick and frame, so at 20 Hz
     // guidance and up to 30 Hz frames at least 0.3 s, past the Pi's inference latency.
     static constexpr size_t kHistory = 16;
-    uint64_t frameTime(uint64_t capture_us, uint64_t now_us) noexcept;
+    uint64_t frameTime(const FrameInfo& info, uint64_t now_us) noexcept;
     void remember(const VehicleState& veh) noexcept;
     VehicleState stateAt(uint64_t time_us, const VehicleState& now) const noexcept;
     float turnRateAt(uint64_t time_us, const VehicleState& now) const noexcept;
 
     Profile m_profile;
+    bool m_windows;
     uint64_t m_latency_us;
     float m_timeSigma_s;
     VehicleState m_history[kHistory];

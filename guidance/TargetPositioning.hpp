@@ -18,6 +18,17 @@ struct BoxDetection {
     float y_max = 0.0f;
 };
 
+// The part of the frame a scan's boxes come from, in frame fractions (x right, y down): the
+// whole frame, or a full-resolution window the detector ran on. A track predicted outside it
+// was not looked for, so that scan neither confirms nor counts against it.
+struct ViewWindow {
+    float u0 = 0.0f;
+    float v0 = 0.0f;
+    float u1 = 1.0f;
+    float v1 = 1.0f;
+    bool whole() const noexcept { return u0 <= 0.0f && v0 <= 0.0f && u1 >= 1.0f && v1 >= 1.0f; }
+};
+
 // A target position in the optical camera frame (x right, y down, z forward).
 struct CameraMeasurement {
     bool valid = false;        // passed the confidence threshold and gave a position

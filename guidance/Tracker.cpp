@@ -32,7 +32,20 @@ Tracker::Tracker(const TrackerParams& p, const CameraParams& cam, float t_r_s) n
     : m_p(p),
       m_rCamToBody(rotationCameraToBody(degToRad(cam.mount_pitch_deg))),
       m_camOffsetBody(cam.mount_x_m, cam.mount_y_m, cam.mount_z_m),
+      m_cam(cam),
       m_tR_us(t_r_s * 1e6f) {}
+
+bool Tracker::imagePosition(const Track& t, const VehicleState& veh, float& u, float& v) const noexcept {
+    Track pred = t;
+    predict(pred, veh.time_us);
+    const Mat3f r_nb = veh.q_body_to_ned.toRotationMatrix();
+    const Vec3f p_cam = m_rCamToBody.transpose() * (r_nb.transpose() * (pred.x.head<3>() - veh.p_ned_m) - m_camOffsetBody);
+    if (!(p_cam.z() > 0.1f)) return false;
+    const Vec2f px = m_cam.project(p_cam);
+    u = px.x() / m_cam.width();
+    v = px.y() / m_cam.height();
+    return true;
+}
 
 void Tracker::reset() noexcept {
     for (Track& t : m_tracks) t = Track{};
@@ -257,10 +270,23 @@ void Tracker::manage(uint64_t time_us) noexcept {
     }
 }
 
-void Tracker::step(const VehicleState& veh, common::Span<const CameraMeasurement> meas) noexcept {
+void Tracker::step(const VehicleState& veh, common::Span<const CameraMeasurement> meas,
+                   const ViewWindow& view) noexcept {
     for (Track& t : m_tracks) {
         if (t.status == TrackStatus::kFree) continue;
         predict(t, veh.time_us);
+        if (!view.whole()) {
+            // A window the track is predicted outside of did not look for it: no hit, no miss.
+            // (A sliver inside the edge counts as outside: a box there is cut and dropped.)
+            constexpr float kEdge = 0.01f;
+            float u = 0.0f, v = 0.0f;
+            const bool inside = imagePosition(t, veh, u, v) && u > view.u0 + kEdge && u < view.u1 - kEdge &&
+                                v > view.v0 + kEdge && v < view.v1 - kEdge;
+            if (!inside) {
+                t.updated_last_scan = false;
+                continue;
+            }
+        }
         t.history = static_cast<uint16_t>(t.history << 1u);
         if (t.scans < 255) ++t.scans;
         t.updated_last_scan = false;

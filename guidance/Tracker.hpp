@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "common/Span.hpp"
+#include "guidance/CameraModel.hpp"
 #include "guidance/Frames.hpp"
 #include "guidance/Params.hpp"
 #include "guidance/TargetPositioning.hpp"
@@ -63,8 +64,13 @@ public:
     Tracker(const TrackerParams& p, const CameraParams& cam, float t_r_s) noexcept;
 
     void reset() noexcept;
-    // One detection scan (a processed frame, with or without detections) at veh.time_us.
-    void step(const VehicleState& veh, common::Span<const CameraMeasurement> meas) noexcept;
+    // One detection scan (a processed frame, with or without detections) at veh.time_us, of
+    // `view` (a window: tracks predicted outside it sit the scan out).
+    void step(const VehicleState& veh, common::Span<const CameraMeasurement> meas,
+              const ViewWindow& view = ViewWindow{}) noexcept;
+    // Where a track is predicted in the image at veh's time, frame fractions; false when behind
+    // the camera.
+    bool imagePosition(const Track& t, const VehicleState& veh, float& u, float& v) const noexcept;
 
     // Nearest confirmed track the detector still sees (a coasting one only when none is),
     // predicted to the vehicle's time; invalid when none.
@@ -99,6 +105,7 @@ private:
     TrackerParams m_p;
     Mat3f m_rCamToBody;
     Vec3f m_camOffsetBody;
+    CameraModel m_cam;
     float m_tR_us;
     Track m_tracks[kTrackCapacity];
     uint16_t m_nextId = 1;

@@ -88,10 +88,12 @@ void GncTask::run(const Tick&) noexcept {
     applyParams();
     const uint64_t now = m_clock.nowUs();
     const guidance::VehicleState veh = vehicleNow(now);
-    if (m_links.detections.take(m_frame)) {
+    while (m_links.detections.take(m_frame)) {  // every frame since the last tick, in order
         m_pipeline.onFrame(veh, common::Span<const guidance::BoxDetection>(m_frame.boxes, m_frame.count),
-                            m_frame.capture_us);
+                            guidance::FrameInfo{m_frame.capture_us, m_frame.rx_us, m_frame.view});
     }
+    const guidance::Pipeline::LookPoint look = m_pipeline.lookPoint(veh);
+    m_links.window = WindowHint{m_pipeline.windowsEnabled(), look.valid, look.u, look.v, look.side, now};
     const guidance::AutopilotState ap = autopilotNow(veh);
     const guidance::ModeOutput out = m_pipeline.onTick(ap, veh, takeModeResult());
     if (out.stream) {

@@ -4,6 +4,7 @@
 
 #include "firmware/Runnable.hpp"
 #include "firmware/detect/Detections.hpp"
+#include "firmware/detect/WindowSchedule.hpp"
 #include "firmware/link/Outbox.hpp"
 #include "guidance/Pipeline.hpp"
 #include "hal/Clock.hpp"
@@ -25,6 +26,7 @@ public:
         mavlink_gen::services::CommandClient& commands;
         Outbox& outbox;
         DetectionBuffer& detections;
+        WindowHint& window;  // where the detector should look next, written every tick
         const guidance::Params& params;         // the live values the parameter server edits
         const mavlink_gen::services::ParamServer& param_server;  // changeCount() counts accepted sets
     };

@@ -59,12 +59,34 @@ common::Status Int8DetectTask::init(common::ConstByteSpan model_blob, common::By
     return common::Status::kOk;
 }
 
+vision::Roi Int8DetectTask::chooseRegion() noexcept {
+    if (m_frame.width_px != m_scheduledW || m_frame.height_px != m_scheduledH) {
+        const vision::Shape& in = m_engine.inputInfo().shape;
+        m_windows.configure(m_frame.width_px, m_frame.height_px, in.w, in.h);
+        m_scheduledW = m_frame.width_px;
+        m_scheduledH = m_frame.height_px;
+    }
+    return m_windows.next(m_hint, m_clock.nowUs());
+}
+
+// A box within two pixels of a window edge that is not also the frame's edge.
+bool Int8DetectTask::cutByWindow(const vision::PixelBox& b) const noexcept {
+    if (m_roi.width_px == 0 || m_roi.height_px == 0) return false;
+    constexpr float kMarginPx = 2.0f;
+    const float x0 = static_cast<float>(m_roi.x_px), y0 = static_cast<float>(m_roi.y_px);
+    const float x1 = x0 + static_cast<float>(m_roi.width_px), y1 = y0 + static_cast<float>(m_roi.height_px);
+    return (m_roi.x_px > 0 && b.xmin_px <= x0 + kMarginPx) || (m_roi.y_px > 0 && b.ymin_px <= y0 + kMarginPx) ||
+           (m_roi.x_px + m_roi.width_px < m_frameWidth && b.xmax_px >= x1 - kMarginPx) ||
+           (m_roi.y_px + m_roi.height_px < m_frameHeight && b.ymax_px >= y1 - kMarginPx);
+}
+
 void Int8DetectTask::begin() noexcept {
     followGuidanceThreshold();
     const vision::ImageView view{m_frame.data, m_frame.width_px, m_frame.height_px, m_frame.stride_bytes,
                                  layoutOf(m_frame.format)};
+    const vision::Roi roi = chooseRegion();
     m_camera.setConsumerBusy(true);
-    const common::Status s = m_pre.run(view, vision::Roi{}, m_engine.input());
+    const common::Status s = m_pre.run(view, roi, m_engine.input());
     m_camera.setConsumerBusy(false);  // the input tensor holds the frame now
     if (s != common::Status::kOk) {
         if (m_preprocessErrors++ == 0) logLine(Severity::kError, "detect: frame %ux%u refused by preprocessing",
@@ -75,6 +97,7 @@ void Int8DetectTask::begin() noexcept {
     m_frameHeight = m_frame.height_px;
     m_sequence = m_frame.sequence;
     m_captureUs = m_frame.timestamp_us;
+    m_roi = roi;
     m_running = true;
     if (m_accel != nullptr) {
         const vision::TensorInfo& in = m_engine.inputInfo();
@@ -156,14 +179,25 @@ void Int8DetectTask::publish(const int8_t* boxes, const int8_t* scores) noexcept
     f.rx_us = m_clock.nowUs();
     f.capture_us = m_captureUs;
     const float w = static_cast<float>(m_frameWidth), h = static_cast<float>(m_frameHeight);
+    if (m_roi.width_px != 0 && m_roi.height_px != 0) {
+        f.view.u0 = static_cast<float>(m_roi.x_px) / w;
+        f.view.v0 = static_cast<float>(m_roi.y_px) / h;
+        f.view.u1 = static_cast<float>(m_roi.x_px + m_roi.width_px) / w;
+        f.view.v1 = static_cast<float>(m_roi.y_px + m_roi.height_px) / h;
+    }
     for (const vision::Detection& d : m_dets) {
         const uint8_t cls = guidanceClassOf(m_model, d.classId);
         if (cls == kNotATarget || f.count >= kMaxBoxesPerFrame) continue;
         const vision::PixelBox b = m_pre.toFrame(d.box);
+        if (cutByWindow(b)) {
+            ++m_windowEdgeDrops;
+            continue;
+        }
         f.boxes[f.count++] = {cls, d.score, b.xmin_px / w, b.ymin_px / h, b.xmax_px / w, b.ymax_px / h};
     }
     m_lastCount = static_cast<uint32_t>(f.count);
     m_lastResultSequence = f.sequence;
+    m_lastPublished = f;
     m_out.publish(f);
 }
 

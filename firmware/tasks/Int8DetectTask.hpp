@@ -6,6 +6,7 @@
 #include "common/FixedVector.hpp"
 #include "firmware/Runnable.hpp"
 #include "firmware/detect/Detections.hpp"
+#include "firmware/detect/WindowSchedule.hpp"
 #include "firmware/tasks/CameraTask.hpp"
 #include "hal/Clock.hpp"
 #include "hal/InferenceDevice.hpp"
@@ -46,6 +47,12 @@ public:
     // kMinScoreFloor), so the boxes the operator asked for reach guidance; above it, the boxes
     // in between still reach logs and metrics. nullptr: the floor stays where it was set.
     void followConfidenceMin(const float* confidence_min) noexcept { m_confidenceMin = confidence_min; }
+    // Guidance's prediction of where its target will be (nullptr: every frame whole).
+    void setWindowHint(const WindowHint* hint) noexcept { m_hint = hint; }
+    const WindowSchedule& windows() const noexcept { return m_windows; }
+    // Boxes a window cut (touching one of its edges inside the frame): their size is not the
+    // target's, and the next whole frame or window sees them whole.
+    uint32_t windowEdgeDrops() const noexcept { return m_windowEdgeDrops; }
     static constexpr float kDefaultScoreFloor = 0.5f;
     static constexpr float kMinScoreFloor = 0.05f;  // lower only floods NMS with background
     float scoreThreshold() const noexcept { return m_scoreThreshold; }
@@ -62,10 +69,14 @@ public:
     // camera may have taken newer frames while the engine worked on that one.
     uint32_t lastResultSequence() const noexcept { return m_lastResultSequence; }
     uint32_t preprocessErrors() const noexcept { return m_preprocessErrors; }
+    // The last frame published to guidance (boxes in frame fractions, the region it ran on).
+    const DetectionFrame& lastPublished() const noexcept { return m_lastPublished; }
 
 private:
     void begin() noexcept;
     void followGuidanceThreshold() noexcept;
+    vision::Roi chooseRegion() noexcept;
+    bool cutByWindow(const vision::PixelBox& b) const noexcept;
     void finish() noexcept;
     void publish(const int8_t* boxes, const int8_t* scores) noexcept;
     bool pollAccelerator() noexcept;  // true while the accelerator still has the frame
@@ -86,6 +97,12 @@ private:
     uint32_t m_frameWidth = 0, m_frameHeight = 0, m_sequence = 0;
     uint64_t m_captureUs = 0;
     const float* m_confidenceMin = nullptr;
+    const WindowHint* m_hint = nullptr;
+    WindowSchedule m_windows;
+    uint32_t m_scheduledW = 0, m_scheduledH = 0;
+    vision::Roi m_roi;  // the processed frame's region (zero size: the whole frame)
+    uint32_t m_windowEdgeDrops = 0;
+    DetectionFrame m_lastPublished;
     float m_scoreThreshold = kDefaultScoreFloor;  // the processed frame's capture time: guidance places its boxes then
     hal::InferenceDevice* m_accel = nullptr;
     bool m_onAccel = false;

@@ -148,3 +148,39 @@ TEST(DetectTiming, APublishedFrameCarriesItsImagesCaptureTime) {
     CHECK(first.rx_us > first.capture_us);
     CHECK(second.rx_us > second.capture_us);
 }
+
+TEST(DetectTiming, AHintedTargetIsLookedAtThroughAFullResolutionWindow) {
+    // GIVEN guidance expecting a small target right of centre in the 640x480 frames
+    auto slot = std::make_unique<Slot>();
+    fw::WindowHint hint;
+    hint.valid = true;
+    hint.u = 0.8f;
+    hint.v = 0.5f;
+    hint.side = 0.01f;
+    slot->detect->setWindowHint(&hint);
+    // WHEN three frames are processed
+    fw::DetectionFrame f[3];
+    for (fw::DetectionFrame& x : f) {
+        hint.time_us = slot->clock.nowUs();
+        x = slot->oneFrame();
+    }
+    // THEN the first is the whole frame and the next two the model-sized window around the
+    // target, clamped to the frame: its right half, rows 120-360
+    CHECK(f[0].view.whole());
+    for (int i = 1; i < 3; ++i) {
+        DOUBLES_EQUAL(0.5, f[i].view.u0, 1e-6);
+        DOUBLES_EQUAL(1.0, f[i].view.u1, 1e-6);
+        DOUBLES_EQUAL(0.25, f[i].view.v0, 1e-6);
+        DOUBLES_EQUAL(0.75, f[i].view.v1, 1e-6);
+        // and every box it kept lies inside the window, clear of its edges inside the frame
+        // (a box the window cut is dropped: its size is not the target's)
+        CHECK(f[i].count > 0);
+        for (size_t b = 0; b < f[i].count; ++b) {
+            CHECK(f[i].boxes[b].x_min * 640.0f > 322.0f);
+            CHECK(f[i].boxes[b].y_min * 480.0f > 122.0f && f[i].boxes[b].y_max * 480.0f < 358.0f);
+        }
+    }
+    CHECK(slot->detect->windowEdgeDrops() > 0);
+    LONGS_EQUAL(2, slot->detect->windows().targetWindows());
+    LONGS_EQUAL(1, slot->detect->windows().wholeFrames());
+}

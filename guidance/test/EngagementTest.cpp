@@ -345,8 +345,9 @@ float yawingBearingErrorDeg(bool give_capture_time) {
         const uint64_t capture_us = now_us - kLatencyUs;
         const Vec3f p_cam = test::nedToCamera(target, vehicleAtTime(capture_us), p.camera);
         const BoxDetection b = test::renderBox(cam, p_cam, 0.35f, 0.1f);
-        pipe.onFrame(vehicleAtTime(now_us), common::Span<const BoxDetection>(&b, 1),
-                     give_capture_time ? capture_us : 0u);
+        FrameInfo info;
+        info.capture_us = give_capture_time ? capture_us : 0u;
+        pipe.onFrame(vehicleAtTime(now_us), common::Span<const BoxDetection>(&b, 1), info);
     }
     const VehicleState veh = vehicleAtTime(40 * kScanUs);
     const TargetState s = pipe.tracker().primary(veh);
@@ -380,10 +381,39 @@ TEST(Engagement, FramesOlderThanTheHistoryOrFromTheFutureAreCounted) {
     for (uint64_t k = 20; k < 40; ++k) pipe.onFrame(vehicleAt(k * kScanUs), common::Span<const BoxDetection>());
     CHECK_EQUAL(0u, pipe.framesOlderThanHistory());
     // WHEN one frame was taken 1 s before the oldest state and one is stamped after now
-    pipe.onFrame(vehicleAt(40 * kScanUs), common::Span<const BoxDetection>(), 1 * kScanUs);
-    pipe.onFrame(vehicleAt(41 * kScanUs), common::Span<const BoxDetection>(), 50 * kScanUs);
+    FrameInfo old_frame, future_frame;
+    old_frame.capture_us = 1 * kScanUs;
+    future_frame.capture_us = 50 * kScanUs;
+    pipe.onFrame(vehicleAt(40 * kScanUs), common::Span<const BoxDetection>(), old_frame);
+    pipe.onFrame(vehicleAt(41 * kScanUs), common::Span<const BoxDetection>(), future_frame);
     // THEN each is counted, and both still ran as scans
     CHECK_EQUAL(1u, pipe.framesOlderThanHistory());
     CHECK_EQUAL(1u, pipe.framesFromTheFuture());
     CHECK_EQUAL(22u, pipe.framesSeen());
+}
+
+TEST(Engagement, TheDetectorIsToldWhereTheTargetWillBeInTheImage) {
+    // GIVEN a pipeline that confirmed a quad 20 m ahead and 4 m to the right, level
+    Params p;
+    Pipeline pipe(p);
+    const CameraModel cam(p.camera);
+    const Vec3f target(20.0f, 4.0f, -20.0f);
+    for (uint64_t k = 20; k < 26; ++k) {
+        const VehicleState veh = vehicleAt(k * kScanUs);
+        const BoxDetection b = test::renderBox(cam, test::nedToCamera(target, veh, p.camera), 0.35f, 0.098f);
+        pipe.onFrame(veh, common::Span<const BoxDetection>(&b, 1));
+    }
+    // WHEN guidance predicts where to look
+    const VehicleState veh = vehicleAt(26 * kScanUs);
+    const Pipeline::LookPoint look = pipe.lookPoint(veh);
+    // THEN it is where the camera sees the target, with the box width its class and range give
+    const Vec2f px = cam.project(test::nedToCamera(target, veh, p.camera));
+    CHECK(look.valid);
+    DOUBLES_EQUAL(px.x() / cam.width(), look.u, 0.01);
+    DOUBLES_EQUAL(px.y() / cam.height(), look.v, 0.01);
+    DOUBLES_EQUAL(0.35f * cam.fx() / target.head<2>().norm() / cam.width(), look.side, 0.003);
+    CHECK(pipe.windowsEnabled());
+    // AND with nothing tracked there is nowhere to look
+    Pipeline empty(p);
+    CHECK_FALSE(empty.lookPoint(veh).valid);
 }

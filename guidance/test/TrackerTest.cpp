@@ -259,3 +259,36 @@ TEST(Tracker, CapacityIsFixedAndCounted) {
     scan(trk, veh, m, 6);
     LONGS_EQUAL(2, trk.rejectedFull());
 }
+
+TEST(Tracker, AWindowScanThatDidNotLookAtATrackNeitherConfirmsNorCountsAgainstIt) {
+    // GIVEN a candidate track on the left of the image (a target 8 m ahead, 3 m left)
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f pt(8.0f, -3.0f, -20.0f);
+    const CameraMeasurement none[1] = {};
+    VehicleState veh = vehicleAt(0);
+    CameraMeasurement m = measure(cam, cp, pt, veh, 0.0f, nullptr);
+    scan(trk, veh, &m, 1);
+    float u = 0.0f, v = 0.0f;
+    CHECK(trk.imagePosition(trk.track(0), veh, u, v));
+    CHECK(u < 0.4f);
+    // WHEN five scans of a full-resolution window over the right half find nothing
+    ViewWindow right;
+    right.u0 = 0.5f;
+    right.v0 = 0.25f;
+    right.v1 = 0.75f;
+    for (uint64_t k = 1; k <= 5; ++k) trk.step(vehicleAt(k * kScanUs), common::Span<const CameraMeasurement>(none, 0), right);
+    // THEN the candidate is still there with its one hit, as if those scans had not happened
+    CHECK(trk.track(0).status == TrackStatus::kTentative);
+    LONGS_EQUAL(1, trk.track(0).history);
+    LONGS_EQUAL(1, trk.track(0).scans);
+    // AND a window over it that misses it counts as a miss (three of them end the candidate)
+    ViewWindow left;
+    left.u1 = 0.5f;
+    left.v0 = 0.25f;
+    left.v1 = 0.75f;
+    for (uint64_t k = 6; k <= 8; ++k) trk.step(vehicleAt(k * kScanUs), common::Span<const CameraMeasurement>(none, 0), left);
+    CHECK(trk.track(0).status == TrackStatus::kFree);
+    LONGS_EQUAL(1, trk.deleted());
+}

@@ -33,6 +33,7 @@ struct OnboardDetections {
         float x0_px, y0_px, x1_px, y1_px, score;
     };
     std::vector<Box> boxes;
+    Box view{0.0f, 0.0f, 640.0f, 480.0f, 0.0f};  // the region it ran on (a window, or the frame)
 };
 
 // The firmware the vehicle talks to: the App in this process on a stepped clock (lockstep), or

@@ -15,7 +15,6 @@
 #include "hal/sim/FrameRing.hpp"
 #include "hal/sim/SimCamera.hpp"
 #include "sim/scenario/FirmwareSide.hpp"
-#include "vision/SsdDecoder.hpp"
 
 namespace sim::scenario {
 namespace {
@@ -46,8 +45,9 @@ public:
         // The class table is the onboard default: the simulated quadcopters' rotor-tip span
         // wide and 0.28 span tall, tilting about 15 degrees (guidance/Params.hpp). A --params
         // file loaded before init() overrides any row of it, as it does on board.
-        // The oracle's 50 ms, plus on average half a 20 Hz guidance tick waiting for a frame.
-        cfg.guidance.tracker.latency_s = 0.075f;
+        // The oracle's 50 ms from capture to the datagram (its frames carry no capture time;
+        // guidance counts back from their arrival).
+        cfg.guidance.tracker.latency_s = 0.05f;
         hal::Camera* camera = &m_camera;
         if (o.vision) {
             // In lockstep the engine finishes a frame within a minor frame or two of its capture.
@@ -89,8 +89,7 @@ public:
         if (m_app->init() != common::Status::kOk) return false;
         if (!m_opt.vision) return true;
         return m_writer.init(common::ByteSpan(m_ring.data(), m_ring.size()), kRingSlots, kRingPayload) ==
-                   common::Status::kOk &&
-               m_decoder.init(m_app->detect().model(), vision::DecoderConfig{}) == common::Status::kOk;
+               common::Status::kOk;
     }
 
     void toFirmware(const uint8_t* b, size_t n) override {
@@ -111,25 +110,21 @@ public:
     void cameraFrame(const hal::sim::Image& image, uint64_t t_us) override {
         if (m_opt.vision) (void)m_writer.publish(image, t_us);
     }
-    // The boxes the App's int8 detector published for its last frame, decoded again from the
-    // engine's heads with the same decoder settings (the App keeps no copy of its output). In
-    // lockstep every engine step runs a whole inference, so the heads are those of the last
-    // published result even when the detector has begun the next frame.
+    // The boxes the App's int8 detector published for its last frame, exactly as guidance got
+    // them (birds and boxes a window cut left out), and the region of the frame it ran on.
     bool takeOnboardDetections(OnboardDetections& out) override {
         if (!m_opt.vision || m_app->detect().inferences() == m_inferencesSeen) return false;
         m_inferencesSeen = m_app->detect().inferences();
-        const fw::Int8DetectTask& task = m_app->detect();
-        const vision::Model& model = task.model();
-        m_dets.clear();
-        m_decoder.decode(task.engine().tensorData(model.boxTensor), task.engine().tensorData(model.scoreTensor), m_dets);
+        const fw::DetectionFrame& f = m_app->detect().lastPublished();
         // The frame it ran on, as the detector recorded it: the camera's newest frame is another
         // one whenever the camera took a frame after that inference began.
-        out.frame_sequence = task.lastResultSequence();
+        out.frame_sequence = f.sequence;
+        constexpr float kW = 640.0f, kH = 480.0f;
+        out.view = {f.view.u0 * kW, f.view.v0 * kH, f.view.u1 * kW, f.view.v1 * kH, 0.0f};
         out.boxes.clear();
-        for (const vision::Detection& d : m_dets) {
-            if (d.classId >= vision::kMaxClasses || std::strncmp(model.classes[d.classId].name, "bird", vision::kClassNameBytes) == 0) continue;
-            if (out.boxes.size() >= fw::kMaxBoxesPerFrame) break;
-            out.boxes.push_back({d.box.xmin * 640.0f, d.box.ymin * 480.0f, d.box.xmax * 640.0f, d.box.ymax * 480.0f, d.score});
+        for (size_t i = 0; i < f.count; ++i) {
+            const guidance::BoxDetection& b = f.boxes[i];
+            out.boxes.push_back({b.x_min * kW, b.y_min * kH, b.x_max * kW, b.y_max * kH, b.confidence});
         }
         return true;
     }
@@ -174,8 +169,6 @@ private:
     hal::sim::FrameRingWriter m_writer;
     std::unique_ptr<hal::sim::MemoryRingSource> m_ringSource;
     std::unique_ptr<hal::sim::SimCamera> m_simCamera;
-    vision::SsdDecoder m_decoder;
-    common::FixedVector<vision::Detection, vision::kMaxDetections> m_dets;
     uint32_t m_inferencesSeen = 0;
     std::unique_ptr<fw::App> m_app;
 };

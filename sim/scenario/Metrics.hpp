@@ -17,7 +17,7 @@ struct VisionStats {
     uint32_t frames = 0;              // camera frames the firmware's detector finished
     uint32_t frames_with_truth = 0;   // ... with an enemy in view within the detector's range
     uint32_t frames_matched = 0;      // ... of those, where one of its boxes matched an enemy (IoU >= 0.3)
-    uint32_t frames_false_alarm = 0;  // frames with no enemy in view where it reported boxes
+    uint32_t frames_false_alarm = 0;  // frames with a box on no enemy
     uint32_t boxes = 0;               // boxes it reported (birds excluded, as the firmware does)
     uint32_t boxes_matched = 0;
     double mean_matched_iou = -1;

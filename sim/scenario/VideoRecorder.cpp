@@ -32,6 +32,13 @@ void VideoRecorder::frame(const world::CameraPose& pose, const world::World& wor
         cv::putText(m_bgr, label, r.tl() + cv::Point(0, -4), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(40, 220, 40), 1);
     }
     if (onboard != nullptr) {
+        const OnboardDetections::Box& v = onboard->view;
+        if (v.x0_px > 0.0f || v.y0_px > 0.0f || v.x1_px < 640.0f || v.y1_px < 480.0f) {
+            // The full-resolution window the detector last looked through.
+            cv::rectangle(m_bgr, cv::Rect(cv::Point(static_cast<int>(v.x0_px * sx), static_cast<int>(v.y0_px * sy)),
+                                          cv::Point(static_cast<int>(v.x1_px * sx) - 1, static_cast<int>(v.y1_px * sy) - 1)),
+                          cv::Scalar(160, 160, 160), 1);
+        }
         for (const OnboardDetections::Box& b : onboard->boxes) {
             const cv::Rect r(cv::Point(static_cast<int>(b.x0_px * sx), static_cast<int>(b.y0_px * sy)),
                              cv::Point(static_cast<int>(b.x1_px * sx), static_cast<int>(b.y1_px * sy)));

@@ -29,9 +29,14 @@ void VisionScore::onDetections(const OnboardDetections& d) {
     }
     ++m_stats.frames;
     bool any_truth = false, frame_matched = false;
+    // Only enemies inside the region the detector ran on (a window shows part of the frame).
+    const auto& v = d.view;
     for (const TruthBox& t : it->second) {
-        if (t.visible && t.range_m <= m_maxRange_m) any_truth = true;
+        const float cx = 0.5f * (t.x0_px + t.x1_px), cy = 0.5f * (t.y0_px + t.y1_px);
+        const bool in_view = cx >= v.x0_px && cx <= v.x1_px && cy >= v.y0_px && cy <= v.y1_px;
+        if (t.visible && t.range_m <= m_maxRange_m && in_view) any_truth = true;
     }
+    bool any_false = false;
     for (const OnboardDetections::Box& b : d.boxes) {
         ++m_stats.boxes;
         float best = 0.0f;
@@ -42,11 +47,14 @@ void VisionScore::onDetections(const OnboardDetections& d) {
             ++m_stats.boxes_matched;
             m_iouSum += best;
             frame_matched = true;
+        } else {
+            any_false = true;
         }
     }
     if (any_truth) ++m_stats.frames_with_truth;
     if (any_truth && frame_matched) ++m_stats.frames_matched;
-    if (!any_truth && !d.boxes.empty()) ++m_stats.frames_false_alarm;
+    // A box on an enemy beyond the scored range is no false alarm; one on nothing is.
+    if (any_false) ++m_stats.frames_false_alarm;
     m_stats.mean_matched_iou = m_stats.boxes_matched > 0 ? m_iouSum / m_stats.boxes_matched : -1.0;
 }
 

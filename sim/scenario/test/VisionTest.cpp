@@ -101,6 +101,31 @@ TEST(CameraFeed, RendersAVgaYuyvFrame) {
 
 TEST_GROUP(VisionScore){};
 
+TEST(VisionScore, OnlyEnemiesInsideTheWindowAreLookedForAndAFarHitIsNoFalseAlarm) {
+    // GIVEN a frame with an enemy at 10 m on the left and one at 60 m (past the scored 40 m) on
+    // the right
+    VisionScore score(40.0);
+    TruthBox near_left, far_right;
+    near_left.visible = far_right.visible = true;
+    near_left.range_m = 10;
+    near_left.x0_px = 100, near_left.y0_px = 200, near_left.x1_px = 140, near_left.y1_px = 215;
+    far_right.range_m = 60;
+    far_right.x0_px = 500, far_right.y0_px = 238, far_right.x1_px = 504, far_right.y1_px = 240;
+    score.onCameraFrame(1, {near_left, far_right});
+    // WHEN the detector ran on a window over the right half and boxed the far enemy
+    OnboardDetections d;
+    d.frame_sequence = 1;
+    d.view = {320, 120, 640, 360, 0.0f};
+    d.boxes = {{500, 238, 504, 240, 0.7f}};
+    score.onDetections(d);
+    // THEN the near enemy outside the window was not looked for, and the far hit is no false alarm
+    const VisionStats& s = score.stats();
+    LONGS_EQUAL(1, s.frames);
+    LONGS_EQUAL(0, s.frames_with_truth);
+    LONGS_EQUAL(0, s.frames_false_alarm);
+    LONGS_EQUAL(1, s.boxes_matched);
+}
+
 TEST(VisionScore, BoxesAreMatchedToTheTruthOfTheFrameTheyCameFrom) {
     // GIVEN two frames: the first with an enemy at (100,100)-(140,120), the second empty
     VisionScore score(40.0);
@@ -119,12 +144,12 @@ TEST(VisionScore, BoxesAreMatchedToTheTruthOfTheFrameTheyCameFrom) {
     d2.frame_sequence = 2;
     d2.boxes = {{102, 101, 141, 121, 0.9f}};
     score.onDetections(d2);
-    // THEN frame 1 is matched (one of two boxes), frame 2 is a false alarm
+    // THEN frame 1 is matched (one of two boxes); both frames carry a box on nothing
     const VisionStats& s = score.stats();
     LONGS_EQUAL(2, s.frames);
     LONGS_EQUAL(1, s.frames_with_truth);
     LONGS_EQUAL(1, s.frames_matched);
-    LONGS_EQUAL(1, s.frames_false_alarm);
+    LONGS_EQUAL(2, s.frames_false_alarm);
     LONGS_EQUAL(3, s.boxes);
     LONGS_EQUAL(1, s.boxes_matched);
     CHECK(s.mean_matched_iou > 0.8);

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+// Where the detector looks: search windows that cover the frame centre first, a window on the
+// tracked target two frames in three, whole frames for near targets and small cameras.
+#include <set>
+#include <utility>
+
+#include "firmware/detect/WindowSchedule.hpp"
+// CppUTest last: its leak-detector macros must not see the standard headers.
+#include "CppUTest/TestHarness.h"
+
+namespace {
+
+bool isWhole(const vision::Roi& r) { return r.width_px == 0 && r.height_px == 0; }
+
+fw::WindowSchedule vgaSchedule() {
+    fw::WindowSchedule s;
+    s.configure(640, 480, 320, 240);
+    return s;
+}
+
+}  // namespace
+
+TEST_GROUP(WindowSchedule){};
+
+TEST(WindowSchedule, WithNothingTrackedEveryOtherFrameSearchesAWindowCentreFirst) {
+    fw::WindowSchedule s = vgaSchedule();
+    const fw::WindowHint none;  // enabled, no target
+    std::set<std::pair<uint32_t, uint32_t>> origins;
+    bool covered[480][640] = {};
+    for (int k = 0; k < 18; ++k) {
+        const vision::Roi r = s.next(&none, 1000);
+        // THEN the whole frame and a search window alternate
+        CHECK_EQUAL(k % 2 == 0, isWhole(r));
+        if (isWhole(r)) continue;
+        if (k == 1) {  // the first search window is the centre one
+            CHECK_EQUAL(160u, r.x_px);
+            CHECK_EQUAL(120u, r.y_px);
+        }
+        CHECK_EQUAL(320u, r.width_px);
+        CHECK_EQUAL(240u, r.height_px);
+        CHECK(r.x_px + r.width_px <= 640u && r.y_px + r.height_px <= 480u);
+        CHECK_EQUAL(0u, r.x_px % 2u);
+        origins.insert({r.x_px, r.y_px});
+        for (uint32_t y = r.y_px; y < r.y_px + r.height_px; ++y)
+            for (uint32_t x = r.x_px; x < r.x_px + r.width_px; ++x) covered[y][x] = true;
+    }
+    // AND nine distinct, overlapping windows cover every pixel of the frame
+    CHECK_EQUAL(9u, origins.size());
+    int uncovered = 0;
+    for (const auto& row : covered)
+        for (bool c : row) uncovered += c ? 0 : 1;
+    CHECK_EQUAL(0, uncovered);
+    CHECK_EQUAL(9u, s.wholeFrames());
+    CHECK_EQUAL(9u, s.searchWindows());
+}
+
+TEST(WindowSchedule, ASmallTrackedTargetGetsAWindowTwoFramesInThree) {
+    fw::WindowSchedule s = vgaSchedule();
+    // GIVEN a far target predicted near the right edge, 8 px wide at full resolution
+    fw::WindowHint h;
+    h.valid = true;
+    h.u = 0.95f;
+    h.v = 0.5f;
+    h.side = 8.0f / 640.0f;
+    h.time_us = 1000;
+    int windows = 0;
+    for (int k = 0; k < 9; ++k) {
+        const vision::Roi r = s.next(&h, 2000);
+        if (isWhole(r)) continue;
+        ++windows;
+        // THEN the window holds it, clamped inside the frame
+        CHECK_EQUAL(320u, r.x_px);
+        CHECK_EQUAL(120u, r.y_px);
+    }
+    CHECK_EQUAL(6, windows);
+    CHECK_EQUAL(6u, s.targetWindows());
+    // AND a prediction older than 0.3 s is not followed: the search resumes
+    const vision::Roi stale = s.next(&h, 1000 + fw::WindowSchedule::kHintMaxAgeUs + 1);
+    const vision::Roi stale2 = s.next(&h, 1000 + fw::WindowSchedule::kHintMaxAgeUs + 2);
+    CHECK_EQUAL(6u, s.targetWindows());
+    CHECK(isWhole(stale) || isWhole(stale2));
+}
+
+TEST(WindowSchedule, NearTargetsSmallCamerasAndTheSwitchKeepTheWholeFrame) {
+    // GIVEN a target 150 px wide (the whole-frame view shows it at 75 px)
+    fw::WindowSchedule s = vgaSchedule();
+    fw::WindowHint h;
+    h.valid = true;
+    h.u = h.v = 0.5f;
+    h.side = 150.0f / 640.0f;
+    for (int k = 0; k < 6; ++k) CHECK(isWhole(s.next(&h, 0)));
+    // AND a camera no bigger than 1.5 times the model input, and DET_WINDOWS off
+    fw::WindowSchedule small;
+    small.configure(400, 300, 320, 240);
+    fw::WindowHint none;
+    fw::WindowHint off;
+    off.enabled = false;
+    fw::WindowSchedule vga = vgaSchedule();
+    for (int k = 0; k < 6; ++k) {
+        CHECK(isWhole(small.next(&none, 0)));
+        CHECK(isWhole(vga.next(&off, 0)));
+        CHECK(isWhole(vga.next(nullptr, 0)));
+    }
+}
