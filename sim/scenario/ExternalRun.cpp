@@ -91,7 +91,8 @@ bool ExternalSession::step(uint64_t now_us) {
 void ExternalSession::camera(double t) {
     m_lastTruth = m_truth.compute(m_pose, t, m_active);
     ++m_cameraSeq;
-    if (m_feed) m_links.frames(m_feed->render(m_pose, m_world, t), m_t_us);
+    world::activeWorld(m_world, m_active, m_seen);  // gone and caught enemies are not drawn
+    if (m_feed) m_links.frames(m_feed->render(m_pose, m_seen, t), m_t_us);
     else m_oracle.onFrame(m_t_us, m_cameraSeq, m_lastTruth);
 }
 

@@ -57,6 +57,7 @@ private:
     ExternalLinks m_links;
     ExternalVehicle m_vehicle;
     world::World m_world;
+    world::World m_seen;  // m_world as the camera shows it now (active enemies only)
     render::CameraModel m_cam;
     GroundTruth m_truth;
     OracleDetector m_oracle;

@@ -77,6 +77,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     // The world and the vehicle.
     world::World world = buildWorld(sc);
     std::vector<bool> active(world.enemies.size(), false);
+    world::World seen;  // what the camera shows this frame
     std::vector<bool> caught(world.enemies.size(), false);
     Px4VehicleConfig vcfg;
     vcfg.cruise_speed_mps = sc.cruise_speed_mps;
@@ -171,15 +172,16 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             next_camera_us += kCameraPeriodUs;
             last_truth = truth.compute(pose, t, active);
             ++camera_seq;
+            world::activeWorld(world, active, seen);  // gone and caught enemies are not drawn
             if (vision) {
                 // The ring numbers its frames from 1 as camera_seq does: the score pairs them.
-                firmware->cameraFrame(feed->render(pose, world, t), t_us);
+                firmware->cameraFrame(feed->render(pose, seen, t), t_us);
                 vision_score.onCameraFrame(camera_seq, last_truth);
             } else {
                 oracle.onFrame(t_us, camera_seq, last_truth);
             }
             if (video && video->due(t)) {
-                video->frame(pose, world, t, last_truth, firmware->view(), vehicle, vision ? &onboard : nullptr);
+                video->frame(pose, seen, t, last_truth, firmware->view(), vehicle, vision ? &onboard : nullptr);
             }
         }
         fw::DetectionFrame f;

@@ -28,3 +28,15 @@ void World::addBirds(uint32_t seed, int count, const Eigen::Vector3f& centre_ned
 }
 
 }  // namespace sim::world
+
+namespace sim::world {
+
+void activeWorld(const World& world, const std::vector<bool>& active, World& out) {
+    out.enemies.clear();
+    for (size_t i = 0; i < world.enemies.size(); ++i) {
+        if (i < active.size() && active[i]) out.enemies.push_back(world.enemies[i]);
+    }
+    out.birds = world.birds;
+}
+
+}  // namespace sim::world

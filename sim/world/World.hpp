@@ -20,4 +20,8 @@ struct World {
     void addBirds(uint32_t seed, int count, const Eigen::Vector3f& centre_ned, float radius_m);
 };
 
+// The world as the camera sees it now: the enemies whose flag in `active` is set (not yet
+// arrived, gone or caught ones are left out), every bird. `out` is reused between frames.
+void activeWorld(const World& world, const std::vector<bool>& active, World& out);
+
 }  // namespace sim::world

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <cmath>
+#include <vector>
 
 #include "sim/world/Bird.hpp"
 #include "sim/world/Frames.hpp"
@@ -96,4 +97,22 @@ TEST(Bird, AddBirdsIsRepeatable) {
     w2.addBirds(42, 5, Vector3f::Zero(), 100.0f);
     LONGS_EQUAL(5, w1.birds.size());
     for (size_t i = 0; i < 5; ++i) CHECK(w1.birds[i].state(4.0).p_ned == w2.birds[i].state(4.0).p_ned);
+}
+
+TEST_GROUP(World) {};
+
+TEST(World, TheCameraSeesOnlyTheActiveEnemiesAndEveryBird) {
+    // GIVEN two enemies, the first gone (past its end or caught), and a flock of three
+    sim::world::World w;
+    w.enemies.emplace_back(sim::world::SizeClass::kSmall, sim::world::Trajectory::hover(Vector3f(10, 0, -20)));
+    w.enemies.emplace_back(sim::world::SizeClass::kLarge, sim::world::Trajectory::hover(Vector3f(30, 5, -20)));
+    w.addBirds(7, 3, Vector3f::Zero(), 50.0f);
+    // WHEN the world the camera renders is taken, into a reused scratch world
+    sim::world::World seen;
+    seen.enemies = w.enemies;  // stale content from an earlier frame
+    sim::world::activeWorld(w, std::vector<bool>{false, true}, seen);
+    // THEN only the active enemy is in it, with every bird
+    LONGS_EQUAL(1, seen.enemies.size());
+    CHECK(seen.enemies[0].sizeClass() == sim::world::SizeClass::kLarge);
+    LONGS_EQUAL(3, seen.birds.size());
 }
