@@ -119,9 +119,10 @@ struct ModeParams {
 struct Params {
     Profile profile = Profile::kCorrected;
     bool has_net = false;
-    // The detector looks at guidance's target through a full-resolution window two frames in
-    // three, and searches windows when nothing is tracked (firmware/detect/WindowSchedule).
-    bool detect_windows = true;
+    // Full-resolution windows for the detector (firmware/detect/WindowSchedule): 0 none, 1 on
+    // guidance's target two frames in three, 2 also searching windows while nothing is tracked
+    // (finds distant drones sooner, and distant birds: the model has no bird class yet).
+    uint8_t detect_windows = 1;
     // Paper t_R, one value for both users: the tracker coasts a track this long without an
     // update before deleting it, and the mode manager returns to the mission after this long
     // without a fresh detection of a confirmed target.

@@ -43,7 +43,8 @@ public:
         float side = 0.0f;  // expected box width, fraction of the frame width
     };
     LookPoint lookPoint(const VehicleState& veh) const noexcept;
-    bool windowsEnabled() const noexcept { return m_windows; }
+    bool windowsEnabled() const noexcept { return m_windows >= 1; }
+    bool searchWindowsEnabled() const noexcept { return m_windows >= 2; }
 
     // One guidance tick: what the autopilot shows, the vehicle state now, and the ack of the
     // outstanding mode request if one arrived since the last tick.
@@ -74,7 +75,7 @@ private:
     float turnRateAt(uint64_t time_us, const VehicleState& now) const noexcept;
 
     Profile m_profile;
-    bool m_windows;
+    uint8_t m_windows;  // DET_WINDOWS
     uint64_t m_latency_us;
     float m_timeSigma_s;
     VehicleState m_history[kHistory];

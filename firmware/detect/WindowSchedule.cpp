@@ -69,7 +69,7 @@ vision::Roi WindowSchedule::next(const WindowHint* hint, uint64_t now_us) noexce
         m_lastWindowed = true;
         return windowAt(hint->u, hint->v);
     }
-    if (k % 2u == 0u) return whole();
+    if (!hint->search || k % 2u == 0u) return whole();
     return searchWindow();
 }
 

@@ -9,7 +9,8 @@ namespace fw {
 // Where guidance expects its target in the next frame: the detector looks there at full
 // resolution. Written by the guidance task each tick, read by the detect slot before each frame.
 struct WindowHint {
-    bool enabled = true;      // DET_WINDOWS: off, every frame is the whole frame
+    bool enabled = true;      // DET_WINDOWS >= 1; off: every frame is the whole frame
+    bool search = false;      // DET_WINDOWS 2: search windows while nothing is tracked
     bool valid = false;       // a target to look at
     float u = 0.0f;           // its predicted centre, frame fractions (x right, y down)
     float v = 0.0f;
@@ -24,8 +25,10 @@ struct WindowHint {
 //     on the whole frame, so the rest of the scene is still watched (three of five scans still
 //     see the target: the tracker's confirmation holds);
 //   - a large (near) target: every frame whole, at the full rate the close-in laws need;
-//   - nothing tracked: every other frame whole, the rest step through overlapping search
-//     windows, centre first, so a distant threat anywhere in view is found at double size.
+//   - nothing tracked: every frame whole, or (hint->search) every other frame whole and the
+//     rest stepping through overlapping search windows, centre first, so a distant threat
+//     anywhere in view is found at double size. Off by default: the model has no bird class,
+//     and at full resolution distant birds score as drones often enough to start tracks.
 // Frames smaller than 1.5 times the model input in either side always run whole.
 class WindowSchedule {
 public:

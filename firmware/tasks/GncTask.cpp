@@ -93,7 +93,8 @@ void GncTask::run(const Tick&) noexcept {
                             guidance::FrameInfo{m_frame.capture_us, m_frame.rx_us, m_frame.view});
     }
     const guidance::Pipeline::LookPoint look = m_pipeline.lookPoint(veh);
-    m_links.window = WindowHint{m_pipeline.windowsEnabled(), look.valid, look.u, look.v, look.side, now};
+    m_links.window = WindowHint{m_pipeline.windowsEnabled(), m_pipeline.searchWindowsEnabled(), look.valid, look.u,
+                                look.v, look.side, now};
     const guidance::AutopilotState ap = autopilotNow(veh);
     const guidance::ModeOutput out = m_pipeline.onTick(ap, veh, takeModeResult());
     if (out.stream) {

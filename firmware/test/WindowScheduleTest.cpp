@@ -22,9 +22,17 @@ fw::WindowSchedule vgaSchedule() {
 
 TEST_GROUP(WindowSchedule){};
 
+TEST(WindowSchedule, WithNothingTrackedEveryFrameIsWholeUnlessSearchIsOn) {
+    fw::WindowSchedule s = vgaSchedule();
+    const fw::WindowHint none;  // the default: target windows only
+    for (int k = 0; k < 6; ++k) CHECK(isWhole(s.next(&none, 1000)));
+    CHECK_EQUAL(0u, s.searchWindows());
+}
+
 TEST(WindowSchedule, WithNothingTrackedEveryOtherFrameSearchesAWindowCentreFirst) {
     fw::WindowSchedule s = vgaSchedule();
-    const fw::WindowHint none;  // enabled, no target
+    fw::WindowHint none;  // enabled, searching, no target
+    none.search = true;
     std::set<std::pair<uint32_t, uint32_t>> origins;
     bool covered[480][640] = {};
     for (int k = 0; k < 18; ++k) {

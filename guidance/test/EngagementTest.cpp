@@ -413,6 +413,7 @@ TEST(Engagement, TheDetectorIsToldWhereTheTargetWillBeInTheImage) {
     DOUBLES_EQUAL(px.y() / cam.height(), look.v, 0.01);
     DOUBLES_EQUAL(0.35f * cam.fx() / target.head<2>().norm() / cam.width(), look.side, 0.003);
     CHECK(pipe.windowsEnabled());
+    CHECK_FALSE(pipe.searchWindowsEnabled());  // DET_WINDOWS 1 by default
     // AND with nothing tracked there is nowhere to look
     Pipeline empty(p);
     CHECK_FALSE(empty.lookPoint(veh).valid);
