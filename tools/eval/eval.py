@@ -7,7 +7,8 @@
   eval.py --model M.kmodel --detect build/host/kestrel-detect --out DIR
           [--synthetic DUMP] [--real drone-real-a] [--sweep SWEEP] [--limit N] [--threshold 0.5]
 
-Writes DIR/metrics.json, DIR/pr.png (precision-recall), DIR/recall_vs_range.png, and copies the
+Writes DIR/metrics.json, DIR/pr.png (precision-recall), DIR/recall_vs_range.png (the whole-frame
+view, and the full-resolution window the firmware puts on a tracked target), and copies the
 metrics into the model's manifest (M's name with .manifest.json) when --update-manifest."""
 import argparse
 import csv
@@ -64,6 +65,56 @@ def recall_at(preds, gts, threshold, iou_thr):
     return np.array(hit)
 
 
+def sweep_bins(hit, ranges, sweep, key):
+    """Recall per 2 m bin, to 20 m, and the farthest range every bin out to still reaches 0.9."""
+    edges = np.arange(0, 42, 2.0)
+    per = []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        m = (ranges >= lo) & (ranges < hi)
+        if m.any():
+            per.append([float(lo), float(hi), int(m.sum()), float(hit[m].mean())])
+    sweep[key] = per
+    far = hit[ranges <= 20.0]
+    sweep[f"{key}_recall_to_20m"] = float(far.mean()) if len(far) else None
+    reach = 0.0
+    for lo, hi, n, r in per:
+        if r < 0.9:
+            break
+        reach = hi
+    sweep[f"{key}_reach_0.9_m"] = reach
+
+
+def window_sweep(a, images, ranges, gts, sweep):
+    """The sweep as the firmware sees a tracked target: a model-sized window (320x240) cut from
+    the full-resolution frame around where guidance predicts it, off by up to 48 x 36 px (the
+    prediction's error), so the drone shows at twice the pixels of the whole-frame view."""
+    rng = np.random.default_rng(7)
+    out_dir = os.path.join(a.out, "sweep-window")
+    os.makedirs(out_dir, exist_ok=True)
+    crops, crop_gts = [], []
+    for i, (f, g) in enumerate(zip(images, gts)):
+        im = Image.open(f).convert("RGB")
+        w, h = im.size
+        if w < 2 * MODEL_W or h < 2 * MODEL_H or len(g) == 0:
+            continue
+        px = g[0] * np.array([w, h, w, h])
+        cx = 0.5 * (px[0] + px[2]) + rng.uniform(-48, 48)
+        cy = 0.5 * (px[1] + px[3]) + rng.uniform(-36, 36)
+        x0 = int(np.clip(round(cx - MODEL_W / 2), 0, w - MODEL_W)) & ~1
+        y0 = int(np.clip(round(cy - MODEL_H / 2), 0, h - MODEL_H))
+        box = (px - np.array([x0, y0, x0, y0])) / np.array([MODEL_W, MODEL_H, MODEL_W, MODEL_H])
+        path = os.path.join(out_dir, f"{i:06d}.png")
+        im.crop((x0, y0, x0 + MODEL_W, y0 + MODEL_H)).save(path)
+        crops.append((i, path))
+        crop_gts.append(np.clip(box, 0.0, 1.0).reshape(1, 4))
+    if not crops:
+        return
+    preds = run_detect(a.detect, a.model, "int8", [p for _, p in crops], os.path.join(a.out, "sweep-window-int8.jsonl"), 0.05)
+    idx = np.array([i for i, _ in crops])
+    for iou_thr in (0.5, 0.3):
+        sweep_bins(recall_at(preds, crop_gts, a.threshold, iou_thr), ranges[idx], sweep, f"int8_window_iou{iou_thr}")
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--model", required=True)
@@ -105,23 +156,9 @@ def main(argv):
         for eng in engines:
             preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"sweep-{eng}.jsonl"), 0.05)
             for iou_thr in (0.5, 0.3):
-                hit = recall_at(preds, gts, a.threshold, iou_thr)
-                edges = np.arange(0, 42, 2.0)
-                per = []
-                for lo, hi in zip(edges[:-1], edges[1:]):
-                    m = (ranges >= lo) & (ranges < hi)
-                    if m.any():
-                        per.append([float(lo), float(hi), int(m.sum()), float(hit[m].mean())])
-                sweep[f"{eng}_iou{iou_thr}"] = per
-                far = hit[ranges <= 20.0]
-                sweep[f"{eng}_iou{iou_thr}_recall_to_20m"] = float(far.mean()) if len(far) else None
-                # the farthest range out to which every 2 m bin still reaches 0.9
-                reach = 0.0
-                for lo, hi, n, r in per:
-                    if r < 0.9:
-                        break
-                    reach = hi
-                sweep[f"{eng}_iou{iou_thr}_reach_0.9_m"] = reach
+                sweep_bins(recall_at(preds, gts, a.threshold, iou_thr), ranges, sweep, f"{eng}_iou{iou_thr}")
+        if "int8" in engines:
+            window_sweep(a, images, ranges, gts, sweep)
         results["range_sweep_0.35m"] = sweep
     with open(os.path.join(a.out, "metrics.json"), "w") as f:
         json.dump(results, f, indent=2)
@@ -157,7 +194,8 @@ def plots(out, curves, results):
     sw = results.get("range_sweep_0.35m")
     if sw:
         fig, ax = plt.subplots(figsize=(6, 4))
-        for key, style in (("int8_iou0.5", "-o"), ("int8_iou0.3", "--o"), ("opencv_iou0.5", "-s")):
+        for key, style in (("int8_iou0.5", "-o"), ("int8_iou0.3", "--o"), ("opencv_iou0.5", "-s"),
+                           ("int8_window_iou0.5", "-^")):
             if key in sw:
                 per = sw[key]
                 ax.plot([(lo + hi) / 2 for lo, hi, _, _ in per], [r for *_, r in per], style, ms=3, label=key.replace("_", " "))
@@ -180,7 +218,7 @@ def print_summary(r):
                   f"on {m['images']} images / {m['boxes']} boxes; by size {sizes}")
     sw = r.get("range_sweep_0.35m")
     if sw:
-        for eng in ("int8", "opencv"):
+        for eng in ("int8", "opencv", "int8_window"):
             if f"{eng}_iou0.5_recall_to_20m" in sw:
                 print(f"eval: sweep {eng}: recall (score >= {r['threshold']}, IoU >= 0.5) 1-20 m "
                       f"{sw[f'{eng}_iou0.5_recall_to_20m']:.3f}, >= 0.9 out to {sw[f'{eng}_iou0.5_reach_0.9_m']:.0f} m; "
