@@ -31,6 +31,20 @@ static inline void gatherPatch(const ConvArgs& a, uint32_t oy, uint32_t ox, int8
     }
 }
 
+// The bias of `count` depthwise channels from ch with the input zero point folded in, for
+// windows that lie wholly inside the input: sum((q - zp) w) = sum(q w) - zp sum(w), so the
+// pixel loop multiplies raw inputs. Wrapping int32 arithmetic: the same modular sum the
+// kernels' lane adds give, whatever the bias.
+static inline void foldZeroPoint(const ConvArgs& a, uint32_t ch, uint32_t count, int32_t* out) noexcept {
+    const uint32_t taps = static_cast<uint32_t>(a.kernel) * a.kernel, c = a.inShape.c;
+    for (uint32_t i = 0; i < count; ++i) {
+        int32_t sum_w = 0;
+        for (uint32_t t = 0; t < taps; ++t) sum_w += a.weights[size_t{t} * c + ch + i];
+        out[i] = static_cast<int32_t>(static_cast<uint32_t>(a.bias[ch + i]) -
+                                      static_cast<uint32_t>(a.inZeroPoint) * static_cast<uint32_t>(sum_w));
+    }
+}
+
 // One depthwise accumulator: channel ch of the window whose top-left input pixel is (y0, x0),
 // bias included, taps outside the input skipped.
 static inline int32_t scalarDepthwise(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch) noexcept {

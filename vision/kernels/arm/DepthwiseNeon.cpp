@@ -36,7 +36,8 @@ void depthwise8(const ConvArgs& a, int32_t y0, int32_t x0, uint32_t ch, int8_t* 
 }
 
 // 3x3 fast path for one block of 8 channels: weights widened and requantisation built once per
-// block; pixels whose window lies inside the input skip the bounds checks.
+// block; pixels whose window lies inside the input skip the bounds checks and, the zero point
+// folded into the bias (foldZeroPoint), multiply raw inputs.
 struct Block3x3 {
     int16x8_t w[9];
     int32x4_t biasLo, biasHi;
@@ -47,8 +48,10 @@ Block3x3 block3x3(const ConvArgs& a, uint32_t ch) noexcept {
     Block3x3 b;
     const uint32_t c = a.inShape.c;
     for (uint32_t t = 0; t < 9; ++t) b.w[t] = vmovl_s8(vld1_s8(a.weights + size_t{t} * c + ch));
-    b.biasLo = vld1q_s32(a.bias + ch);
-    b.biasHi = vld1q_s32(a.bias + ch + 4);
+    int32_t folded[8];
+    foldZeroPoint(a, ch, 8, folded);
+    b.biasLo = vld1q_s32(folded);
+    b.biasHi = vld1q_s32(folded + 4);
     b.q0 = neon::makeRequant(vld1q_s32(a.multiplier + ch), vld1q_s32(a.shift + ch),
                              a.outZeroPoint, a.actMin, a.actMax);
     b.q1 = neon::makeRequant(vld1q_s32(a.multiplier + ch + 4), vld1q_s32(a.shift + ch + 4),
@@ -56,12 +59,11 @@ Block3x3 block3x3(const ConvArgs& a, uint32_t ch) noexcept {
     return b;
 }
 
-void interior3x3(const Block3x3& b, const int8_t* in, size_t rowBytes, size_t c, int16x8_t zp,
-                 int8_t* out) noexcept {
+void interior3x3(const Block3x3& b, const int8_t* in, size_t rowBytes, size_t c, int8_t* out) noexcept {
     int32x4_t lo = b.biasLo, hi = b.biasHi;
     for (uint32_t ky = 0; ky < 3; ++ky) {
         for (uint32_t kx = 0; kx < 3; ++kx) {
-            const int16x8_t q = vsubq_s16(vmovl_s8(vld1_s8(in + ky * rowBytes + kx * c)), zp);
+            const int16x8_t q = vmovl_s8(vld1_s8(in + ky * rowBytes + kx * c));
             const int16x8_t w = b.w[ky * 3 + kx];
             lo = vmlal_s16(lo, vget_low_s16(q), vget_low_s16(w));
             hi = vmlal_s16(hi, vget_high_s16(q), vget_high_s16(w));
@@ -74,7 +76,6 @@ void depthwise3x3(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd, uint32_
     const uint32_t outW = a.outShape.w, c = a.outShape.c;
     const int32_t inH = a.inShape.h, inW = a.inShape.w;
     const size_t rowBytes = size_t{a.inShape.w} * c;
-    const int16x8_t zp = vdupq_n_s16(static_cast<int16_t>(a.inZeroPoint));
     for (uint32_t blk = 0; blk < blocks; ++blk) {
         const uint32_t ch = blk * 8;
         const Block3x3 b = block3x3(a, ch);
@@ -85,7 +86,7 @@ void depthwise3x3(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd, uint32_
                 int8_t* out = a.output + (size_t{oy} * outW + ox) * c + ch;
                 if (y0 >= 0 && y0 + 2 < inH && x0 >= 0 && x0 + 2 < inW)
                     interior3x3(b, a.input + static_cast<size_t>(y0) * rowBytes + static_cast<size_t>(x0) * c + ch,
-                                rowBytes, c, zp, out);
+                                rowBytes, c, out);
                 else
                     depthwise8(a, y0, x0, ch, out);
             }
