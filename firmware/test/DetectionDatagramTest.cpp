@@ -2,6 +2,7 @@
 #include <cstring>
 
 #include "firmware/detect/DetectionDatagram.hpp"
+#include "firmware/detect/Detections.hpp"
 // CppUTest last: its leak-detector macros must not see the standard headers.
 #include "CppUTest/TestHarness.h"
 
@@ -65,4 +66,33 @@ TEST(DetectionDatagram, FormatThenParseRoundTrips) {
     LONGS_EQUAL(2, g.boxes[0].class_id);
     DOUBLES_EQUAL(0.25, g.boxes[0].x_min, 1e-4);
     DOUBLES_EQUAL(0.625, g.boxes[0].y_max, 1e-4);
+}
+
+TEST_GROUP(DetectionBuffer){};
+
+TEST(DetectionBuffer, EveryFrameIsTakenInOrderAndOnlyAnOverflowDropsTheOldest) {
+    // GIVEN a detector that published three frames between two guidance ticks
+    fw::DetectionBuffer buf;
+    fw::DetectionFrame f;
+    for (uint32_t s = 1; s <= 3; ++s) {
+        f.sequence = s;
+        buf.publish(f);
+    }
+    // WHEN guidance takes them THEN it gets all three, oldest first, then nothing
+    fw::DetectionFrame got;
+    for (uint32_t s = 1; s <= 3; ++s) {
+        CHECK(buf.take(got));
+        LONGS_EQUAL(s, got.sequence);
+    }
+    CHECK_FALSE(buf.take(got));
+    LONGS_EQUAL(0, buf.overwritten());
+    // AND when guidance falls more than kDepth frames behind, the oldest go, counted
+    for (uint32_t s = 10; s < 10 + fw::DetectionBuffer::kDepth + 2; ++s) {
+        f.sequence = s;
+        buf.publish(f);
+    }
+    LONGS_EQUAL(2, buf.overwritten());
+    CHECK(buf.take(got));
+    LONGS_EQUAL(12, got.sequence);
+    LONGS_EQUAL(3 + fw::DetectionBuffer::kDepth + 2, buf.published());
 }
