@@ -119,6 +119,7 @@ size_t App::pools(PoolReport (&out)[kPoolCount]) const noexcept {
     const FrameQueue& gq = m_links.txQueue(gcs ? LinkSet::kGroundStation : LinkSet::kAutopilot);
     out[7] = {gcs ? "tx_ground_station" : "tx_ground_station (unused)", FrameQueue::kCapacityBytes,
               gcs ? gq.highWater() : 0, gcs ? gq.framesDropped() : 0};
+    out[9] = {"detection_frames", DetectionBuffer::kDepth, m_detections.highWater(), m_detections.overwritten()};
     return kPoolCount;
 }
 

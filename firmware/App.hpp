@@ -100,7 +100,7 @@ public:
     const mavlink_gen::services::AutopilotTracker& autopilot() const noexcept { return m_autopilot; }
     const mavlink_gen::services::CommandClient& commands() const noexcept { return m_commands; }
 
-    static constexpr size_t kPoolCount = 9;
+    static constexpr size_t kPoolCount = 10;
     size_t pools(PoolReport (&out)[kPoolCount]) const noexcept;
 
 private:

@@ -37,6 +37,7 @@ public:
         m_frames[(m_head + m_count) % kDepth] = frame;
         ++m_count;
         ++m_published;
+        if (m_count > m_highWater) m_highWater = m_count;
     }
     // The oldest untaken frame, once: true when there was one.
     bool take(DetectionFrame& out) noexcept {
@@ -48,11 +49,13 @@ public:
     }
     uint32_t published() const noexcept { return m_published; }
     uint32_t overwritten() const noexcept { return m_overwritten; }
+    size_t highWater() const noexcept { return m_highWater; }  // most frames waiting at once
 
 private:
     DetectionFrame m_frames[kDepth];
     size_t m_head = 0;
     size_t m_count = 0;
+    size_t m_highWater = 0;
     uint32_t m_published = 0;
     uint32_t m_overwritten = 0;
 };

@@ -86,6 +86,7 @@ TEST(DetectionBuffer, EveryFrameIsTakenInOrderAndOnlyAnOverflowDropsTheOldest) {
     }
     CHECK_FALSE(buf.take(got));
     LONGS_EQUAL(0, buf.overwritten());
+    LONGS_EQUAL(3, buf.highWater());
     // AND when guidance falls more than kDepth frames behind, the oldest go, counted
     for (uint32_t s = 10; s < 10 + fw::DetectionBuffer::kDepth + 2; ++s) {
         f.sequence = s;
