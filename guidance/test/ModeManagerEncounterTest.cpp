@@ -13,12 +13,12 @@ using namespace guidance;
 using guidance::test::Harness;
 using guidance::test::kStepUs;
 
-TEST_GROUP(ModeManagerEncounter){};
+namespace {
 
-TEST(ModeManagerEncounter, AReturnedFromTargetSeenAgainDoesNotReenterButAnotherTargetDoes) {
-    // GIVEN an encounter with target 7 that ended in RETURN -> MISSION (accepted)
-    Harness h;
-    h.in.target_id = 7;
+// An encounter with target `id` that ended: engaged, no fresh detection until the return to the
+// mission was requested and accepted, PX4 back in AUTO.MISSION.
+void endEncounter(Harness& h, uint16_t id) {
+    h.in.target_id = id;
     h.step();
     h.engage();
     h.see(false);
@@ -26,6 +26,16 @@ TEST(ModeManagerEncounter, AReturnedFromTargetSeenAgainDoesNotReenterButAnotherT
     CHECK(h.last.request == ModeRequest::kMission);
     h.step(CommandResult::kAccepted);
     h.setMode(px4::kMainAuto, px4::kSubMission);
+}
+
+}  // namespace
+
+TEST_GROUP(ModeManagerEncounter){};
+
+TEST(ModeManagerEncounter, AReturnedFromTargetSeenAgainDoesNotReenterButAnotherTargetDoes) {
+    // GIVEN an encounter with target 7 that ended in RETURN -> MISSION (accepted)
+    Harness h;
+    endEncounter(h, 7);
     CHECK(h.mm.state() == GncState::kMission);
     // WHEN the same target is detected again (a passed threat seen over the shoulder)
     h.see(true);
@@ -43,13 +53,7 @@ TEST(ModeManagerEncounter, AReturnedFromTargetSeenAgainDoesNotReenterButAnotherT
 TEST(ModeManagerEncounter, AfterAnEncounterANewTrackEngagesOnlyAsANominalThreatUntilTheSkyIsClear) {
     // GIVEN an encounter with target 7 that ended in RETURN -> MISSION, its track then lost
     Harness h;
-    h.in.target_id = 7;
-    h.step();
-    h.engage();
-    h.see(false);
-    CHECK(h.runUntilRequest(300));
-    h.step(CommandResult::kAccepted);
-    h.setMode(px4::kMainAuto, px4::kSubMission);
+    endEncounter(h, 7);
     h.lose();
     for (int i = 0; i < 10; ++i) h.step();
     // WHEN the passed threat is found again on a new track (9): receding on its estimated
@@ -68,13 +72,7 @@ TEST(ModeManagerEncounter, AfterAnEncounterANewTrackEngagesOnlyAsANominalThreatU
     CHECK(h.mm.state() == GncState::kPreroll);
     // AND once the sky has been clear for t_R, any confirmed target engages again
     Harness g;
-    g.in.target_id = 7;
-    g.step();
-    g.engage();
-    g.see(false);
-    CHECK(g.runUntilRequest(300));
-    g.step(CommandResult::kAccepted);
-    g.setMode(px4::kMainAuto, px4::kSubMission);
+    endEncounter(g, 7);
     g.lose();
     for (int i = 0; i < 210; ++i) g.step();  // 2.1 s > t_R
     g.in.target_id = 9;
