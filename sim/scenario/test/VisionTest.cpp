@@ -62,6 +62,15 @@ void yuvToRgb(int y, int u, int v, int rgb[3]) {
     rgb[2] = clip8((c + 516 * d + 128) >> 8);
 }
 
+// A visible enemy's truth box at range_m, corners in frame pixels.
+TruthBox enemyBox(float range_m, float x0_px, float y0_px, float x1_px, float y1_px) {
+    TruthBox t;
+    t.visible = true;
+    t.range_m = range_m;
+    t.x0_px = x0_px, t.y0_px = y0_px, t.x1_px = x1_px, t.y1_px = y1_px;
+    return t;
+}
+
 }  // namespace
 
 TEST_GROUP(CameraFeed){};
@@ -105,13 +114,7 @@ TEST(VisionScore, OnlyEnemiesInsideTheWindowAreLookedForAndAFarHitIsNoFalseAlarm
     // GIVEN a frame with an enemy at 10 m on the left and one at 60 m (past the scored 40 m) on
     // the right
     VisionScore score(40.0);
-    TruthBox near_left, far_right;
-    near_left.visible = far_right.visible = true;
-    near_left.range_m = 10;
-    near_left.x0_px = 100, near_left.y0_px = 200, near_left.x1_px = 140, near_left.y1_px = 215;
-    far_right.range_m = 60;
-    far_right.x0_px = 500, far_right.y0_px = 238, far_right.x1_px = 504, far_right.y1_px = 240;
-    score.onCameraFrame(1, {near_left, far_right});
+    score.onCameraFrame(1, {enemyBox(10, 100, 200, 140, 215), enemyBox(60, 500, 238, 504, 240)});
     // WHEN the detector ran on a window over the right half and boxed the far enemy
     OnboardDetections d;
     d.frame_sequence = 1;
@@ -129,11 +132,7 @@ TEST(VisionScore, OnlyEnemiesInsideTheWindowAreLookedForAndAFarHitIsNoFalseAlarm
 TEST(VisionScore, BoxesAreMatchedToTheTruthOfTheFrameTheyCameFrom) {
     // GIVEN two frames: the first with an enemy at (100,100)-(140,120), the second empty
     VisionScore score(40.0);
-    TruthBox t;
-    t.visible = true;
-    t.range_m = 10;
-    t.x0_px = 100, t.y0_px = 100, t.x1_px = 140, t.y1_px = 120;
-    score.onCameraFrame(1, {t});
+    score.onCameraFrame(1, {enemyBox(10, 100, 100, 140, 120)});
     score.onCameraFrame(2, {});
     // WHEN the detector reports a good box on frame 1 and a box on the empty frame 2
     OnboardDetections d1;
