@@ -274,20 +274,14 @@ TEST(Tracker, AWindowScanThatDidNotLookAtATrackNeitherConfirmsNorCountsAgainstIt
     CHECK(trk.imagePosition(trk.track(0), veh, u, v));
     CHECK(u < 0.4f);
     // WHEN five scans of a full-resolution window over the right half find nothing
-    ViewWindow right;
-    right.u0 = 0.5f;
-    right.v0 = 0.25f;
-    right.v1 = 0.75f;
+    const ViewWindow right{0.5f, 0.25f, 1.0f, 0.75f};  // u0, v0, u1, v1
     for (uint64_t k = 1; k <= 5; ++k) trk.step(vehicleAt(k * kScanUs), common::Span<const CameraMeasurement>(none, 0), right);
     // THEN the candidate is still there with its one hit, as if those scans had not happened
     CHECK(trk.track(0).status == TrackStatus::kTentative);
     LONGS_EQUAL(1, trk.track(0).history);
     LONGS_EQUAL(1, trk.track(0).scans);
     // AND a window over it that misses it counts as a miss (three of them end the candidate)
-    ViewWindow left;
-    left.u1 = 0.5f;
-    left.v0 = 0.25f;
-    left.v1 = 0.75f;
+    const ViewWindow left{0.0f, 0.25f, 0.5f, 0.75f};
     for (uint64_t k = 6; k <= 8; ++k) trk.step(vehicleAt(k * kScanUs), common::Span<const CameraMeasurement>(none, 0), left);
     CHECK(trk.track(0).status == TrackStatus::kFree);
     LONGS_EQUAL(1, trk.deleted());
