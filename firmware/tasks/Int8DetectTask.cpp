@@ -195,8 +195,6 @@ void Int8DetectTask::publish(const int8_t* boxes, const int8_t* scores) noexcept
         }
         f.boxes[f.count++] = {cls, d.score, b.xmin_px / w, b.ymin_px / h, b.xmax_px / w, b.ymax_px / h};
     }
-    m_lastCount = static_cast<uint32_t>(f.count);
-    m_lastResultSequence = f.sequence;
     m_lastPublished = f;
     m_out.publish(f);
 }

@@ -64,10 +64,10 @@ public:
     const vision::Model& model() const noexcept { return m_model; }
     uint32_t inferences() const noexcept { return m_inferences; }
     uint32_t slices() const noexcept { return m_slices; }
-    uint32_t lastDetections() const noexcept { return m_lastCount; }
+    uint32_t lastDetections() const noexcept { return static_cast<uint32_t>(m_lastPublished.count); }
     // The camera sequence of the frame the last published result ran on (0: none yet). The
     // camera may have taken newer frames while the engine worked on that one.
-    uint32_t lastResultSequence() const noexcept { return m_lastResultSequence; }
+    uint32_t lastResultSequence() const noexcept { return m_lastPublished.sequence; }
     uint32_t preprocessErrors() const noexcept { return m_preprocessErrors; }
     // The last frame published to guidance (boxes in frame fractions, the region it ran on).
     const DetectionFrame& lastPublished() const noexcept { return m_lastPublished; }
@@ -115,8 +115,6 @@ private:
     bool m_running = false;
     uint32_t m_inferences = 0;
     uint32_t m_slices = 0;
-    uint32_t m_lastCount = 0;
-    uint32_t m_lastResultSequence = 0;
     uint32_t m_preprocessErrors = 0;
 };
 
