@@ -8,11 +8,11 @@ SIM_SRCS += sim/scenario/RangingDump.cpp
 
 # Ranges every pair through guidance's own positioning with a .params file: the error figures.
 PROGRAMS += kestrel-range-check
-kestrel-range-check_SRCS := tools/calibrate/RangeCheck.cpp
+kestrel-range-check_SRCS := tools/calibrate/RangeCheck.cpp tools/calibrate/RangePairs.cpp
 
 # The fit on synthetic pairs, bad CSVs, and the written file loaded through the firmware's path.
 TEST_SUITES += calibrate_tests
-calibrate_tests_SRCS := test/TestMain.cpp tools/calibrate/test/CalibrateTest.cpp
+calibrate_tests_SRCS := test/TestMain.cpp tools/calibrate/test/CalibrateTest.cpp tools/calibrate/RangePairs.cpp
 calibrate_tests_SIM := 1
 endif
 

@@ -21,6 +21,7 @@
 #include "hal/params/ParamFile.hpp"
 #include "mavlink_gen/services/ParamServer.hpp"
 #include "sim/scenario/RangingDump.hpp"
+#include "tools/calibrate/RangePairs.hpp"
 // CppUTest last: its operator new macros must not reach the standard headers.
 #include "CppUTest/TestHarness.h"
 
@@ -185,29 +186,16 @@ TEST(Calibrate, ABadCsvIsRefusedWithTheLineThatIsWrong) {
 namespace {
 
 // Relative range errors (|estimate - truth| / truth) of the unclipped 2-20 m rows of a
-// --dump-ranging CSV through guidance's corrected positioning with `params`.
+// --dump-ranging CSV through guidance's corrected positioning with `params`, sorted.
 std::vector<float> rangeErrors(const std::string& csv_path, const guidance::Params& params) {
+    std::vector<calibrate::Pair> pairs;
+    std::string error;
+    CHECK_TEXT(calibrate::readPairs(csv_path, pairs, error), error.c_str());
     std::vector<float> errors;
-    std::ifstream in(csv_path);
-    std::string line;
-    std::getline(in, line);  // header
-    const guidance::CameraModel cam(params.camera);
-    while (std::getline(in, line)) {
-        float w = 0, h = 0, x0 = 0, y0 = 0, x1 = 0, y1 = 0, range = 0;
-        int cls = 0, clipped = 0;
-        if (std::sscanf(line.c_str(), "%f,%f,%f,%f,%f,%f,%d,%f,%d", &w, &h, &x0, &y0, &x1, &y1, &cls, &range,
-                        &clipped) != 9)
-            continue;
-        if (clipped != 0 || range < 2.0f || range > 20.0f) continue;
-        guidance::BoxDetection b;
-        b.class_id = static_cast<uint8_t>(cls);
-        b.confidence = 0.9f;
-        b.x_min = x0 / w;
-        b.y_min = y0 / h;
-        b.x_max = x1 / w;
-        b.y_max = y1 / h;
-        const guidance::CameraMeasurement m = guidance::positionCorrected(b, cam, params.positioning);
-        if (m.valid && m.range_valid) errors.push_back(std::fabs(m.range_m - range) / range);
+    for (const calibrate::Pair& p : pairs) {
+        if (p.range < 2.0f || p.range > 20.0f) continue;
+        const guidance::CameraMeasurement m = calibrate::positionPair(p, params);
+        if (m.range_valid) errors.push_back(std::fabs(m.range_m - p.range) / p.range);
     }
     std::sort(errors.begin(), errors.end());
     return errors;
