@@ -13,6 +13,7 @@ constexpr float kAmbiguousMissFrac = 0.3f;
 constexpr float kSideFlip_m = 1.0f;  // the latched side swaps only past this much evidence
 constexpr float kHoldMissFactor = 2.0f;  // a held threat is released beyond this x radius
 constexpr float kThreatSigma = 2.0f;     // closing speed judged this many sigma faster
+constexpr float kResumeMin_mps = 0.5f;  // slower than this, the resumed flight has no direction
 
 float clampf(float v, float lo, float hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
 
@@ -61,6 +62,24 @@ Approach worstApproach(const TargetState& t, const Vec3f& u) noexcept {
     a.r_ca_m = v_across * a.tca_s;
     a.miss_m = a.r_ca_m.norm();
     return a;
+}
+
+// Passed for good (the caller has seen it open at the velocity now): behind the way the vehicle
+// resumes, and no threat, even at the worst-case closing speed, once it flies that way again
+// (opening, or a closest approach beyond the horizon or twice the radius away: a target left
+// abeam). The velocity estimate alone is not enough: early in a track a 35 m stadiametric range
+// can read a hovering target as receding faster than the vehicle approaches. Being behind is
+// geometry, read from the bearing the filter knows well. A vehicle that resumes hovering has
+// no way to be behind: it waits for t_R, as before.
+bool passedForGood(const TargetState& t, const Vec3f& u, const Vec3f& v_own_ned_mps,
+                   const Vec3f& v_resume_ned_mps, const LawParams& p) noexcept {
+    const float resume_mps = v_resume_ned_mps.norm();
+    if (!(resume_mps >= kResumeMin_mps) || u.dot(v_resume_ned_mps) > 0.0f) return false;
+    TargetState resumed = t;
+    resumed.v_rel_ned_mps = t.v_rel_ned_mps + (v_own_ned_mps - v_resume_ned_mps);
+    const Approach a = worstApproach(resumed, u);
+    if (!(a.closing_mps > 0.0f)) return true;
+    return a.tca_s > p.avoid_horizon_s || a.miss_m >= kHoldMissFactor * p.avoid_radius_m;
 }
 
 // The escape side for this encounter: chosen once (away from the predicted closest approach,
@@ -137,7 +156,8 @@ LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
 }
 
 LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                   const LawParams& p, float speed_budget_mps, AvoidMemory* memory) noexcept {
+                   const LawParams& p, float speed_budget_mps, AvoidMemory* memory,
+                   const Vec3f* v_resume_ned_mps) noexcept {
     LawOutput out;
     if (!t.valid || !(t.range_m > 1e-3f)) return out;
     out.valid = true;
@@ -151,6 +171,8 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     if (memory != nullptr && !same) *memory = AvoidMemory{};
     if (!(a.closing_mps > 0.0f)) {
         if (memory != nullptr) *memory = AvoidMemory{};  // passed: the encounter is over
+        out.passed = passedForGood(t, u, v_own_ned_mps,
+                                   v_resume_ned_mps != nullptr ? *v_resume_ned_mps : v_own_ned_mps, p);
         // Opening: hold the forward speed, stop any sideways or vertical drift.
         const Vec3f fwd(std::cos(heading_rad), std::sin(heading_rad), 0.0f);
         out.sp.v_ned_mps = fwd * v_own_ned_mps.dot(fwd);
@@ -222,9 +244,10 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
 
 LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
                        bool has_net, const LawParams& p, float speed_budget_mps,
-                       AvoidMemory* memory) noexcept {
+                       AvoidMemory* memory, const Vec3f* v_resume_ned_mps) noexcept {
     return has_net ? trackLaw(t, heading_rad, p)
-                   : avoidLaw(t, v_own_ned_mps, heading_rad, p, speed_budget_mps, memory);
+                   : avoidLaw(t, v_own_ned_mps, heading_rad, p, speed_budget_mps, memory,
+                              v_resume_ned_mps);
 }
 
 }  // namespace guidance

@@ -34,6 +34,9 @@ struct LawOutput {
     // avoid: the same on the estimated closing speed (threat takes it 2 sigma faster, so a new
     // track, whose speed is unknown, is always one).
     bool threat_nominal = false;
+    // avoid: behind the way the vehicle resumes when handed back, and opening at the worst-case
+    // closing speed both at its velocity now and at that one: the encounter is over.
+    bool passed = false;
     bool dead_zone = false;  // track: target centred, lateral/vertical corrections suppressed
 };
 
@@ -55,10 +58,12 @@ struct AvoidMemory {
 // speed limit) is spent on the escape first: the closing speed gives way, not the escape.
 // With memory (kept by the caller per encounter), the threat is held while it still closes
 // and its predicted miss stays under twice the radius, and the escape keeps its side unless
-// the predicted closest approach moves a metre onto that side.
+// the predicted closest approach moves a metre onto that side. v_resume_ned_mps is the velocity
+// the vehicle flies again once handed back (its mission's; null: the velocity now): a threat
+// the escape alone makes open, or one still ahead on that way, is not passed.
 LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                   const LawParams& p, float speed_budget_mps,
-                   AvoidMemory* memory = nullptr) noexcept;
+                   const LawParams& p, float speed_budget_mps, AvoidMemory* memory = nullptr,
+                   const Vec3f* v_resume_ned_mps = nullptr) noexcept;
 
 // Track: parallel navigation toward the target with an approach speed scheduled on range down
 // to the net distance; the central S_x x S_y box suppresses lateral/vertical corrections.
@@ -67,6 +72,7 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
 // The corrected profile's dispatcher: has_net -> track, no net -> avoid.
 LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
                        bool has_net, const LawParams& p, float speed_budget_mps,
-                       AvoidMemory* memory = nullptr) noexcept;
+                       AvoidMemory* memory = nullptr,
+                       const Vec3f* v_resume_ned_mps = nullptr) noexcept;
 
 }  // namespace guidance

@@ -76,6 +76,7 @@ void ModeManager::enter(GncState to, const ModeInput& in, ModeOutput& out) noexc
         case GncState::kAvoid:
         case GncState::kTrack:
             m_haveLatch = false;
+            m_passing = false;
             break;
         case GncState::kReturn:
             m_wanted = ModeRequest::kMission;

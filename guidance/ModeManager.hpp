@@ -64,6 +64,8 @@ private:
     void stepReturn(const ModeInput& in, ModeOutput& out) noexcept;
     void stream(const ModeInput& in, const Setpoint& sp, ModeOutput& out) noexcept;
     bool externalChange(const ModeInput& in) const noexcept;
+    bool passedNow(const ModeInput& in) const noexcept;
+    bool threatPassed(const ModeInput& in) noexcept;
     Setpoint holdSetpoint(const ModeInput& in) const noexcept;
     GncState lawState() const noexcept { return m_hasNet ? GncState::kTrack : GncState::kAvoid; }
 
@@ -83,6 +85,9 @@ private:
     uint64_t m_skyClearSinceUs = 0;
     uint64_t m_enteredUs = 0;
     uint64_t m_lastFreshUs = 0;
+    // Since when the avoid law has called the threat passed, without a break.
+    bool m_passing = false;
+    uint64_t m_passedSinceUs = 0;
     // Setpoint stream.
     bool m_streaming = false;
     uint64_t m_nextSendUs = 0;

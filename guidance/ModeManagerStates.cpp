@@ -111,7 +111,8 @@ void ModeManager::stepCommanding(const ModeInput& in, ModeOutput& out) noexcept 
         enter(lawState(), in, out);
     }
     m_netReleased = false;
-    if (!in.target_confirmed || in.time_us - m_lastFreshUs >= secondsToUs(m_tR_s)) {
+    if (!in.target_confirmed || in.time_us - m_lastFreshUs >= secondsToUs(m_tR_s) ||
+        threatPassed(in)) {
         enter(GncState::kReturn, in, out);
         stepReturn(in, out);
         return;
@@ -125,6 +126,27 @@ void ModeManager::stepCommanding(const ModeInput& in, ModeOutput& out) noexcept 
         m_haveLatch = true;
     }
     stream(in, m_haveLatch ? m_latched : holdSetpoint(in), out);
+}
+
+bool ModeManager::passedNow(const ModeInput& in) const noexcept {
+    return m_profile == Profile::kCorrected && !m_hasNet && m_p.passed_s > 0.0f &&
+           in.law.valid && in.law.mode == LawMode::kAvoid && in.law.passed;
+}
+
+bool ModeManager::threatPassed(const ModeInput& in) noexcept {
+    // A passed threat stays in the camera (the avoid law keeps it there), so it is seen long
+    // after it stops mattering: waiting for t_R without a detection would hold the vehicle
+    // off its mission while the threat recedes. The worst case must open for passed_s, so one
+    // noisy velocity estimate does not end an escape.
+    if (m_state != GncState::kAvoid || !passedNow(in)) {
+        m_passing = false;
+        return false;
+    }
+    if (!m_passing) {
+        m_passing = true;
+        m_passedSinceUs = in.time_us;
+    }
+    return in.time_us - m_passedSinceUs >= secondsToUs(m_p.passed_s);
 }
 
 void ModeManager::stepReturn(const ModeInput& in, ModeOutput& out) noexcept {
@@ -141,8 +163,10 @@ void ModeManager::stepReturn(const ModeInput& in, ModeOutput& out) noexcept {
         return;
     }
     if (in.ap.main_mode == px4::kMainOffboard) m_seenOffboard = true;
-    if (in.target_confirmed && in.target_fresh && m_pending == ModeRequest::kNone) {
-        enter(lawState(), in, out);  // still in OFFBOARD: back to work without another preroll
+    // Still in OFFBOARD: back to work without another preroll, unless the threat has passed.
+    if (in.target_confirmed && in.target_fresh && m_pending == ModeRequest::kNone &&
+        !passedNow(in)) {
+        enter(lawState(), in, out);
         stream(in, holdSetpoint(in), out);
         return;
     }

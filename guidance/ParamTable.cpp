@@ -180,6 +180,8 @@ const ParamInfo kParams[] = {
      [](Params& p, float v) { p.mode.retry_max_s = v; }},
     {"mode_confirm_s", 0.1f, 10.0f, false, [](const Params& p) { return p.mode.mode_confirm_s; },
      [](Params& p, float v) { p.mode.mode_confirm_s = v; }},
+    {"avd_passed_s", 0.0f, 10.0f, false, [](const Params& p) { return p.mode.passed_s; },
+     [](Params& p, float v) { p.mode.passed_s = v; }},
 };
 constexpr size_t kParamCount = sizeof(kParams) / sizeof(kParams[0]);
 

@@ -114,6 +114,10 @@ struct ModeParams {
     float retry_initial_s = 0.5f;
     float retry_max_s = 4.0f;
     float mode_confirm_s = 1.5f;  // heartbeat may lag an accepted mode change this long
+    // Corrected avoid: once the threat has been opening (even at its worst-case closing speed)
+    // this long, the encounter is over and the vehicle goes back to its mission; 0 waits for
+    // t_R without a detection, as the paper does.
+    float passed_s = 1.0f;
 };
 
 struct Params {

@@ -146,8 +146,13 @@ ModeOutput Pipeline::onTick(const AutopilotState& ap, const VehicleState& veh,
                     ? paperLaw(m_target.last_meas, radToDeg(heading_rad), has_net, m_lawParams)
                     : LawOutput{};
     } else {
+        // What the vehicle flies while PX4 has it is what it flies again once handed back.
+        const GncState s = m_modes.state();
+        if (s == GncState::kMission || s == GncState::kPreroll || s == GncState::kFailsafe) {
+            m_resume_ned_mps = veh.v_ned_mps;
+        }
         m_law = correctedLaw(m_target, veh.v_ned_mps, heading_rad, has_net, m_lawParams,
-                             m_speedMax_mps, &m_avoid);
+                             m_speedMax_mps, &m_avoid, &m_resume_ned_mps);
     }
     ModeInput in;
     in.time_us = veh.time_us;

@@ -90,6 +90,7 @@ private:
     ModeManager m_modes;
     LawOutput m_law;
     AvoidMemory m_avoid;
+    Vec3f m_resume_ned_mps = Vec3f::Zero();  // the velocity the vehicle resumes when handed back
     TargetState m_target;
     uint16_t m_lastFreshId = 0;
     bool m_freshSinceTick = false;

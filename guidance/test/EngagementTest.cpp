@@ -207,6 +207,69 @@ TEST(Engagement, AnUncertainClosingSpeedIsJudgedAsTheFastestItCouldBe) {
     CHECK(unsure.sp.v_ned_mps.norm() <= 5.0f + 1e-3f);
 }
 
+namespace {
+
+// A target at r_ned_m moving at v_rel_ned_mps relative to the vehicle, its closing speed known
+// to sigma_mps.
+TargetState targetAt(const Vec3f& r_ned_m, const Vec3f& v_rel_ned_mps, float sigma_mps) {
+    TargetState t;
+    t.valid = true;
+    t.id = 3;
+    t.r_ned_m = r_ned_m;
+    t.v_rel_ned_mps = v_rel_ned_mps;
+    t.range_m = r_ned_m.norm();
+    closestApproach(t.r_ned_m, t.v_rel_ned_mps, t.tca_s, t.miss_m);
+    t.closing_sigma_mps = sigma_mps;
+    return t;
+}
+
+}  // namespace
+
+TEST(Engagement, AThreatIsPassedOnlyBehindTheResumedPathAndOpeningEvenAtItsWorstCase) {
+    const LawParams lp;
+    const Vec3f v_mission(4.0f, 0.0f, 0.0f);  // the mission flies north at 4 m/s
+    const Vec3f v_escape(2.0f, 3.0f, 0.0f);   // what the escape flies now
+    // GIVEN a head-on threat 15 m behind (south), flying south at 4 m/s: opening at 6-8 m/s
+    const Vec3f behind(-15.0f, 1.0f, 0.0f);
+    const Vec3f v_south = Vec3f(-4.0f, 0.0f, 0.0f);
+    // WHEN the filter is sure of its speed (1 sigma 0.5 m/s), or not at all (1 sigma 4 m/s)
+    const LawOutput sure = avoidLaw(targetAt(behind, v_south - v_escape, 0.5f), v_escape, 0.0f, lp,
+                                    5.0f, nullptr, &v_mission);
+    const LawOutput unsure = avoidLaw(targetAt(behind, v_south - v_escape, 4.0f), v_escape, 0.0f, lp,
+                                      5.0f, nullptr, &v_mission);
+    // THEN only the sure one is passed: 2 sigma faster, the unsure one could still close
+    CHECK(sure.passed);
+    CHECK_FALSE(sure.threat);
+    CHECK_FALSE(unsure.passed);
+    // AND a target still ahead on the mission's way is not passed, even read as receding fast
+    // (a hovering target early in its track)
+    const Vec3f ahead(30.0f, 0.5f, 0.0f);
+    const LawOutput early = avoidLaw(targetAt(ahead, Vec3f(6.0f, 0.0f, 0.0f), 0.5f), v_escape, 0.0f,
+                                     lp, 5.0f, nullptr, &v_mission);
+    CHECK_FALSE(early.passed);
+    // AND a threat behind that opens only because the escape outruns it is not passed: it
+    // follows at 4.5 m/s, the escape flies 5 m/s, a slow mission 2 m/s (4 s to impact)
+    const Vec3f v_follow(4.5f, 0.0f, 0.0f);
+    const Vec3f v_fast(5.0f, 0.0f, 0.0f);
+    const Vec3f v_slow_mission(2.0f, 0.0f, 0.0f);
+    const TargetState follower = targetAt(Vec3f(-10.0f, 0.0f, 0.0f), v_follow - v_fast, 0.1f);
+    CHECK_FALSE(avoidLaw(follower, v_fast, 0.0f, lp, 5.0f, nullptr, &v_slow_mission).passed);
+    CHECK(avoidLaw(follower, v_fast, 0.0f, lp, 5.0f, nullptr, &v_fast).passed);  // were it 5
+    // AND a hovering target left abeam, 26 m off the resumed path, is passed although flying
+    // the mission again barely opens on it
+    const Vec3f abeam(-1.0f, -26.0f, 0.0f);
+    const Vec3f v_drift(0.0f, 2.0f, 0.0f);  // the escape drifts east, away from it
+    CHECK(avoidLaw(targetAt(abeam, -v_drift, 0.5f), v_drift, 0.0f, lp, 5.0f, nullptr, &v_mission)
+              .passed);
+    // AND a vehicle that resumes hovering never calls a threat passed: it waits for t_R
+    const Vec3f hover = Vec3f::Zero();
+    CHECK_FALSE(avoidLaw(targetAt(behind, v_south - v_escape, 0.5f), v_escape, 0.0f, lp, 5.0f,
+                         nullptr, &hover)
+                    .passed);
+    // AND a closing threat is never passed
+    CHECK_FALSE(avoidLaw(headOn(15.0f, 6.0f, 0.5f), v_mission, 0.0f, lp, 5.0f).passed);
+}
+
 TEST(Engagement, TheEscapeKeepsItsSideWhileTheMissEstimateWanders) {
     // GIVEN an escape chosen to the left of a threat predicted to pass 2 m to the right
     const LawParams lp;

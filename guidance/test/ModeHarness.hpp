@@ -23,7 +23,9 @@ struct Harness {
     uint32_t requests = 0;
     ModeOutput last;
 
-    explicit Harness(bool has_net = false) : params(makeParams(has_net)), mm(params) {
+    explicit Harness(bool has_net = false) : Harness(makeParams(has_net)) {}
+    explicit Harness(const Params& p) : params(p), mm(params) {
+        const bool has_net = p.has_net;
         in.ap.link_ok = true;
         in.ap.armed = true;
         in.ap.landed = false;

@@ -82,3 +82,74 @@ TEST(ModeManagerEncounter, AfterAnEncounterANewTrackEngagesOnlyAsANominalThreatU
     g.step();
     CHECK(g.mm.state() == GncState::kPreroll);
 }
+
+TEST(ModeManagerEncounter, APassedThreatStillInViewHandsBackAfterPassedSecondsNotAfterTr) {
+    // GIVEN kestrel avoiding a threat it keeps seeing
+    Harness h;
+    h.in.target_id = 7;
+    h.step();
+    h.engage();
+    h.see(true);
+    for (int i = 0; i < 20; ++i) h.step();
+    CHECK(h.mm.state() == GncState::kAvoid);
+    // WHEN the law calls it passed (opening at its worst-case closing speed), still detected
+    h.in.law.threat = false;
+    h.in.law.threat_nominal = false;
+    h.in.law.passed = true;
+    const uint64_t t_passed = h.in.time_us;
+    // THEN it asks for the mission after passed_s (1 s), not before, without losing the target
+    CHECK(h.runUntilRequest(300));
+    CHECK(h.last.request == ModeRequest::kMission);
+    const uint64_t waited_us = h.in.time_us - kStepUs - t_passed;
+    CHECK(waited_us >= 1000000);
+    CHECK(waited_us < 1000000 + 2 * kStepUs);
+    // AND, still seen while PX4 switches, it does not go back to avoiding it
+    h.step(CommandResult::kAccepted);
+    h.setMode(px4::kMainAuto, px4::kSubMission);
+    for (int i = 0; i < 50; ++i) h.step();
+    CHECK(h.mm.state() == GncState::kMission);
+    LONGS_EQUAL(1, h.mm.transitions(GncState::kMission, GncState::kPreroll));
+    LONGS_EQUAL(1, h.mm.transitions(GncState::kAvoid, GncState::kReturn));
+}
+
+namespace {
+
+// Engaged under `p` with a target the law calls passed for 4 s, still seen: the state after.
+GncState stateAfterPassedFor4s(const Params& p) {
+    Harness h(p);
+    h.step();
+    h.engage();
+    h.in.law.passed = true;
+    for (int i = 0; i < 400; ++i) CHECK(h.step().request == ModeRequest::kNone);
+    return h.mm.state();
+}
+
+}  // namespace
+
+TEST(ModeManagerEncounter, PassedMustHoldWithoutABreakAndNeverEndsTrackingOrThePaperProfile) {
+    // GIVEN kestrel avoiding; the law says passed for 0.9 s, then closing again for a step
+    Harness h;
+    h.step();
+    h.engage();
+    h.in.law.passed = true;
+    for (int i = 0; i < 90; ++i) h.step();
+    h.in.law.passed = false;
+    h.step();
+    // WHEN it says passed again for 0.9 s
+    h.in.law.passed = true;
+    for (int i = 0; i < 90; ++i) CHECK(h.step().request == ModeRequest::kNone);
+    // THEN it is still avoiding: the clock restarted at the break
+    CHECK(h.mm.state() == GncState::kAvoid);
+    // AND avd_passed_s 0 waits for t_R without a detection, as the paper does
+    Params off;
+    off.mode.passed_s = 0.0f;
+    CHECK(stateAfterPassedFor4s(off) == GncState::kAvoid);
+    // AND so does the paper profile
+    Params paper;
+    paper.profile = Profile::kPaper;
+    CHECK(stateAfterPassedFor4s(paper) == GncState::kAvoid);
+    // AND tracking with a net goes on (a passed flag there is not the track law's)
+    Params net;
+    net.has_net = true;
+    CHECK(stateAfterPassedFor4s(net) == GncState::kTrack);
+}
