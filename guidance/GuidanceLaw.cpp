@@ -64,7 +64,8 @@ Approach worstApproach(const TargetState& t, const Vec3f& u) noexcept {
     return a;
 }
 
-// Passed for good (the caller has seen it open at the velocity now): behind the way the vehicle
+// Passed for good (the caller has seen it open at the velocity now, or at least on the estimate
+// and no threat at the worst case): behind the way the vehicle
 // resumes, and no threat, even at the worst-case closing speed, once it flies that way again
 // (opening, or a closest approach beyond the horizon or twice the radius away: a target left
 // abeam). The velocity estimate alone is not enough: early in a track a 35 m stadiametric range
@@ -169,10 +170,10 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
         t.tca_s > 0.0f && t.tca_s <= p.avoid_horizon_s && t.miss_m < p.avoid_radius_m;
     const bool same = memory != nullptr && memory->engaged && memory->id == t.id;
     if (memory != nullptr && !same) *memory = AvoidMemory{};
+    const Vec3f& v_resume = v_resume_ned_mps != nullptr ? *v_resume_ned_mps : v_own_ned_mps;
     if (!(a.closing_mps > 0.0f)) {
         if (memory != nullptr) *memory = AvoidMemory{};  // passed: the encounter is over
-        out.passed = passedForGood(t, u, v_own_ned_mps,
-                                   v_resume_ned_mps != nullptr ? *v_resume_ned_mps : v_own_ned_mps, p);
+        out.passed = passedForGood(t, u, v_own_ned_mps, v_resume, p);
         // Opening: hold the forward speed, stop any sideways or vertical drift.
         const Vec3f fwd(std::cos(heading_rad), std::sin(heading_rad), 0.0f);
         out.sp.v_ned_mps = fwd * v_own_ned_mps.dot(fwd);
@@ -185,6 +186,9 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     out.threat = (a.tca_s <= p.avoid_horizon_s && a.miss_m < p.avoid_radius_m) ||
                  (same && a.miss_m < kHoldMissFactor * p.avoid_radius_m);
     if (!out.threat) {
+        // Opening on the estimate, closing only within its uncertainty (a stadiametric range
+        // rate stays uncertain): passed all the same once it is behind for good.
+        out.passed = !(-u.dot(t.v_rel_ned_mps) > 0.0f) && passedForGood(t, u, v_own_ned_mps, v_resume, p);
         out.sp.v_ned_mps = v;
         return out;
     }

@@ -34,8 +34,9 @@ struct LawOutput {
     // avoid: the same on the estimated closing speed (threat takes it 2 sigma faster, so a new
     // track, whose speed is unknown, is always one).
     bool threat_nominal = false;
-    // avoid: behind the way the vehicle resumes when handed back, and opening at the worst-case
-    // closing speed both at its velocity now and at that one: the encounter is over.
+    // avoid: opening now (at the worst-case closing speed, or on the estimate while no threat
+    // at the worst case), behind the way the vehicle resumes when handed back, and no threat at
+    // the worst case once it flies that way again: the encounter is over.
     bool passed = false;
     bool dead_zone = false;  // track: target centred, lateral/vertical corrections suppressed
 };

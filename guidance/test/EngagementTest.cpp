@@ -225,7 +225,7 @@ TargetState targetAt(const Vec3f& r_ned_m, const Vec3f& v_rel_ned_mps, float sig
 
 }  // namespace
 
-TEST(Engagement, AThreatIsPassedOnlyBehindTheResumedPathAndOpeningEvenAtItsWorstCase) {
+TEST(Engagement, AThreatIsPassedOnlyOpeningBehindTheResumedPathAndNoThreatOnIt) {
     const LawParams lp;
     const Vec3f v_mission(4.0f, 0.0f, 0.0f);  // the mission flies north at 4 m/s
     const Vec3f v_escape(2.0f, 3.0f, 0.0f);   // what the escape flies now
@@ -237,10 +237,16 @@ TEST(Engagement, AThreatIsPassedOnlyBehindTheResumedPathAndOpeningEvenAtItsWorst
                                     5.0f, nullptr, &v_mission);
     const LawOutput unsure = avoidLaw(targetAt(behind, v_south - v_escape, 4.0f), v_escape, 0.0f, lp,
                                       5.0f, nullptr, &v_mission);
-    // THEN only the sure one is passed: 2 sigma faster, the unsure one could still close
+    // THEN both are passed: 2 sigma faster, the unsure one closes at 2 m/s, 7.5 s away
     CHECK(sure.passed);
     CHECK_FALSE(sure.threat);
-    CHECK_FALSE(unsure.passed);
+    CHECK(unsure.passed);
+    // AND 8 m behind, the unsure one is not: at the worst case it could still hit in 4 s
+    const Vec3f v_north(2.0f, 0.0f, 0.0f);
+    const LawOutput near = avoidLaw(targetAt(Vec3f(-8.0f, 0.0f, 0.0f), v_south - v_north, 4.0f),
+                                    v_north, 0.0f, lp, 5.0f, nullptr, &v_mission);
+    CHECK(near.threat);
+    CHECK_FALSE(near.passed);
     // AND a target still ahead on the mission's way is not passed, even read as receding fast
     // (a hovering target early in its track)
     const Vec3f ahead(30.0f, 0.5f, 0.0f);
