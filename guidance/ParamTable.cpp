@@ -182,6 +182,8 @@ const ParamInfo kParams[] = {
      [](Params& p, float v) { p.mode.mode_confirm_s = v; }},
     {"avd_passed_s", 0.0f, 10.0f, false, [](const Params& p) { return p.mode.passed_s; },
      [](Params& p, float v) { p.mode.passed_s = v; }},
+    {"track_acc_mps2", 0.0f, 20.0f, false, [](const Params& p) { return p.mode.track_accel_mps2; },
+     [](Params& p, float v) { p.mode.track_accel_mps2 = v; }},
 };
 constexpr size_t kParamCount = sizeof(kParams) / sizeof(kParams[0]);
 

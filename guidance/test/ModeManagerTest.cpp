@@ -305,6 +305,60 @@ TEST(ModeManager, FailsafeStopsCommanding) {
     }
 }
 
+namespace {
+
+// Engaged under `p` (has_net picks TRACK or AVOID), then the law steps from hovering to 4 m/s
+// north: the largest change between consecutive setpoints in m/s2, and whether a limit clamp
+// was reported.
+float largestSetpointAccel(const Params& p, bool& clamp_reported) {
+    Harness h(p);
+    h.in.law.sp.v_ned_mps = Vec3f::Zero();
+    h.step();
+    h.engage();
+    for (int i = 0; i < 40; ++i) h.step();
+    h.in.law.sp.v_ned_mps = Vec3f(4.0f, 0.0f, 0.0f);
+    clamp_reported = false;
+    float worst = 0.0f;
+    Vec3f prev = h.mm.limits().last();
+    uint64_t prev_us = h.in.time_us;
+    for (int i = 0; i < 300; ++i) {
+        const uint64_t t_us = h.in.time_us;
+        h.step();
+        clamp_reported = clamp_reported || h.hasEvent(EventKind::kLimitClamp);
+        if (!h.last.stream) continue;
+        const float dt_s = static_cast<float>(t_us - prev_us) * 1e-6f;
+        worst = std::fmax(worst, (h.last.sp.v_ned_mps - prev).norm() / dt_s);
+        prev = h.last.sp.v_ned_mps;
+        prev_us = t_us;
+    }
+    CHECK((prev - Vec3f(4.0f, 0.0f, 0.0f)).norm() < 1e-3f);  // it gets there
+    return worst;
+}
+
+}  // namespace
+
+TEST(ModeManager, TrackingChangesItsSetpointGentlyAvoidingAtTheSafetyLimit) {
+    // GIVEN the defaults: tracking at most 2 m/s2, the safety limit 5 m/s2
+    Params track;
+    track.has_net = true;
+    Params avoid;
+    bool clamp = false;
+    // WHEN the law asks for 4 m/s at once
+    // THEN tracking ramps at 2 m/s2 and reports no clamp (it is not a safety limit)
+    const float a_track = largestSetpointAccel(track, clamp);
+    CHECK(a_track <= 2.0f + 1e-3f);
+    CHECK(a_track > 1.9f);
+    CHECK_FALSE(clamp);
+    // AND avoiding keeps the safety limit's 5 m/s2, reported as a clamp
+    const float a_avoid = largestSetpointAccel(avoid, clamp);
+    CHECK(a_avoid > 4.9f);
+    CHECK(a_avoid <= 5.0f + 1e-3f);
+    CHECK(clamp);
+    // AND track_acc_mps2 0 leaves tracking to the safety limit
+    track.mode.track_accel_mps2 = 0.0f;
+    CHECK(largestSetpointAccel(track, clamp) > 4.9f);
+}
+
 TEST(ModeManager, NetReleaseSwitchesTrackToAvoidAtOnce) {
     // GIVEN kestrel tracking with a net
     Harness h(true);
