@@ -161,7 +161,7 @@ void ModeManager::stream(const ModeInput& in, const Setpoint& sp, ModeOutput& ou
     if (in.time_us < m_nextSendUs) return;
     const float dt_s = static_cast<float>(in.time_us - m_lastSendUs) * 1e-6f;
     Setpoint want = sp;
-    if (m_state == GncState::kTrack && m_p.track_accel_mps2 > 0.0f) {
+    if (m_profile == Profile::kCorrected && m_state == GncState::kTrack && m_p.track_accel_mps2 > 0.0f) {
         // Gentle by design, not a clamp: nothing is flagged or reported.
         const Vec3f step = want.v_ned_mps - m_limits.last();
         const float step_max = m_p.track_accel_mps2 * dt_s;

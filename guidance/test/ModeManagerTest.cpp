@@ -354,6 +354,10 @@ TEST(ModeManager, TrackingChangesItsSetpointGentlyAvoidingAtTheSafetyLimit) {
     CHECK(a_avoid > 4.9f);
     CHECK(a_avoid <= 5.0f + 1e-3f);
     CHECK(clamp);
+    // AND the paper profile, which the text gives no such ramp, keeps the safety limit's
+    Params paper = track;
+    paper.profile = Profile::kPaper;
+    CHECK(largestSetpointAccel(paper, clamp) > 4.9f);
     // AND track_acc_mps2 0 leaves tracking to the safety limit
     track.mode.track_accel_mps2 = 0.0f;
     CHECK(largestSetpointAccel(track, clamp) > 4.9f);
