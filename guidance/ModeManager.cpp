@@ -161,12 +161,10 @@ void ModeManager::stream(const ModeInput& in, const Setpoint& sp, ModeOutput& ou
     if (in.time_us < m_nextSendUs) return;
     const float dt_s = static_cast<float>(in.time_us - m_lastSendUs) * 1e-6f;
     Setpoint want = sp;
-    if (m_profile == Profile::kCorrected && m_state == GncState::kTrack && m_p.track_accel_mps2 > 0.0f) {
+    if (m_profile == Profile::kCorrected && m_state == GncState::kTrack &&
+        m_p.track_accel_mps2 > 0.0f) {
         // Gentle by design, not a clamp: nothing is flagged or reported.
-        const Vec3f step = want.v_ned_mps - m_limits.last();
-        const float step_max = m_p.track_accel_mps2 * dt_s;
-        const float step_len = step.norm();
-        if (step_len > step_max) want.v_ned_mps = m_limits.last() + step * (step_max / step_len);
+        want.v_ned_mps = stepToward(m_limits.last(), sp.v_ned_mps, m_p.track_accel_mps2 * dt_s);
     }
     uint8_t flags = 0;
     out.sp = m_limits.apply(want, in.ap.p_ned_m, dt_s, flags);

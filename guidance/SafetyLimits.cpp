@@ -68,13 +68,9 @@ Setpoint SafetyLimits::apply(const Setpoint& in, const Vec3f& p_ned_m, float dt_
         flags |= kLimitSpeed;
     }
     const float dt = (std::isfinite(dt_s) && dt_s > 0.0f) ? dt_s : 0.0f;
-    const float step_max = m_p.accel_max_mps2 * dt;
-    const Vec3f step = out.v_ned_mps - m_last;
-    const float step_len = step.norm();
-    if (step_len > step_max) {
-        out.v_ned_mps = m_last + step * (step_max / step_len);
-        flags |= kLimitAccel;
-    }
+    bool rate_limited = false;
+    out.v_ned_mps = stepToward(m_last, out.v_ned_mps, m_p.accel_max_mps2 * dt, &rate_limited);
+    if (rate_limited) flags |= kLimitAccel;
     m_last = out.v_ned_mps;
     for (size_t i = 0; i < kLimitFlagCount; ++i) {
         if ((flags >> i) & 1u) ++m_counts[i];

@@ -18,6 +18,17 @@ enum LimitFlag : uint8_t {
 };
 constexpr size_t kLimitFlagCount = 6;
 
+// v_to, moved back toward v_from until it differs from it by at most step_max (the rate step
+// of an acceleration limit; a NaN step passes unchanged, for the caller to catch).
+inline Vec3f stepToward(const Vec3f& v_from, const Vec3f& v_to, float step_max,
+                        bool* limited = nullptr) noexcept {
+    const Vec3f step = v_to - v_from;
+    const float step_len = step.norm();
+    if (!(step_len > step_max)) return v_to;
+    if (limited != nullptr) *limited = true;
+    return v_from + step * (step_max / step_len);
+}
+
 // The last filter before any setpoint leaves: geofence box and altitude band (a setpoint may
 // not reach a boundary sooner than lookahead_s, and points back inside once beyond it), then
 // the speed ball, then the acceleration (rate) limit against the previous setpoint. Both the
