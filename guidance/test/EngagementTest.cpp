@@ -52,16 +52,22 @@ void confirm(Tracker& trk, const CameraModel& cam, const Vec3f& p_cam, uint64_t&
     }
 }
 
-TargetState headOn(float range_m, float closing_mps, float closing_sigma_mps) {
+// A target at r_ned_m moving at v_rel_ned_mps relative to the vehicle, its closing speed known
+// to sigma_mps.
+TargetState targetAt(const Vec3f& r_ned_m, const Vec3f& v_rel_ned_mps, float sigma_mps) {
     TargetState t;
     t.valid = true;
     t.id = 3;
-    t.r_ned_m = Vec3f(range_m, 0.0f, 0.0f);
-    t.v_rel_ned_mps = Vec3f(-closing_mps, 0.0f, 0.0f);
-    t.range_m = range_m;
+    t.r_ned_m = r_ned_m;
+    t.v_rel_ned_mps = v_rel_ned_mps;
+    t.range_m = r_ned_m.norm();
     closestApproach(t.r_ned_m, t.v_rel_ned_mps, t.tca_s, t.miss_m);
-    t.closing_sigma_mps = closing_sigma_mps;
+    t.closing_sigma_mps = sigma_mps;
     return t;
+}
+
+TargetState headOn(float range_m, float closing_mps, float closing_sigma_mps) {
+    return targetAt(Vec3f(range_m, 0.0f, 0.0f), Vec3f(-closing_mps, 0.0f, 0.0f), closing_sigma_mps);
 }
 
 }  // namespace
@@ -206,24 +212,6 @@ TEST(Engagement, AnUncertainClosingSpeedIsJudgedAsTheFastestItCouldBe) {
     CHECK(unsure.sp.v_ned_mps.y() > 1.0f);
     CHECK(unsure.sp.v_ned_mps.norm() <= 5.0f + 1e-3f);
 }
-
-namespace {
-
-// A target at r_ned_m moving at v_rel_ned_mps relative to the vehicle, its closing speed known
-// to sigma_mps.
-TargetState targetAt(const Vec3f& r_ned_m, const Vec3f& v_rel_ned_mps, float sigma_mps) {
-    TargetState t;
-    t.valid = true;
-    t.id = 3;
-    t.r_ned_m = r_ned_m;
-    t.v_rel_ned_mps = v_rel_ned_mps;
-    t.range_m = r_ned_m.norm();
-    closestApproach(t.r_ned_m, t.v_rel_ned_mps, t.tca_s, t.miss_m);
-    t.closing_sigma_mps = sigma_mps;
-    return t;
-}
-
-}  // namespace
 
 TEST(Engagement, AThreatIsPassedOnlyOpeningBehindTheResumedPathAndNoThreatOnIt) {
     const LawParams lp;
