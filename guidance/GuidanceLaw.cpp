@@ -65,10 +65,9 @@ Approach worstApproach(const TargetState& t, const Vec3f& u) noexcept {
 }
 
 // Passed for good (the caller has seen it open at the velocity now, or at least on the estimate
-// and no threat at the worst case): behind the way the vehicle
-// resumes, and no threat, even at the worst-case closing speed, once it flies that way again
-// (opening, or a closest approach beyond the horizon or twice the radius away: a target left
-// abeam). The velocity estimate alone is not enough: early in a track a 35 m stadiametric range
+// and no threat at the worst case): behind the way the vehicle resumes, and no threat, even at
+// the worst-case closing speed, once it flies that way again (opening, or a closest approach
+// beyond the horizon or twice the radius away: a target left abeam). The velocity estimate alone is not enough: early in a track a 35 m stadiametric range
 // can read a hovering target as receding faster than the vehicle approaches. Being behind is
 // geometry, read from the bearing the filter knows well. A vehicle that resumes hovering has
 // no way to be behind: it waits for t_R, as before.
@@ -188,7 +187,8 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     if (!out.threat) {
         // Opening on the estimate, closing only within its uncertainty (a stadiametric range
         // rate stays uncertain): passed all the same once it is behind for good.
-        out.passed = !(-u.dot(t.v_rel_ned_mps) > 0.0f) && passedForGood(t, u, v_own_ned_mps, v_resume, p);
+        const bool opening_est = !(-u.dot(t.v_rel_ned_mps) > 0.0f);
+        out.passed = opening_est && passedForGood(t, u, v_own_ned_mps, v_resume, p);
         out.sp.v_ned_mps = v;
         return out;
     }

@@ -136,8 +136,8 @@ bool ModeManager::passedNow(const ModeInput& in) const noexcept {
 bool ModeManager::threatPassed(const ModeInput& in) noexcept {
     // A passed threat stays in the camera (the avoid law keeps it there), so it is seen long
     // after it stops mattering: waiting for t_R without a detection would hold the vehicle
-    // off its mission while the threat recedes. The worst case must open for passed_s, so one
-    // noisy velocity estimate does not end an escape.
+    // off its mission while the threat recedes. The law must call it passed for passed_s
+    // without a break, so one noisy velocity estimate does not end an escape.
     if (m_state != GncState::kAvoid || !passedNow(in)) {
         m_passing = false;
         return false;

@@ -114,14 +114,14 @@ struct ModeParams {
     float retry_initial_s = 0.5f;
     float retry_max_s = 4.0f;
     float mode_confirm_s = 1.5f;  // heartbeat may lag an accepted mode change this long
-    // Corrected avoid: once the threat has been opening (even at its worst-case closing speed)
-    // this long, the encounter is over and the vehicle goes back to its mission; 0 waits for
-    // t_R without a detection, as the paper does.
+    // Corrected avoid: once the avoid law has called the threat passed (LawOutput::passed) this
+    // long, the encounter is over and the vehicle goes back to its mission; 0 waits for t_R
+    // without a detection, as the paper does.
     float passed_s = 1.0f;
-    // Corrected tracking changes its setpoint no faster than this (the safety limit lim_accel_mps2 still
-    // applies): a multirotor tilts about atan(a / g) to accelerate, and its fixed camera with
-    // it; braking at 5 m/s2 near the net pitches it 27 deg, more than the camera's half height,
-    // and the target leaves the frame. 0: only the safety limit.
+    // Corrected tracking changes its setpoint no faster than this (the safety limit
+    // lim_accel_mps2 still applies): a multirotor tilts about atan(a / g) to accelerate, and its
+    // fixed camera with it; braking at 5 m/s2 near the net pitches it 27 deg, more than the
+    // camera's half height, and the target leaves the frame. 0: only the safety limit.
     float track_accel_mps2 = 2.0f;
 };
 

@@ -92,7 +92,7 @@ TEST(ModeManagerEncounter, APassedThreatStillInViewHandsBackAfterPassedSecondsNo
     h.see(true);
     for (int i = 0; i < 20; ++i) h.step();
     CHECK(h.mm.state() == GncState::kAvoid);
-    // WHEN the law calls it passed (opening at its worst-case closing speed), still detected
+    // WHEN the law calls it passed (opening, behind the resumed path), still detected
     h.in.law.threat = false;
     h.in.law.threat_nominal = false;
     h.in.law.passed = true;
