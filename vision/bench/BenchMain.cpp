@@ -117,13 +117,14 @@ uint64_t steadyUs(void*) {
 }
 
 // Time per layer kind: with one tile per layer, step(0) runs exactly one layer.
-void profileLayers(const vision::kernels::KernelSet& set, int runs) {
+void profileLayers(const vision::kernels::KernelSet& set, int runs, bool perLayer) {
     vision::ErrorText error;
     if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes), set, error, 1u << 31) !=
         common::Status::kOk)
         return;
     const char* names[] = {"conv1x1", "conv3x3", "depthwise", "add", "concat", "reshape"};
     double total[6] = {};
+    std::vector<double> layerMs(g_model.numLayers, 0.0);
     const vision::TimeSource none{steadyUs, nullptr};
     for (int r = 0; r < runs; ++r) {
         g_engine.begin();
@@ -135,11 +136,25 @@ void profileLayers(const vision::kernels::KernelSet& set, int runs) {
             const int kind = l.op == vision::OpType::kConv2d ? (l.kernel == 1 ? 0 : 1)
                                                              : static_cast<int>(l.op) + 0;
             total[kind] += ms / runs;
+            layerMs[i] += ms / runs;
         }
     }
     std::printf("%s per layer kind (mean of %d runs):", set.name, runs);
     for (int k = 0; k < 6; ++k) std::printf("  %s %.2f ms", names[k], total[k]);
     std::printf("\n");
+    if (!perLayer) return;
+    const char* ops[] = {"conv", "dw", "add", "concat", "reshape"};
+    std::printf("  layer  op       k s  input          output          MMAC    ms     GMAC/s\n");
+    for (size_t i = 0; i < g_model.numLayers; ++i) {
+        const vision::LayerInfo& l = g_model.layers[i];
+        const vision::Shape in = g_model.tensors[l.inputs[0]].shape;
+        const vision::Shape out = g_model.tensors[l.output].shape;
+        const double mmac = static_cast<double>(vision::layerMacs(g_model, l)) / 1e6;
+        const unsigned op = static_cast<unsigned>(l.op) - 1u;  // OpType counts from 1
+        std::printf("  %5zu  %-7s  %u %u  %3ux%3ux%4u  %3ux%3ux%4u  %6.2f  %6.3f  %6.2f\n", i,
+                    op < 5 ? ops[op] : "?", l.kernel, l.stride, in.h, in.w, in.c, out.h, out.w, out.c,
+                    mmac, layerMs[i], layerMs[i] > 0 ? mmac / layerMs[i] : 0.0);
+    }
 }
 
 // A model blob from a file, 4-byte aligned as the loader wants; empty if unreadable.
@@ -187,7 +202,7 @@ int benchOpenCv(const vision::kernels::KernelSet& set, const std::string& onnx, 
 
 const char* kUsage =
     "usage: kestrel-bench [--model FILE.kmodel] [--onnx FILE.onnx] [--threads N] [--runs N]\n"
-    "                     [--warmup N] [--set NAME] [--layers]\n"
+    "                     [--warmup N] [--set NAME] [--layers | --per-layer]\n"
     "  --model   blob to time (default: the embedded model); its ONNX twin defaults to the same\n"
     "            name with .onnx (for the embedded model, the build's generated one)\n"
     "  --threads threads OpenCV DNN may use (default 1; the int8 engine always runs on one)\n";
@@ -196,7 +211,7 @@ const char* kUsage =
 
 int main(int argc, char** argv) {
     int runs = 200, warmup = 10, threads = 1;
-    bool layers = false;
+    bool layers = false, perLayer = false;
     const char* only = nullptr;
     const char* model_path = nullptr;
     std::string onnx;
@@ -208,6 +223,7 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--warmup") && i + 1 < argc) warmup = std::atoi(argv[++i]);
         else if (!std::strcmp(argv[i], "--set") && i + 1 < argc) only = argv[++i];
         else if (!std::strcmp(argv[i], "--layers")) layers = true;
+        else if (!std::strcmp(argv[i], "--per-layer")) layers = perLayer = true;
         else if (!std::strcmp(argv[i], "--model") && i + 1 < argc) model_path = argv[++i];
         else if (!std::strcmp(argv[i], "--onnx") && i + 1 < argc) onnx = argv[++i];
         else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) threads = std::max(1, std::atoi(argv[++i]));
@@ -257,7 +273,7 @@ int main(int argc, char** argv) {
         if (only == nullptr || !std::strcmp(only, sets[i]->name)) {
             rc |= benchSet(*sets[i], runs, warmup);
             if (only != nullptr) compared = sets[i];
-            if (layers) profileLayers(*sets[i], 5);
+            if (layers) profileLayers(*sets[i], 5, perLayer);
         }
     if (only == nullptr) rc |= benchPipeline(runs, warmup);
 #ifdef KESTREL_BENCH_OPENCV
