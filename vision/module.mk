@@ -10,12 +10,12 @@ VISION_SRCS := vision/Crc32.cpp vision/ModelLoader.cpp vision/ModelValidate.cpp 
 ifeq ($(TARGET),host)
   VISION_SRCS += vision/kernels/x86/Dispatch.cpp vision/kernels/x86/ConvAvx2.cpp \
     vision/kernels/x86/ConvLanesAvx2.cpp vision/kernels/x86/DepthwiseAvx2.cpp \
-    vision/kernels/x86/ConvVnni.cpp
+    vision/kernels/x86/ConvVnni.cpp vision/kernels/x86/DepthwiseAvx512.cpp
   # rules.mk sets FLAGS = $(CORE_FLAGS) on core objects, so the extra -m flags go into a
   # target-specific CORE_FLAGS, which that (recursive) FLAGS picks up for these files only.
   VISION_AVX2_OBJS := $(addprefix $(BUILD)/obj/vision/kernels/x86/,ConvAvx2.o ConvLanesAvx2.o \
     DepthwiseAvx2.o)
-  VISION_VNNI_OBJS := $(BUILD)/obj/vision/kernels/x86/ConvVnni.o
+  VISION_VNNI_OBJS := $(addprefix $(BUILD)/obj/vision/kernels/x86/,ConvVnni.o DepthwiseAvx512.o)
   $(VISION_AVX2_OBJS): CORE_FLAGS += -mavx2 -mfma
   $(VISION_VNNI_OBJS): CORE_FLAGS += -mavx2 -mfma -mavx512f -mavx512bw -mavx512vnni
 else
@@ -78,7 +78,8 @@ VISION_FUZZ_CORE := vision/Crc32.cpp vision/ModelLoader.cpp vision/ModelValidate
   vision/ArenaPlanner.cpp vision/Engine.cpp vision/kernels/Reference.cpp \
   vision/kernels/x86/Dispatch.cpp
 VISION_FUZZ_SIMD := vision/kernels/x86/ConvAvx2.cpp vision/kernels/x86/ConvLanesAvx2.cpp \
-  vision/kernels/x86/DepthwiseAvx2.cpp vision/kernels/x86/ConvVnni.cpp
+  vision/kernels/x86/DepthwiseAvx2.cpp vision/kernels/x86/ConvVnni.cpp \
+  vision/kernels/x86/DepthwiseAvx512.cpp
 VISION_FUZZ_FLAGS := -std=c++17 -O1 -g -I. -fsanitize=fuzzer,address,undefined \
   -fno-sanitize-recover=undefined
 .PHONY: fuzz-model
@@ -93,9 +94,11 @@ fuzz-model: vision/fuzz/ModelLoaderFuzz.cpp vision/fuzz/WriteSeed.cpp vision/tes
 	clang++ $(VISION_FUZZ_FLAGS) -c -mavx2 -mfma vision/kernels/x86/DepthwiseAvx2.cpp -o $(VISION_FUZZ_DIR)/DepthwiseAvx2.o
 	clang++ $(VISION_FUZZ_FLAGS) -c -mavx2 -mfma -mavx512f -mavx512bw -mavx512vnni \
 	  vision/kernels/x86/ConvVnni.cpp -o $(VISION_FUZZ_DIR)/ConvVnni.o
+	clang++ $(VISION_FUZZ_FLAGS) -c -mavx2 -mfma -mavx512f -mavx512bw \
+	  vision/kernels/x86/DepthwiseAvx512.cpp -o $(VISION_FUZZ_DIR)/DepthwiseAvx512.o
 	clang++ $(VISION_FUZZ_FLAGS) -o $(VISION_FUZZ_DIR)/model-fuzz vision/fuzz/ModelLoaderFuzz.cpp \
 	  $(VISION_FUZZ_CORE) $(VISION_FUZZ_DIR)/ConvAvx2.o $(VISION_FUZZ_DIR)/ConvLanesAvx2.o \
 	  $(VISION_FUZZ_DIR)/DepthwiseAvx2.o \
-	  $(VISION_FUZZ_DIR)/ConvVnni.o
+	  $(VISION_FUZZ_DIR)/ConvVnni.o $(VISION_FUZZ_DIR)/DepthwiseAvx512.o
 	$(VISION_FUZZ_DIR)/model-fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=65536 \
 	  -print_final_stats=1 $(VISION_FUZZ_DIR)/corpus

@@ -18,9 +18,17 @@ static inline void gatherPatch(const ConvArgs& a, uint32_t oy, uint32_t ox, int8
     const int32_t k = a.kernel, inC = a.inShape.c;
     const int32_t y0 = static_cast<int32_t>(oy) * a.stride - a.padTop;
     const int32_t x0 = static_cast<int32_t>(ox) * a.stride - a.padLeft;
+    const bool columnsInside = x0 >= 0 && x0 + k <= a.inShape.w;
     for (int32_t ky = 0; ky < k; ++ky) {
+        const int32_t y = y0 + ky;
+        if (columnsInside && y >= 0 && y < a.inShape.h) {  // the window's row is contiguous in HWC
+            std::memcpy(dst, a.input + static_cast<size_t>((y * a.inShape.w + x0) * inC),
+                        static_cast<size_t>(k * inC));
+            dst += k * inC;
+            continue;
+        }
         for (int32_t kx = 0; kx < k; ++kx, dst += inC) {
-            const int32_t y = y0 + ky, x = x0 + kx;
+            const int32_t x = x0 + kx;
             if (y < 0 || y >= a.inShape.h || x < 0 || x >= a.inShape.w) {
                 std::memset(dst, a.inZeroPoint, static_cast<size_t>(inC));
                 continue;

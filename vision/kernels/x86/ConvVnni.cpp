@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // AVX-512 VNNI convolution, output channels in lanes: per block of 16 output channels the
-// weights are repacked (on the stack, per call) as [k/4][16 channels][4] unsigned bytes w + 128,
-// and each pixel's input bytes are broadcast 4 at a time as the signed operand of vpdpbusd
+// weights are repacked (once at init, or staged on the stack per call) as [k/4][16 channels][4]
+// unsigned bytes w + 128, and each pixel's input bytes are broadcast 4 at a time as the signed operand of vpdpbusd
 // (one instruction, memory broadcast included, per 64 MACs). The exact sum follows from
 //   sum((q - zp) * w) = sum((w + 128) * q) - 128 * sum(q) - zp * sum(w),
-// all int32 without overflow (the loader bounds the dot length). Requantisation reuses the
-// AVX2 lane-wise twin of QuantMath.hpp. Built with -mavx512f -mavx512bw -mavx512vnni.
+// all int32 without overflow (the loader bounds the dot length). Requantisation is the 16-lane
+// twin of QuantMath.hpp (RequantAvx512.hpp). Built with -mavx512f -mavx512bw -mavx512vnni.
 //
 // GCC 12's AVX-512 headers trip -Wmaybe-uninitialized on their own _mm512_undefined
 // placeholders (GCC bug 105593), so that warning is off for this file only.
@@ -15,7 +15,7 @@
 #include "vision/kernels/Taps.hpp"
 #include "vision/QuantMath.hpp"
 #include "vision/kernels/Reference.hpp"
-#include "vision/kernels/x86/RequantAvx2.hpp"
+#include "vision/kernels/x86/RequantAvx512.hpp"
 #include "vision/kernels/x86/X86Kernels.hpp"
 
 namespace vision::kernels {
@@ -37,17 +37,18 @@ int32_t sumBytes(const int8_t* q, uint32_t len) noexcept {
     return _mm512_reduce_add_epi32(acc);
 }
 
-// One block of 16 output channels as staged: int32 offset[16] (bias - zp * sum(w)), then
-// unsigned bytes w + 128 as [k/4][16][4].
-constexpr size_t kOffsetBytes = kLanes * sizeof(int32_t);
-size_t blockBytes(uint32_t len) noexcept { return kOffsetBytes + size_t{(len + 3) / 4} * 64; }
+// One block of 16 output channels as staged: int32 offset[16] (bias - zp * sum(w)),
+// multiplier[16] and shift[16], then unsigned bytes w + 128 as [k/4][16][4]. Lanes past the
+// last output channel repeat it (their bytes are never stored).
+constexpr size_t kHeaderBytes = 3 * kLanes * sizeof(int32_t);
+size_t blockBytes(uint32_t len) noexcept { return kHeaderBytes + size_t{(len + 3) / 4} * 64; }
 
 void packBlock(const ConvArgs& a, uint32_t oc0, uint32_t len, uint8_t* dst) noexcept {
     const uint32_t outC = a.outShape.c;
     const uint32_t channels = outC - oc0 < kLanes ? outC - oc0 : kLanes;
-    uint8_t* packed = dst + kOffsetBytes;
-    std::memset(packed, 0, blockBytes(len) - kOffsetBytes);
-    int32_t offset[kLanes];
+    uint8_t* packed = dst + kHeaderBytes;
+    std::memset(packed, 0, blockBytes(len) - kHeaderBytes);
+    int32_t header[3][kLanes];
     for (uint32_t o = 0; o < kLanes; ++o) {
         const uint32_t oc = oc0 + (o < channels ? o : channels - 1);
         const int8_t* w = a.weights + size_t{oc} * len;
@@ -56,30 +57,11 @@ void packBlock(const ConvArgs& a, uint32_t oc0, uint32_t len, uint8_t* dst) noex
             packed[(k / 4) * 64 + o * 4 + k % 4] = static_cast<uint8_t>(w[k] + 128);
             sum += w[k];
         }
-        offset[o] = a.bias[oc] - a.inZeroPoint * sum;
+        header[0][o] = a.bias[oc] - a.inZeroPoint * sum;
+        header[1][o] = a.multiplier[oc];
+        header[2][o] = a.shift[oc];
     }
-    std::memcpy(dst, offset, sizeof offset);
-}
-
-struct BlockQuant {
-    avx2::Requant low, high;
-    uint32_t channels;
-};
-
-BlockQuant blockQuant(const ConvArgs& a, uint32_t oc0) noexcept {
-    const uint32_t outC = a.outShape.c;
-    BlockQuant q;
-    q.channels = outC - oc0 < kLanes ? outC - oc0 : kLanes;
-    alignas(32) int32_t mult[kLanes], shift[kLanes];
-    for (uint32_t o = 0; o < kLanes; ++o) {
-        const uint32_t oc = oc0 + (o < q.channels ? o : q.channels - 1);
-        mult[o] = a.multiplier[oc];
-        shift[o] = a.shift[oc];
-    }
-    const auto v = [](const int32_t* p) { return _mm256_load_si256(reinterpret_cast<const __m256i*>(p)); };
-    q.low = avx2::makeRequant(v(mult), v(shift), a.outZeroPoint, a.actMin, a.actMax);
-    q.high = avx2::makeRequant(v(mult + 8), v(shift + 8), a.outZeroPoint, a.actMin, a.actMax);
-    return q;
+    std::memcpy(dst, header, sizeof header);
 }
 
 int32_t load4(const int8_t* p, uint32_t available) noexcept {
@@ -88,14 +70,18 @@ int32_t load4(const int8_t* p, uint32_t available) noexcept {
     return v;
 }
 
-// Eight pixels (patch starts) through one block; writes count <= 8 pixels' channels.
-void runPixels(const uint8_t* block, const BlockQuant& b, const int8_t* const* patch,
-               uint32_t count, uint32_t len, int8_t* out, uint32_t outC) noexcept {
+// Eight pixels (patch starts, with 128 * sum(q) of each in `correction`) through one block;
+// writes the `store` channels of count <= 8 pixels.
+void runBlock(const ConvArgs& a, const uint8_t* block, const int8_t* const* patch,
+              const __m512i* correction, uint32_t count, uint32_t len, int8_t* out,
+              __mmask16 store) noexcept {
     const __m512i offset = _mm512_loadu_si512(block);
-    const uint8_t* packed = block + kOffsetBytes;
+    const avx512::Requant q = avx512::makeRequant(_mm512_loadu_si512(block + 64),
+                                                  _mm512_loadu_si512(block + 128), a.outZeroPoint,
+                                                  a.actMin, a.actMax);
+    const uint8_t* packed = block + kHeaderBytes;
     __m512i acc[kPixels];
-    for (uint32_t p = 0; p < kPixels; ++p)
-        acc[p] = _mm512_sub_epi32(offset, _mm512_set1_epi32(128 * sumBytes(patch[p], len)));
+    for (uint32_t p = 0; p < kPixels; ++p) acc[p] = _mm512_sub_epi32(offset, correction[p]);
     const uint32_t full = len / 4;
     for (uint32_t g = 0; g < full; ++g) {
         const __m512i w = _mm512_loadu_si512(packed + size_t{g} * 64);
@@ -110,13 +96,9 @@ void runPixels(const uint8_t* block, const BlockQuant& b, const int8_t* const* p
         for (uint32_t p = 0; p < kPixels; ++p)
             acc[p] = _mm512_dpbusd_epi32(acc[p], w, _mm512_set1_epi32(load4(patch[p] + 4 * full, len - 4 * full)));
     }
-    for (uint32_t p = 0; p < count; ++p) {
-        const __m128i lo = avx2::packToInt8(avx2::requantize(_mm512_castsi512_si256(acc[p]), b.low));
-        const __m128i hi = avx2::packToInt8(avx2::requantize(_mm512_extracti64x4_epi64(acc[p], 1), b.high));
-        alignas(16) int8_t bytes[16];
-        _mm_store_si128(reinterpret_cast<__m128i*>(bytes), _mm_unpacklo_epi64(lo, hi));
-        std::memcpy(out + size_t{p} * outC, bytes, b.channels);
-    }
+    const size_t outC = a.outShape.c;
+    for (uint32_t p = 0; p < count; ++p)
+        _mm512_mask_cvtsepi32_storeu_epi8(out + p * outC, store, avx512::requantize(acc[p], q));
 }
 
 }  // namespace
@@ -134,6 +116,8 @@ void convPackVnni(const ConvArgs& a, uint8_t* dst) noexcept {
         packBlock(a, oc, len, dst);
 }
 
+// Pixels outermost, eight at a time: each patch is gathered and summed once, then runs through
+// every block of output channels (packed weights stay in L1 for the model's layer sizes).
 void convVnni(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
     const uint32_t k = a.kernel, inC = a.inShape.c, outW = a.outShape.w, outC = a.outShape.c;
     const uint32_t len = k * k * inC;
@@ -142,35 +126,38 @@ void convVnni(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
         return;
     }
     alignas(64) int8_t scratch[kPixels][kMaxGather];
-    alignas(64) uint8_t stage[kOffsetBytes + kMaxDot / 4 * 64];
+    alignas(64) uint8_t stage[kHeaderBytes + kMaxDot / 4 * 64];
     const uint32_t first = rowBegin * outW, last = rowEnd * outW;
-    for (uint32_t oc = 0; oc < outC; oc += kLanes) {
-        const uint8_t* block = stage;
-        if (a.packed != nullptr)
-            block = a.packed + size_t{oc / kLanes} * blockBytes(len);
-        else
-            packBlock(a, oc, len, stage);
-        const BlockQuant q = blockQuant(a, oc);
-        for (uint32_t pix = first; pix < last; pix += kPixels) {
-            const uint32_t count = last - pix < kPixels ? last - pix : kPixels;
-            const int8_t* patch[kPixels];
-            for (uint32_t j = 0; j < kPixels; ++j) {
-                const uint32_t p = pix + (j < count ? j : count - 1);  // repeat the last pixel
-                const uint32_t oy = p / outW, ox = p % outW;
-                if (k == 1) {
-                    patch[j] = a.input + (size_t{oy} * a.stride * a.inShape.w + size_t{ox} * a.stride) * inC;
-                } else {
-                    gatherPatch(a, oy, ox, scratch[j]);
-                    patch[j] = scratch[j];
-                }
+    for (uint32_t pix = first; pix < last; pix += kPixels) {
+        const uint32_t count = last - pix < kPixels ? last - pix : kPixels;
+        const int8_t* patch[kPixels];
+        __m512i correction[kPixels];
+        for (uint32_t j = 0; j < kPixels; ++j) {
+            const uint32_t p = pix + (j < count ? j : count - 1);  // repeat the last pixel
+            const uint32_t oy = p / outW, ox = p % outW;
+            if (k == 1) {
+                patch[j] = a.input + (size_t{oy} * a.stride * a.inShape.w + size_t{ox} * a.stride) * inC;
+            } else {
+                gatherPatch(a, oy, ox, scratch[j]);
+                patch[j] = scratch[j];
             }
-            runPixels(block, q, patch, count, len, a.output + size_t{pix} * outC + oc, outC);
+            correction[j] = _mm512_set1_epi32(128 * sumBytes(patch[j], len));
+        }
+        for (uint32_t oc = 0; oc < outC; oc += kLanes) {
+            const uint8_t* block = stage;
+            if (a.packed != nullptr)
+                block = a.packed + size_t{oc / kLanes} * blockBytes(len);
+            else
+                packBlock(a, oc, len, stage);
+            const uint32_t channels = outC - oc < kLanes ? outC - oc : kLanes;
+            runBlock(a, block, patch, correction, count, len, a.output + size_t{pix} * outC + oc,
+                     static_cast<__mmask16>((1u << channels) - 1u));
         }
     }
 }
 
 const KernelSet& vnniKernels() noexcept {
-    static constexpr KernelSet kSet{"avx512-vnni", convVnni, depthwiseAvx2, addAvx2,
+    static constexpr KernelSet kSet{"avx512-vnni", convVnni, depthwiseAvx512, addAvx2,
                                     convPackedBytesVnni, convPackVnni};
     return kSet;
 }
