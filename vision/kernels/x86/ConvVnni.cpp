@@ -64,9 +64,16 @@ void packBlock(const ConvArgs& a, uint32_t oc0, uint32_t len, uint8_t* dst) noex
     std::memcpy(dst, header, sizeof header);
 }
 
+// The last (short) group of a dot product, zero-filled; constant-size copies, so no library
+// call in the pixel loop.
 int32_t load4(const int8_t* p, uint32_t available) noexcept {
     int32_t v = 0;
-    std::memcpy(&v, p, available < 4 ? available : 4);
+    switch (available) {
+        case 1: std::memcpy(&v, p, 1); break;
+        case 2: std::memcpy(&v, p, 2); break;
+        case 3: std::memcpy(&v, p, 3); break;
+        default: std::memcpy(&v, p, 4); break;
+    }
     return v;
 }
 
@@ -80,11 +87,15 @@ void runBlock(const ConvArgs& a, const uint8_t* block, const int8_t* const* patc
                                                   _mm512_loadu_si512(block + 128), a.outZeroPoint,
                                                   a.actMin, a.actMax);
     const uint8_t* packed = block + kHeaderBytes;
+    // The pixel loops are unrolled so that the eight accumulators live in registers (left
+    // as a loop, GCC keeps them on the stack and stores each after every vpdpbusd).
     __m512i acc[kPixels];
+#pragma GCC unroll 8
     for (uint32_t p = 0; p < kPixels; ++p) acc[p] = _mm512_sub_epi32(offset, correction[p]);
     const uint32_t full = len / 4;
     for (uint32_t g = 0; g < full; ++g) {
         const __m512i w = _mm512_loadu_si512(packed + size_t{g} * 64);
+#pragma GCC unroll 8
         for (uint32_t p = 0; p < kPixels; ++p) {
             int32_t x;
             std::memcpy(&x, patch[p] + 4 * g, 4);
@@ -93,12 +104,15 @@ void runBlock(const ConvArgs& a, const uint8_t* block, const int8_t* const* patc
     }
     if (full * 4 < len) {
         const __m512i w = _mm512_loadu_si512(packed + size_t{full} * 64);
+#pragma GCC unroll 8
         for (uint32_t p = 0; p < kPixels; ++p)
             acc[p] = _mm512_dpbusd_epi32(acc[p], w, _mm512_set1_epi32(load4(patch[p] + 4 * full, len - 4 * full)));
     }
     const size_t outC = a.outShape.c;
-    for (uint32_t p = 0; p < count; ++p)
-        _mm512_mask_cvtsepi32_storeu_epi8(out + p * outC, store, avx512::requantize(acc[p], q));
+#pragma GCC unroll 8
+    for (uint32_t p = 0; p < kPixels; ++p)
+        if (p < count)
+            _mm512_mask_cvtsepi32_storeu_epi8(out + p * outC, store, avx512::requantize(acc[p], q));
 }
 
 }  // namespace
@@ -128,13 +142,17 @@ void convVnni(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
     alignas(64) int8_t scratch[kPixels][kMaxGather];
     alignas(64) uint8_t stage[kHeaderBytes + kMaxDot / 4 * 64];
     const uint32_t first = rowBegin * outW, last = rowEnd * outW;
+    uint32_t oy = rowBegin, ox = 0;  // the next pixel's position (no division per pixel)
     for (uint32_t pix = first; pix < last; pix += kPixels) {
         const uint32_t count = last - pix < kPixels ? last - pix : kPixels;
         const int8_t* patch[kPixels];
         __m512i correction[kPixels];
         for (uint32_t j = 0; j < kPixels; ++j) {
-            const uint32_t p = pix + (j < count ? j : count - 1);  // repeat the last pixel
-            const uint32_t oy = p / outW, ox = p % outW;
+            if (j >= count) {  // a short last group repeats its last pixel (never stored)
+                patch[j] = patch[count - 1];
+                correction[j] = correction[count - 1];
+                continue;
+            }
             if (k == 1) {
                 patch[j] = a.input + (size_t{oy} * a.stride * a.inShape.w + size_t{ox} * a.stride) * inC;
             } else {
@@ -142,6 +160,10 @@ void convVnni(const ConvArgs& a, uint32_t rowBegin, uint32_t rowEnd) noexcept {
                 patch[j] = scratch[j];
             }
             correction[j] = _mm512_set1_epi32(128 * sumBytes(patch[j], len));
+            if (++ox == outW) {
+                ox = 0;
+                ++oy;
+            }
         }
         for (uint32_t oc = 0; oc < outC; oc += kLanes) {
             const uint8_t* block = stage;
