@@ -94,6 +94,9 @@ void runPixels(const uint8_t* block, const BlockQuant& b, const int16_t (*patch)
     const __m256i offLo = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(block));
     const __m256i offHi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(block + 32));
     const int16_t* packed = reinterpret_cast<const int16_t*>(block + kOffsetBytes);
+    // The pixel loops are unrolled so that the accumulators live in registers (left as a
+    // loop, GCC keeps them on the stack and stores them after every vpmaddwd).
+#pragma GCC unroll 4
     for (uint32_t p = 0; p < kPixels; ++p) {
         lo[p] = offLo;
         hi[p] = offHi;
@@ -103,6 +106,7 @@ void runPixels(const uint8_t* block, const BlockQuant& b, const int16_t (*patch)
         const int16_t* w = packed + size_t{g} * kLanes * 2;
         const __m256i w0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(w));
         const __m256i w1 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(w + 16));
+#pragma GCC unroll 4
         for (uint32_t p = 0; p < kPixels; ++p) {
             int32_t pair;
             std::memcpy(&pair, patch[p] + 2 * g, sizeof pair);
