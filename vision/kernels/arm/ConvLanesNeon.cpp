@@ -93,6 +93,7 @@ template <int J>
 void mlaLane(const int16_t* weights, uint32_t k, const int16x4_t* x, int32x4_t* lo,
              int32x4_t* hi) noexcept {
     const int16x8_t w = vld1q_s16(weights + (size_t{k} + J) * kLanes);
+#pragma GCC unroll 4
     for (uint32_t p = 0; p < kPixels; ++p) {
         lo[p] = vmlal_lane_s16(lo[p], vget_low_s16(w), x[p], J);
         hi[p] = vmlal_lane_s16(hi[p], vget_high_s16(w), x[p], J);
@@ -104,13 +105,17 @@ void runPixels(const uint8_t* block, const BlockQuant& q, const int16_t (*patch)
     int32_t offset[kLanes];
     std::memcpy(offset, block, sizeof offset);
     const int16_t* weights = reinterpret_cast<const int16_t*>(block + kOffsetBytes);
+    // Every pixel loop is unrolled so that the accumulators live in registers: left as loops,
+    // GCC keeps them on the stack and loads and stores both around every vmlal.
     int32x4_t lo[kPixels], hi[kPixels];
+#pragma GCC unroll 4
     for (uint32_t p = 0; p < kPixels; ++p) {
         lo[p] = vld1q_s32(offset);
         hi[p] = vld1q_s32(offset + 4);
     }
     for (uint32_t k = 0; k < rounded(len); k += 4) {
         int16x4_t x[kPixels];
+#pragma GCC unroll 4
         for (uint32_t p = 0; p < kPixels; ++p) x[p] = vld1_s16(patch[p] + k);
         mlaLane<0>(weights, k, x, lo, hi);
         mlaLane<1>(weights, k, x, lo, hi);
@@ -118,9 +123,14 @@ void runPixels(const uint8_t* block, const BlockQuant& q, const int16_t (*patch)
         mlaLane<3>(weights, k, x, lo, hi);
     }
     for (uint32_t p = 0; p < count; ++p) {
-        int8_t bytes[8];
-        vst1_s8(bytes, neon::packToInt8(neon::requantize(lo[p], q.low), neon::requantize(hi[p], q.high)));
-        std::memcpy(out + size_t{p} * outC, bytes, q.channels);
+        const int8x8_t bytes = neon::packToInt8(neon::requantize(lo[p], q.low), neon::requantize(hi[p], q.high));
+        if (q.channels == kLanes) {  // a whole block: one store, not a library memcpy
+            vst1_s8(out + size_t{p} * outC, bytes);
+            continue;
+        }
+        int8_t staged[kLanes];
+        vst1_s8(staged, bytes);
+        std::memcpy(out + size_t{p} * outC, staged, q.channels);
     }
 }
 

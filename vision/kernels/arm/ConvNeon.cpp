@@ -30,13 +30,16 @@ int32x2_t sumPair(int32x4_t a, int32x4_t b) noexcept {
 // Dot products of 4 patches with 2 weight rows; out[0] = [p0o0 p0o1 p1o0 p1o1], out[1] = p2, p3.
 void dot4x2(const Patches& p, const int8_t* w0, const int8_t* w1, uint32_t len,
             int32_t zeroPoint, int32x4_t* out) noexcept {
+    // Unrolled so that the accumulators live in registers (see ConvLanesNeon.cpp).
     int32x4_t acc[8];
+#pragma GCC unroll 8
     for (auto& v : acc) v = vdupq_n_s32(0);
     const int16x8_t zp = vdupq_n_s16(static_cast<int16_t>(zeroPoint));
     uint32_t i = 0;
     for (; i + 8 <= len; i += 8) {
         const int16x8_t b0 = vmovl_s8(vld1_s8(w0 + i));
         const int16x8_t b1 = vmovl_s8(vld1_s8(w1 + i));
+#pragma GCC unroll 4
         for (uint32_t k = 0; k < kPixels; ++k) {
             const int16x8_t x = vsubq_s16(vmovl_s8(vld1_s8(p.row[k] + i)), zp);
             acc[2 * k] = vmlal_s16(acc[2 * k], vget_low_s16(x), vget_low_s16(b0));
