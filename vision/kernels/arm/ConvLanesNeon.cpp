@@ -89,15 +89,21 @@ BlockQuant blockQuant(const ConvArgs& a, uint32_t oc0) noexcept {
 }
 
 // Input k + J of every pixel times the 8 channels' weights; J must be a constant for the lane.
+// The accumulators are named values, not an array: with arrays GCC kept them on the stack
+// (aarch64: loads and stores around every vmlal; armhf: stores every iteration).
 template <int J>
-void mlaLane(const int16_t* weights, uint32_t k, const int16x4_t* x, int32x4_t* lo,
-             int32x4_t* hi) noexcept {
+void mlaLane(const int16_t* weights, uint32_t k, int16x4_t x0, int16x4_t x1, int16x4_t x2, int16x4_t x3,
+             int32x4_t& l0, int32x4_t& l1, int32x4_t& l2, int32x4_t& l3,
+             int32x4_t& h0, int32x4_t& h1, int32x4_t& h2, int32x4_t& h3) noexcept {
     const int16x8_t w = vld1q_s16(weights + (size_t{k} + J) * kLanes);
-#pragma GCC unroll 4
-    for (uint32_t p = 0; p < kPixels; ++p) {
-        lo[p] = vmlal_lane_s16(lo[p], vget_low_s16(w), x[p], J);
-        hi[p] = vmlal_lane_s16(hi[p], vget_high_s16(w), x[p], J);
-    }
+    l0 = vmlal_lane_s16(l0, vget_low_s16(w), x0, J);
+    h0 = vmlal_lane_s16(h0, vget_high_s16(w), x0, J);
+    l1 = vmlal_lane_s16(l1, vget_low_s16(w), x1, J);
+    h1 = vmlal_lane_s16(h1, vget_high_s16(w), x1, J);
+    l2 = vmlal_lane_s16(l2, vget_low_s16(w), x2, J);
+    h2 = vmlal_lane_s16(h2, vget_high_s16(w), x2, J);
+    l3 = vmlal_lane_s16(l3, vget_low_s16(w), x3, J);
+    h3 = vmlal_lane_s16(h3, vget_high_s16(w), x3, J);
 }
 
 void runPixels(const uint8_t* block, const BlockQuant& q, const int16_t (*patch)[kMaxDot + 4],
@@ -105,23 +111,17 @@ void runPixels(const uint8_t* block, const BlockQuant& q, const int16_t (*patch)
     int32_t offset[kLanes];
     std::memcpy(offset, block, sizeof offset);
     const int16_t* weights = reinterpret_cast<const int16_t*>(block + kOffsetBytes);
-    // Every pixel loop is unrolled so that the accumulators live in registers: left as loops,
-    // GCC keeps them on the stack and loads and stores both around every vmlal.
-    int32x4_t lo[kPixels], hi[kPixels];
-#pragma GCC unroll 4
-    for (uint32_t p = 0; p < kPixels; ++p) {
-        lo[p] = vld1q_s32(offset);
-        hi[p] = vld1q_s32(offset + 4);
-    }
+    int32x4_t l0 = vld1q_s32(offset), l1 = l0, l2 = l0, l3 = l0;
+    int32x4_t h0 = vld1q_s32(offset + 4), h1 = h0, h2 = h0, h3 = h0;
     for (uint32_t k = 0; k < rounded(len); k += 4) {
-        int16x4_t x[kPixels];
-#pragma GCC unroll 4
-        for (uint32_t p = 0; p < kPixels; ++p) x[p] = vld1_s16(patch[p] + k);
-        mlaLane<0>(weights, k, x, lo, hi);
-        mlaLane<1>(weights, k, x, lo, hi);
-        mlaLane<2>(weights, k, x, lo, hi);
-        mlaLane<3>(weights, k, x, lo, hi);
+        const int16x4_t x0 = vld1_s16(patch[0] + k), x1 = vld1_s16(patch[1] + k);
+        const int16x4_t x2 = vld1_s16(patch[2] + k), x3 = vld1_s16(patch[3] + k);
+        mlaLane<0>(weights, k, x0, x1, x2, x3, l0, l1, l2, l3, h0, h1, h2, h3);
+        mlaLane<1>(weights, k, x0, x1, x2, x3, l0, l1, l2, l3, h0, h1, h2, h3);
+        mlaLane<2>(weights, k, x0, x1, x2, x3, l0, l1, l2, l3, h0, h1, h2, h3);
+        mlaLane<3>(weights, k, x0, x1, x2, x3, l0, l1, l2, l3, h0, h1, h2, h3);
     }
+    const int32x4_t lo[kPixels] = {l0, l1, l2, l3}, hi[kPixels] = {h0, h1, h2, h3};
     for (uint32_t p = 0; p < count; ++p) {
         const int8x8_t bytes = neon::packToInt8(neon::requantize(lo[p], q.low), neon::requantize(hi[p], q.high));
         if (q.channels == kLanes) {  // a whole block: one store, not a library memcpy
