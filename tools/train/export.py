@@ -9,7 +9,7 @@ frames (ReLU6 tensors keep zero point -128 and cover [0, min(6, observed max)]);
 at the accumulator's scale; requantisation multipliers as Q31 + shift; residual adds at a
 common 2^20 point. The heads of one kind share one quantisation, so their concat is a copy.
 
-  export.py --checkpoint final.pt --calibration DIR (a simulator dump) --out DIR [--name N]
+  export.py --checkpoint final.pt --calibration DIR (a simulator dump) [--real DIR] --out DIR [--name N]
 """
 import argparse
 import hashlib
@@ -164,13 +164,28 @@ def sha256(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone"):
+def calibration_pixels(synthetic_cached, real_cached=None, real_fraction=0.25):
+    """CALIBRATION_FRAMES frames: the first synthetic training frames and, when the real set is
+    there, its share of real ones spread evenly over its train split (its frames come in runs
+    from few videos). Ranges seen only on synthetic frames clipped real activations: int8 lost
+    3.9 points of real mAP@0.5 to FP32 that way (tools/train/README.md)."""
+    n_real = int(round(CALIBRATION_FRAMES * real_fraction)) if real_cached is not None and len(real_cached) else 0
+    n_syn = min(CALIBRATION_FRAMES - n_real, len(synthetic_cached))
+    frames = [np.asarray(synthetic_cached.pixels[:n_syn])]
+    if n_real:
+        pick = np.linspace(0, len(real_cached) - 1, n_real).round().astype(int)
+        frames.append(np.asarray(real_cached.pixels[pick]))
+    return np.concatenate(frames), n_real
+
+
+def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone", real_cached=None):
     ck = torch.load(checkpoint)
     model = netmod.Detector(fine_head=bool(ck.get("fine_head", False)))
     model.load_state_dict(ck["model"])
     model.eval()
-    n = min(CALIBRATION_FRAMES, len(calibration_cached))
-    cal = Calibration(model, calibration_cached.pixels[:n])
+    pixels, n_real = calibration_pixels(calibration_cached, real_cached)
+    n = len(pixels)
+    cal = Calibration(model, pixels)
     g, inp, box, score = build_graph(model, cal)
     import anchors as anc
     table = ck["anchors"] if "anchors" in ck else anc.build(model, ck["shapes"])
@@ -198,6 +213,7 @@ def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone"):
         "macs_per_frame": g.macs,
         "layers": len(g.layers),
         "calibration_frames": n,
+        "calibration_real_frames": n_real,
         "training": summary,
         "metrics": {},
     }
@@ -211,12 +227,16 @@ def main(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--checkpoint", required=True)
     p.add_argument("--calibration", required=True, help="simulator dump (its train split)")
+    p.add_argument("--real", default="", help="drone-real-a (its train split joins the calibration)")
     p.add_argument("--cache", default="")
     p.add_argument("--out", required=True)
     p.add_argument("--name", default="kestrel-drone")
     a = p.parse_args(argv)
     cached = data.Cached(*data.synthetic_split(a.calibration, "train"), a.cache or os.path.join(a.out, "cache"), "syn-train")
-    export_from(a.checkpoint, cached, a.out, a.name)
+    real = None
+    if a.real and os.path.isdir(os.path.join(a.real, "images")):
+        real = data.Cached(*data.real_split(a.real, "train"), a.cache or os.path.join(a.out, "cache"), "real-train")
+    export_from(a.checkpoint, cached, a.out, a.name, real)
     return 0
 
 

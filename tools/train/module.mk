@@ -4,7 +4,7 @@
 MODEL_DATA ?= build/data/synth
 MODEL_COUNT ?= 20000
 MODEL_SEED ?= 1
-MODEL_STEPS ?= 3200
+MODEL_STEPS ?= 4000
 MODEL_OUT ?= build/model
 MODEL_NAME := kestrel-drone
 REAL_DATA ?= ../shared/datasets/drone-real-a

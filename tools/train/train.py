@@ -192,7 +192,8 @@ def main(argv):
     print("val (float):", json.dumps(val))
     if not a.no_export:
         import export
-        export.export_from(os.path.join(a.out, "final.pt"), syn["train"], a.out)
+        export.export_from(os.path.join(a.out, "final.pt"), syn["train"], a.out,
+                           real_cached=real["train"] if real else None)
     return 0
 
 
