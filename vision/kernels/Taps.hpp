@@ -12,26 +12,6 @@
 // AVX-512 copy called on an AVX2-only CPU. Internal linkage gives every file its own copy.
 namespace vision::kernels {
 
-// memcpy for the short runs a window row often is (3 x 3 channels: 9 bytes) without a library
-// call: two overlapping 8- or 4-byte moves cover any length from 4 to 16 exactly.
-static inline void copyRun(int8_t* dst, const int8_t* src, size_t n) noexcept {
-    if (n >= 8 && n <= 16) {
-        uint64_t head, tail;
-        std::memcpy(&head, src, 8);
-        std::memcpy(&tail, src + n - 8, 8);
-        std::memcpy(dst, &head, 8);
-        std::memcpy(dst + n - 8, &tail, 8);
-    } else if (n >= 4 && n < 8) {
-        uint32_t head, tail;
-        std::memcpy(&head, src, 4);
-        std::memcpy(&tail, src + n - 4, 4);
-        std::memcpy(dst, &head, 4);
-        std::memcpy(dst + n - 4, &tail, 4);
-    } else {
-        std::memcpy(dst, src, n);
-    }
-}
-
 // The k x k input window of output pixel (oy, ox) gathered into dst, row by row, padding filled
 // with the input zero point (which dequantises to 0).
 static inline void gatherPatch(const ConvArgs& a, uint32_t oy, uint32_t ox, int8_t* dst) noexcept {
@@ -42,7 +22,7 @@ static inline void gatherPatch(const ConvArgs& a, uint32_t oy, uint32_t ox, int8
     for (int32_t ky = 0; ky < k; ++ky) {
         const int32_t y = y0 + ky;
         if (columnsInside && y >= 0 && y < a.inShape.h) {  // the window's row is contiguous in HWC
-            copyRun(dst, a.input + static_cast<size_t>((y * a.inShape.w + x0) * inC),
+            std::memcpy(dst, a.input + static_cast<size_t>((y * a.inShape.w + x0) * inC),
                     static_cast<size_t>(k * inC));
             dst += k * inC;
             continue;
