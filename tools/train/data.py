@@ -17,6 +17,9 @@ from PIL import Image
 from labels import label_path, read_yolo
 from net import INPUT_H, INPUT_W
 
+# drone-real-a's share, when it is there, of each training batch and of the calibration frames.
+REAL_FRACTION = 0.25
+
 
 def synthetic_split(root, split):
     """(image paths, label paths) of one split of a simulator dump."""

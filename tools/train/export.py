@@ -164,12 +164,12 @@ def sha256(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def calibration_pixels(synthetic_cached, real_cached=None, real_fraction=0.25):
+def calibration_pixels(synthetic_cached, real_cached=None):
     """CALIBRATION_FRAMES frames: the first synthetic training frames and, when the real set is
     there, its share of real ones spread evenly over its train split (its frames come in runs
     from few videos). Ranges seen only on synthetic frames clipped real activations: int8 lost
     3.9 points of real mAP@0.5 to FP32 that way (tools/train/README.md)."""
-    n_real = int(round(CALIBRATION_FRAMES * real_fraction)) if real_cached is not None and len(real_cached) else 0
+    n_real = int(round(CALIBRATION_FRAMES * data.REAL_FRACTION)) if real_cached is not None and len(real_cached) else 0
     n_syn = min(CALIBRATION_FRAMES - n_real, len(synthetic_cached))
     frames = [np.asarray(synthetic_cached.pixels[:n_syn])]
     if n_real:

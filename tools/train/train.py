@@ -29,7 +29,6 @@ import loss as lossmod  # noqa: E402
 import metrics  # noqa: E402
 import net as netmod  # noqa: E402
 
-REAL_FRACTION = 0.25  # of each batch, when drone-real-a is there
 
 
 def seed_all(seed):
@@ -82,7 +81,7 @@ def evaluate_split(model, cached, anchors_t, limit=None):
 
 def batches(rng, syn_n, real_n, batch):
     """Endless (source, index) lists: a shuffled pass over each source, real ones mixed in."""
-    n_real = int(round(batch * REAL_FRACTION)) if real_n else 0
+    n_real = int(round(batch * data.REAL_FRACTION)) if real_n else 0
     syn_order, real_order = [], []
     while True:
         if len(syn_order) < batch:
