@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
 // AVX-512 VNNI convolution, output channels in lanes: per block of 16 output channels the
-// weights are repacked (once at init, or staged on the stack per call) as [k/4][16 channels][4]
-// unsigned bytes w + 128, and each pixel's input bytes are broadcast 4 at a time as the signed
-// operand of vpdpbusd (one instruction, memory broadcast included, per 64 MACs). The exact sum follows from
+// weights are repacked as [k/4][16 channels][4] unsigned bytes w + 128 (once, at init; without
+// packed weights they are staged on the stack for each group of eight pixels, which is slow and
+// only direct kernel tests do), and each pixel's input bytes are broadcast 4 at a time as the
+// signed operand of vpdpbusd (one instruction, memory broadcast included, per 64 MACs). The
+// exact sum follows from
 //   sum((q - zp) * w) = sum((w + 128) * q) - 128 * sum(q) - zp * sum(w),
 // all int32 without overflow (the loader bounds the dot length). Requantisation is the 16-lane
 // twin of QuantMath.hpp (RequantAvx512.hpp). Built with -mavx512f -mavx512bw -mavx512vnni.
