@@ -106,4 +106,10 @@ Eigen::Quaterniond Multirotor::attitude() const {
     return Eigen::Quaterniond(r).normalized();
 }
 
+Eigen::Vector3d Multirotor::eulerZyx() const {
+    const Eigen::Matrix3d r = attitude().toRotationMatrix();
+    return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), -std::asin(std::clamp(r(2, 0), -1.0, 1.0)),
+                           std::atan2(r(1, 0), r(0, 0)));
+}
+
 }  // namespace sim

@@ -33,8 +33,13 @@ public:
     const Eigen::Vector3d& positionNed() const { return m_p_ned_m; }
     const Eigen::Vector3d& velocityNed() const { return m_v_ned_mps; }
     const Eigen::Vector3d& accelNed() const { return m_a_ned_mps2; }
+    // The heading the controller steers: the azimuth the body x axis is tilted from. It is not
+    // the Euler yaw of attitude(): tilted in pitch and roll together, the two differ by about
+    // pitch x roll (4 deg at 15 deg each).
     double yaw() const { return m_yaw_rad; }
     Eigen::Quaterniond attitude() const;  // q_body_to_ned (FRD body)
+    // attitude() as aerospace ZYX Euler angles (roll, pitch, yaw), as PX4 reports it in ATTITUDE.
+    Eigen::Vector3d eulerZyx() const;
     Eigen::Vector3d angularRateBody() const { return m_rate_body_rps; }
     bool onGround() const { return m_on_ground; }
     const MultirotorParams& params() const { return m_params; }

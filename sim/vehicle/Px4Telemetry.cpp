@@ -64,12 +64,15 @@ void Px4Vehicle::sendTelemetry() {
         }
     }
     if (due(now, m_nextAttitude_us, kUs / 50)) {
-        Eigen::Matrix3d r = m_body.attitude().toRotationMatrix();
+        // All three angles from the one rotation: with the controller's heading as the yaw, a
+        // receiver rebuilt an attitude 4 deg off in yaw whenever the vehicle pitched and rolled
+        // at once (an escape), and placed every box 1 m sideways at 15 m.
+        const Eigen::Vector3d rpy = m_body.eulerZyx();
         mavlink_gen::Attitude a;
         a.time_boot_ms = boot_ms;
-        a.roll = f(std::atan2(r(2, 1), r(2, 2)));
-        a.pitch = f(-std::asin(std::clamp(r(2, 0), -1.0, 1.0)));
-        a.yaw = f(m_body.yaw());
+        a.roll = f(rpy.x());
+        a.pitch = f(rpy.y());
+        a.yaw = f(rpy.z());
         const Eigen::Vector3d w = m_body.angularRateBody();
         a.rollspeed = f(w.x());
         a.pitchspeed = f(w.y());
@@ -99,7 +102,7 @@ void Px4Vehicle::sendTelemetry() {
         g.vx = static_cast<int16_t>(std::lround(v.x() * 100.0));
         g.vy = static_cast<int16_t>(std::lround(v.y() * 100.0));
         g.vz = static_cast<int16_t>(std::lround(v.z() * 100.0));
-        double hdg_deg = m_body.yaw() * 180.0 / M_PI;
+        double hdg_deg = m_body.eulerZyx().z() * 180.0 / M_PI;
         if (hdg_deg < 0) hdg_deg += 360.0;
         g.hdg = static_cast<uint16_t>(std::lround(hdg_deg * 100.0) % 36000);
         send(g);

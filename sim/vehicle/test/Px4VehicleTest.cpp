@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The simulated vehicle against px4-mavlink-facts: §1 modes and acks, §2 Offboard rules,
 // §3.4 setpoint frames, telemetry rates and the mission protocol.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -110,6 +111,35 @@ TEST(Px4Vehicle, StreamingAt20HzKeepsOffboardAndIsFollowed) {
     DOUBLES_EQUAL(3.0, t.vy, 1e-6);
     CHECK(std::isnan(t.x));
     CHECK((t.type_mask & 1) != 0);
+}
+
+TEST(Px4Vehicle, AttitudeAnglesRebuildTheBodyAttitudeWhilePitchedAndRolled) {
+    // GIVEN a vehicle heading 30 deg that is told to fly north-east from the hover, so that
+    // it pitches and rolls at once while it accelerates
+    rig.vehicle.setMission(squareMission());
+    rig.vehicle.startInMission(Eigen::Vector3d(0, 0, -10), 0.5236);
+    rig.run(0.5);
+    rig.velocitySetpoint(1.3f, 4.8f, 0, 0.5236f);
+    LONGS_EQUAL(kAccepted, rig.commandAndAck(kDoSetMode, 129, 6, 0).result);
+    double worst_deg = 0, both_tilt_deg = 0;  // both: the smaller of |roll| and |pitch|
+    for (int i = 0; i < 400; ++i) {
+        if (i % 50 == 0) rig.velocitySetpoint(1.3f, 4.8f, 0, 0.5236f);
+        const size_t before = rig.count(mavlink_gen::Attitude::kMsgId);
+        rig.run(0.001);
+        if (rig.count(mavlink_gen::Attitude::kMsgId) == before || i < 20 || i > 300) continue;
+        // WHEN the ATTITUDE just sent is turned back into a rotation (ZYX, as a receiver does)
+        mavlink_gen::Attitude a;
+        CHECK_TRUE(rig.last(a));
+        const Eigen::Quaterniond q_sent(Eigen::AngleAxisd(a.yaw, Eigen::Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(a.pitch, Eigen::Vector3d::UnitY()) *
+                                        Eigen::AngleAxisd(a.roll, Eigen::Vector3d::UnitX()));
+        const double err_deg = q_sent.angularDistance(rig.vehicle.body().attitude()) * 180.0 / M_PI;
+        worst_deg = std::max(worst_deg, err_deg);
+        both_tilt_deg = std::max(both_tilt_deg, std::min(std::fabs(a.roll), std::fabs(a.pitch)) * 180.0 / M_PI);
+    }
+    // THEN it is the vehicle's own attitude, though both tilts were large
+    CHECK(both_tilt_deg > 4.0);
+    CHECK(worst_deg < 0.05);
 }
 
 TEST(Px4Vehicle, BodyFrameVelocityRotatedByHeadingOnly) {
