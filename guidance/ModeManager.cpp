@@ -63,11 +63,20 @@ void ModeManager::enter(GncState to, const ModeInput& in, ModeOutput& out) noexc
             break;
         case GncState::kMission:
             m_streaming = false;
+            m_warm = false;
             m_haveLatch = false;
             break;
         case GncState::kPreroll:
-            m_streaming = false;
-            m_limits.reset(in.ap.v_ned_mps);  // the stream starts from what the vehicle flies
+            if (m_warm) {
+                // The stream PX4 needs has already run while the target was being confirmed:
+                // PREROLL counts it, so its time and setpoints are not paid twice.
+                m_enteredUs = m_warmSinceUs;
+                m_sentInState = m_warmSent;
+                m_warm = false;
+            } else {
+                m_streaming = false;
+                m_limits.reset(in.ap.v_ned_mps);  // the stream starts from what the vehicle flies
+            }
             m_backoff_s = m_p.retry_initial_s;
             m_retryAtUs = 0;
             m_retries = 0;

@@ -16,6 +16,9 @@ struct ModeInput {
     AutopilotState ap;
     bool target_confirmed = false;  // the tracker holds a confirmed track
     bool target_fresh = false;      // ... and this step's scan updated it (a detection)
+    // The detector boxed something lately, confirmed as a target or not: the corrected
+    // profile starts the proof-of-life stream then (see stepMission).
+    bool detection_recent = false;
     uint16_t target_id = 0;         // the tracker's id of that target (lockout is per target)
     LawOutput law;                  // the law for the current net state (see hasNet())
     CommandResult cmd_result = CommandResult::kNone;  // for the outstanding request
@@ -59,6 +62,7 @@ private:
     void handleResult(const ModeInput& in, ModeOutput& out) noexcept;
     void refused(const ModeInput& in, ModeOutput& out, EventKind kind) noexcept;
     void stepMission(const ModeInput& in, ModeOutput& out) noexcept;
+    void warmStream(const ModeInput& in, ModeOutput& out) noexcept;
     void stepPreroll(const ModeInput& in, ModeOutput& out) noexcept;
     void stepCommanding(const ModeInput& in, ModeOutput& out) noexcept;
     void stepReturn(const ModeInput& in, ModeOutput& out) noexcept;
@@ -90,6 +94,10 @@ private:
     uint64_t m_passedSinceUs = 0;
     // Setpoint stream.
     bool m_streaming = false;
+    // MISSION already streaming ahead of a confirmation (corrected profile), and since when.
+    bool m_warm = false;
+    uint64_t m_warmSinceUs = 0;
+    uint32_t m_warmSent = 0;
     uint64_t m_nextSendUs = 0;
     uint64_t m_lastSendUs = 0;
     uint32_t m_sentInState = 0;

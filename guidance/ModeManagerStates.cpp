@@ -70,7 +70,33 @@ void ModeManager::stepMission(const ModeInput& in, ModeOutput& out) noexcept {
     if (in.target_confirmed && in.target_fresh && !m_lockout && !passed && engageableMode(in.ap)) {
         enter(GncState::kPreroll, in, out);
         stepPreroll(in, out);
+        return;
     }
+    warmStream(in, out);
+}
+
+void ModeManager::warmStream(const ModeInput& in, ModeOutput& out) noexcept {
+    // Corrected: the proof of life starts with the first boxes, before the tracker has
+    // confirmed a target. PX4 ignores setpoints outside OFFBOARD, so the stream changes
+    // nothing while the mission flies, but a target confirmed after 0.3 s of it is asked
+    // for at once: at 12 m/s closing, the paper's 0.3 s preroll is 3.6 m of the 17 m an
+    // escape needs. The paper profile keeps its preroll after the confirmation.
+    const bool want = m_profile == Profile::kCorrected && in.detection_recent && !m_lockout &&
+                      engageableMode(in.ap);
+    if (!want) {
+        m_warm = false;
+        m_streaming = false;
+        return;
+    }
+    if (!m_warm) {
+        m_warm = true;
+        m_warmSinceUs = in.time_us;
+        m_warmSent = 0;
+        m_streaming = false;
+        m_limits.reset(in.ap.v_ned_mps);
+    }
+    stream(in, holdSetpoint(in), out);
+    if (out.stream) ++m_warmSent;
 }
 
 void ModeManager::stepPreroll(const ModeInput& in, ModeOutput& out) noexcept {

@@ -101,6 +101,10 @@ void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetect
         meas[i].cov_cam_m2(0, 0) += z * z * sigma_turn * sigma_turn;
         meas[i].cov_cam_m2(1, 1) += z * z * sigma_turn * sigma_turn;
     }
+    if (n > 0) {
+        m_lastBoxUs = veh_now.time_us;
+        m_anyBox = true;
+    }
     m_tracker.step(veh, common::Span<const CameraMeasurement>(meas, n), info.view);
     ++m_frames;
     const TargetState t = m_tracker.primary(veh);
@@ -160,6 +164,11 @@ ModeOutput Pipeline::onTick(const AutopilotState& ap, const VehicleState& veh,
     in.target_confirmed = m_target.valid;
     in.target_fresh = m_target.valid && m_freshSinceTick && m_target.id == m_lastFreshId;
     in.target_id = m_target.id;
+    // A box lately, of a tentative track or of none yet (the tracker's confirmation is what
+    // engages; this only starts the stream early). Half a second bridges the frames a distant
+    // drone is missed in.
+    constexpr uint64_t kRecentBoxUs = 500000;
+    in.detection_recent = m_anyBox && veh.time_us <= m_lastBoxUs + kRecentBoxUs;
     in.law = m_law;
     in.cmd_result = result;
     m_freshSinceTick = false;

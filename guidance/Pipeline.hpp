@@ -94,6 +94,8 @@ private:
     TargetState m_target;
     uint16_t m_lastFreshId = 0;
     bool m_freshSinceTick = false;
+    uint64_t m_lastBoxUs = 0;  // when a frame last held a box positioning accepted
+    bool m_anyBox = false;
     uint32_t m_frames = 0;
     uint32_t m_framesTooOld = 0;
     uint32_t m_framesFuture = 0;

@@ -26,6 +26,70 @@ TEST(ModeManager, StartsOutOfCommandUntilArmedAndFlying) {
     CHECK_FALSE(h.last.stream);
 }
 
+TEST(ModeManager, CorrectedStreamsFromTheFirstBoxesAndAsksAtOnceOnConfirmation) {
+    // GIVEN a vehicle on its mission whose detector has boxed something for 0.4 s that the
+    // tracker has not confirmed yet
+    Harness h;
+    h.step();
+    h.in.detection_recent = true;
+    const uint64_t t0 = h.in.time_us;
+    for (int i = 0; i < 40; ++i) CHECK(h.step().request == ModeRequest::kNone);
+    // THEN the proof of life already runs at 20 Hz, and nothing is asked of PX4
+    CHECK(h.mm.state() == GncState::kMission);
+    LONGS_EQUAL(8, h.streamed);
+    LONGS_EQUAL(0, h.requests);
+    // WHEN the target is confirmed
+    h.see();
+    h.step();
+    // THEN OFFBOARD is asked for in that same step: the stream has run for more than 0.3 s
+    CHECK(h.last.request == ModeRequest::kOffboard);
+    CHECK(h.mm.state() == GncState::kPreroll);
+    CHECK(h.in.time_us - kStepUs - t0 >= 300000);
+}
+
+TEST(ModeManager, EarlyStreamStillMakesUpTheWholePreroll) {
+    // GIVEN boxes for only 0.1 s before the target is confirmed
+    Harness h;
+    h.step();
+    h.in.detection_recent = true;
+    const uint64_t t0 = h.in.time_us;
+    for (int i = 0; i < 10; ++i) h.step();
+    h.see();
+    // WHEN the manager runs until it asks for a mode
+    CHECK(h.runUntilRequest(100));
+    // THEN it asked 0.3 s after the stream began (not 0.3 s after the confirmation), with 6
+    // setpoints streamed by then
+    const uint64_t t_req = h.in.time_us - kStepUs;
+    CHECK(t_req - t0 >= 300000);
+    CHECK(t_req - t0 < 300000 + 2 * kStepUs);
+    CHECK(h.streamed >= 6);
+}
+
+TEST(ModeManager, EarlyStreamStopsWithTheBoxesAndStaysOffInThePaperProfile) {
+    // GIVEN boxes for 0.2 s that then stop
+    Harness h;
+    h.step();
+    h.in.detection_recent = true;
+    for (int i = 0; i < 20; ++i) h.step();
+    CHECK(h.streamed > 0);
+    h.in.detection_recent = false;
+    // THEN the stream stops at once
+    for (int i = 0; i < 50; ++i) CHECK_FALSE(h.step().stream);
+    // AND a confirmation after that still waits out a full preroll
+    h.see();
+    const uint64_t t_seen = h.in.time_us;
+    CHECK(h.runUntilRequest(100));
+    CHECK(h.in.time_us - kStepUs - t_seen >= 300000);
+
+    // GIVEN the paper profile (Algorithm 2's flow: confirmed, then preroll)
+    Params p = Harness::makeParams(false);
+    p.profile = Profile::kPaper;
+    Harness paper(p);
+    paper.step();
+    paper.in.detection_recent = true;
+    for (int i = 0; i < 50; ++i) CHECK_FALSE(paper.step().stream);
+}
+
 TEST(ModeManager, PrerollStreamsAt20HzForAtLeast300msBeforeAskingForOffboard) {
     // GIVEN a vehicle on its mission and a confirmed target
     Harness h;

@@ -139,12 +139,14 @@ TEST(Pipeline, CorrectedProfileAvoidsHeadOnThroughTheWholeChain) {
     const Encounter e =
         fly(Profile::kCorrected, false, Vec3f(20.0f, 0.0f, -20.0f), Vec3f(-7.0f, 0.0f, 0.0f), 4.0f);
     report("pipeline corrected head-on min separation m", e.min_separation_m);
-    // THEN it engaged and stayed clear. Confirmation (3 scans at 10 Hz), the 0.3 s preroll and
-    // the ack use 0.6 s of the 1.67 s to impact; in the 1.1 s left, 5 m/s^2 through a 0.3 s
-    // response can move the vehicle at most a(T^2/2 - tau T + tau^2 (1 - e^(-T/tau))) = 2.0 m
-    // sideways, so this chain cannot reach the 3 m that the law alone reaches (ClosedLoop).
+    // THEN it engaged and stayed clear. The proof of life starts with the first box, so
+    // confirmation (3 scans at 10 Hz) runs inside the 0.3 s preroll, which with the ack uses
+    // 0.35 s of the 1.67 s to impact (0.6 s when the stream waited for the confirmation: 1.76 m).
+    // In the 1.32 s left, 5 m/s^2 through a 0.3 s response can move the vehicle at most
+    // a(T^2/2 - tau T + tau^2 (1 - e^(-T/tau))) = 2.8 m sideways, so this chain cannot reach
+    // the 3 m that the law alone reaches (ClosedLoop).
     CHECK(e.engaged);
-    CHECK(e.min_separation_m >= 1.5f);
+    CHECK(e.min_separation_m >= 2.4f);
 }
 
 TEST(Pipeline, NoHeapInTheWholeChain) {

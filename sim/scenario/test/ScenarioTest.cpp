@@ -191,7 +191,7 @@ TEST_GROUP(Params) {
         std::ofstream(path) << "# Onboard parameters for Vehicle 1\n# Vehicle-Id Component-Id Name Value Type\n" << rows;
         return path;
     }
-    RunResult fly(const std::string& out, const std::string& params_file) {
+    RunResult fly(const std::string& out, const std::string& params_file, uint32_t seed = 0) {
         Scenario s;
         std::string error;
         CHECK_TEXT(loadScenario("sim/scenarios/headon_08mps.yaml", s, error), error.c_str());
@@ -199,6 +199,8 @@ TEST_GROUP(Params) {
         o.video = false;
         o.out_dir = dir + "/" + out;
         o.params_file = params_file;
+        o.seed_given = seed != 0;  // 0: the scenario's own seed
+        o.seed = seed;
         return runScenario(s, o);
     }
     // metrics.json without its params_file line: what the run measured.
@@ -283,9 +285,16 @@ TEST(Params, TheMediumClassSizeMovesTheRangeErrorAndTheManoeuvreOfAScenario) {
     CHECK(larger.metrics.range_error_median_pct > 15.0);
     CHECK(larger.metrics.range_error_median_pct > 2.5 * base.metrics.range_error_median_pct);
     CHECK(smaller.metrics.range_error_median_pct > 25.0);
-    // AND an enemy thought farther is dodged later and closer, one thought nearer sooner and wider
-    CHECK(larger.metrics.min_separation_m < base.metrics.min_separation_m - 1.0);
-    CHECK(smaller.metrics.min_separation_m > base.metrics.min_separation_m + 1.0);
+    // AND an enemy thought farther is dodged later and closer, one thought nearer sooner and
+    // wider: by metres over seeds 1-3 (one seed alone can differ by less than half a metre)
+    double base_m = 0, larger_m = 0, smaller_m = 0;
+    for (uint32_t seed = 1; seed <= 3; ++seed) {
+        base_m += fly("base-seed", "", seed).metrics.min_separation_m;
+        larger_m += fly("larger-seed", mediumScaled("larger.params", 1.5), seed).metrics.min_separation_m;
+        smaller_m += fly("smaller-seed", mediumScaled("smaller.params", 1.0 / 1.5), seed).metrics.min_separation_m;
+    }
+    CHECK(larger_m < base_m - 3.0);
+    CHECK(smaller_m > base_m + 3.0);
 }
 
 TEST(Params, ABadLineIsReportedByNumberAndItsParameterKeepsTheSimulatorsValue) {
