@@ -44,6 +44,7 @@ Event* ModeManager::emit(ModeOutput& out, EventKind kind, Severity sev, uint32_t
 void ModeManager::enter(GncState to, const ModeInput& in, ModeOutput& out) noexcept {
     const GncState from = m_state;
     if (from == to) return;
+    const uint32_t sent_before = m_sentInState;
     ++m_counts[static_cast<size_t>(from)][static_cast<size_t>(to)];
     ++m_transitionTotal;
     const bool commanding = to == GncState::kAvoid || to == GncState::kTrack;
@@ -71,11 +72,10 @@ void ModeManager::enter(GncState to, const ModeInput& in, ModeOutput& out) noexc
                 // The stream PX4 needs has already run while the target was being confirmed:
                 // PREROLL counts it, so its time and setpoints are not paid twice.
                 m_enteredUs = m_warmSinceUs;
-                m_sentInState = m_warmSent;
+                m_sentInState = sent_before;
                 m_warm = false;
             } else {
-                m_streaming = false;
-                m_limits.reset(in.ap.v_ned_mps);  // the stream starts from what the vehicle flies
+                startStream(in);
             }
             m_backoff_s = m_p.retry_initial_s;
             m_retryAtUs = 0;
@@ -158,6 +158,11 @@ Setpoint ModeManager::holdSetpoint(const ModeInput& in) const noexcept {
     // the vehicle flies, so engaging does not brake it in front of a threat.
     sp.v_ned_mps = m_profile == Profile::kPaper ? Vec3f::Zero() : in.ap.v_ned_mps;
     return sp;
+}
+
+void ModeManager::startStream(const ModeInput& in) noexcept {
+    m_streaming = false;
+    m_limits.reset(in.ap.v_ned_mps);  // the stream starts from what the vehicle flies
 }
 
 void ModeManager::stream(const ModeInput& in, const Setpoint& sp, ModeOutput& out) noexcept {

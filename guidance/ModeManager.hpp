@@ -66,6 +66,7 @@ private:
     void stepPreroll(const ModeInput& in, ModeOutput& out) noexcept;
     void stepCommanding(const ModeInput& in, ModeOutput& out) noexcept;
     void stepReturn(const ModeInput& in, ModeOutput& out) noexcept;
+    void startStream(const ModeInput& in) noexcept;
     void stream(const ModeInput& in, const Setpoint& sp, ModeOutput& out) noexcept;
     bool externalChange(const ModeInput& in) const noexcept;
     bool passedNow(const ModeInput& in) const noexcept;
@@ -97,7 +98,6 @@ private:
     // MISSION already streaming ahead of a confirmation (corrected profile), and since when.
     bool m_warm = false;
     uint64_t m_warmSinceUs = 0;
-    uint32_t m_warmSent = 0;
     uint64_t m_nextSendUs = 0;
     uint64_t m_lastSendUs = 0;
     uint32_t m_sentInState = 0;

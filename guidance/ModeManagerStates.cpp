@@ -91,12 +91,10 @@ void ModeManager::warmStream(const ModeInput& in, ModeOutput& out) noexcept {
     if (!m_warm) {
         m_warm = true;
         m_warmSinceUs = in.time_us;
-        m_warmSent = 0;
-        m_streaming = false;
-        m_limits.reset(in.ap.v_ned_mps);
+        m_sentInState = 0;  // MISSION counts only this stream's setpoints, for PREROLL
+        startStream(in);
     }
     stream(in, holdSetpoint(in), out);
-    if (out.stream) ++m_warmSent;
 }
 
 void ModeManager::stepPreroll(const ModeInput& in, ModeOutput& out) noexcept {
