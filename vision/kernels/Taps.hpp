@@ -23,7 +23,7 @@ static inline void gatherPatch(const ConvArgs& a, uint32_t oy, uint32_t ox, int8
         const int32_t y = y0 + ky;
         if (columnsInside && y >= 0 && y < a.inShape.h) {  // the window's row is contiguous in HWC
             std::memcpy(dst, a.input + static_cast<size_t>((y * a.inShape.w + x0) * inC),
-                    static_cast<size_t>(k * inC));
+                        static_cast<size_t>(k * inC));
             dst += k * inC;
             continue;
         }
