@@ -30,7 +30,6 @@ import metrics  # noqa: E402
 import net as netmod  # noqa: E402
 
 
-
 def seed_all(seed):
     random.seed(seed)
     np.random.seed(seed)
