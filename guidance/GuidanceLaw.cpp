@@ -14,6 +14,8 @@ constexpr float kSideFlip_m = 1.0f;  // the latched side swaps only past this mu
 constexpr float kHoldMissFactor = 2.0f;  // a held threat is released beyond this x radius
 constexpr float kThreatSigma = 2.0f;     // closing speed judged this many sigma faster
 constexpr float kResumeMin_mps = 0.5f;  // slower than this, the resumed flight has no direction
+constexpr float kHeldOffFrac = 0.1f;  // closing by less than this fraction of the range ...
+constexpr uint64_t kHeldOffUs = 3000000;  // ... for this long: the target holds off
 
 float clampf(float v, float lo, float hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
 
@@ -103,6 +105,68 @@ Vec3f latchedEscape(const TargetState& t, const Vec3f& r_ca, const Vec3f& u, flo
     return memory->dir_ned;
 }
 
+// The most the vehicle may fly toward a threat: the closing speed is what is capped, so a
+// target that recedes (at the worst case) adds what it recedes at, and an approaching one
+// (head-on, crossing) nothing. Capping the own speed instead matches that of a slower target
+// flying the same way and trails it for good.
+float towardMax(const LawParams& p, float recede_worst_mps) noexcept {
+    return p.avoid_closing_max_mps + (recede_worst_mps > 0.0f ? recede_worst_mps : 0.0f);
+}
+
+// Forgets the escape (its side and target), not the watch on the range.
+void endEscape(AvoidMemory& memory) noexcept {
+    memory.id = 0;
+    memory.engaged = false;
+    memory.dir_ned = Vec3f::Zero();
+}
+
+// Whether the target has held off (closed by less than kHeldOffFrac of its range for
+// kHeldOffUs), kept in memory; without memory, never. The watch is on the primary target's
+// range whichever track holds it: range noise splits one target into two tracks that take
+// turns as the primary, and a watch per track restarted at every turn (the overtaking
+// scenario, seed 3, ids 2 and 6 for 15 s). A nearer target closes the watch's range and
+// restarts it.
+bool heldOff(const TargetState& t, AvoidMemory* memory) noexcept {
+    if (memory == nullptr) return false;
+    if (memory->held_since_us == 0 || t.time_us < memory->held_since_us ||
+        t.range_m < memory->held_range_m * (1.0f - kHeldOffFrac)) {
+        memory->held_range_m = t.range_m;
+        memory->held_since_us = t.time_us != 0 ? t.time_us : 1;
+        return false;
+    }
+    return t.time_us - memory->held_since_us >= kHeldOffUs;
+}
+
+// Where the encounter allows it, the vehicle flies the way it resumes: the resumed velocity,
+// its closing speed capped, plus the least velocity across the LOS that puts the worst-case
+// closest approach avoid_radius onto the escape side. Holding the velocity instead, once the
+// threat eases, keeps an escape built against an early, uncertain closing speed for good (in
+// the overtaking scenario a 2.5 m/s sideways drift for 15 s, until the target left the frame).
+Vec3f resumeClear(const TargetState& t, const Vec3f& u, const Vec3f& v_own, const Vec3f& v_resume,
+                  float recede_worst_mps, float heading_rad, const LawParams& p, float budget,
+                  AvoidMemory* memory) noexcept {
+    TargetState resumed = t;
+    resumed.v_rel_ned_mps = t.v_rel_ned_mps + (v_own - v_resume);
+    Approach a = worstApproach(resumed, u);
+    if (!(a.closing_mps > 0.0f) || a.tca_s > p.avoid_horizon_s || a.miss_m >= p.avoid_radius_m) {
+        return v_resume;
+    }
+    Vec3f v = v_resume;
+    const float toward_max = towardMax(p, recede_worst_mps);
+    const float toward = v.dot(u);
+    if (toward > toward_max) {
+        v -= u * (toward - toward_max);
+        resumed.v_rel_ned_mps = t.v_rel_ned_mps + (v_own - v);
+        a = worstApproach(resumed, u);
+        if (!(a.closing_mps > 0.0f)) return v;
+    }
+    const Vec3f dir = latchedEscape(resumed, a.r_ca_m, u, heading_rad, p, memory);
+    const float t_go = a.tca_s > p.min_time_to_go_s ? a.tca_s : p.min_time_to_go_s;
+    const float s_away = -a.r_ca_m.dot(dir);
+    if (s_away < p.avoid_radius_m) v += dir * ((p.avoid_radius_m - s_away) / t_go);
+    return prioritiseEscape(v, u, budget);
+}
+
 }  // namespace
 
 LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
@@ -168,31 +232,51 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     out.threat_nominal =
         t.tca_s > 0.0f && t.tca_s <= p.avoid_horizon_s && t.miss_m < p.avoid_radius_m;
     const bool same = memory != nullptr && memory->engaged && memory->id == t.id;
-    if (memory != nullptr && !same) *memory = AvoidMemory{};
+    if (memory != nullptr && !same) endEscape(*memory);
     const Vec3f& v_resume = v_resume_ned_mps != nullptr ? *v_resume_ned_mps : v_own_ned_mps;
+    // The target's own speed away along the LOS: estimated, and at the worst case.
+    const float recede_mps = v_own_ned_mps.dot(u) + u.dot(t.v_rel_ned_mps);
+    const float recede_worst_mps = v_own_ned_mps.dot(u) - a.closing_mps;
+    // A target that flies away ahead (one being overtaken) is no reason to hold an escape:
+    // the vehicle flies its resumed way clear of it. Others (head-on, crossing) hold. The
+    // range rate alone cannot tell them apart: at 22 m a stadiametric filter has read an
+    // 8 m/s head-on target as receding at 1.8 m/s, 1.4 m/s sigma. So the range must also have
+    // held off, closing by less than kHeldOffFrac of itself, for kHeldOffUs.
+    const bool receding = recede_mps > kResumeMin_mps && heldOff(t, memory);
     if (!(a.closing_mps > 0.0f)) {
-        if (memory != nullptr) *memory = AvoidMemory{};  // passed: the encounter is over
+        if (memory != nullptr) endEscape(*memory);  // passed: the escape is over
         out.passed = passedForGood(t, u, v_own_ned_mps, v_resume, p);
         // Opening: hold the forward speed, stop any sideways or vertical drift.
         const Vec3f fwd(std::cos(heading_rad), std::sin(heading_rad), 0.0f);
         out.sp.v_ned_mps = fwd * v_own_ned_mps.dot(fwd);
+        if (!out.passed && receding) {
+            out.sp.v_ned_mps = resumeClear(t, u, v_own_ned_mps, v_resume, recede_worst_mps,
+                                           heading_rad, p, speed_budget_mps, memory);
+        }
         return out;
     }
-    // Closing: hold the current velocity (the escape so far is part of it), cap the speed
-    // toward the threat, and add what the miss distance still lacks.
-    Vec3f v = v_own_ned_mps;
-    const float toward = v.dot(u);
     out.threat = (a.tca_s <= p.avoid_horizon_s && a.miss_m < p.avoid_radius_m) ||
                  (same && a.miss_m < kHoldMissFactor * p.avoid_radius_m);
-    if (!out.threat) {
-        // Opening on the estimate, closing only within its uncertainty (a stadiametric range
-        // rate stays uncertain): passed all the same once it is behind for good.
-        const bool opening_est = !(-u.dot(t.v_rel_ned_mps) > 0.0f);
-        out.passed = opening_est && passedForGood(t, u, v_own_ned_mps, v_resume, p);
-        out.sp.v_ned_mps = v;
+    if (!out.threat || (receding && a.tca_s > p.avoid_horizon_s)) {
+        // No threat, or a receding one held only by the hysteresis while its closest approach
+        // is beyond the horizon: hold the velocity, or, behind a receding target, fly on.
+        if (!out.threat) {
+            // Opening on the estimate, closing only within its uncertainty (a stadiametric
+            // range rate stays uncertain): passed all the same once it is behind for good.
+            const bool opening_est = !(-u.dot(t.v_rel_ned_mps) > 0.0f);
+            out.passed = opening_est && passedForGood(t, u, v_own_ned_mps, v_resume, p);
+        }
+        out.sp.v_ned_mps = receding ? resumeClear(t, u, v_own_ned_mps, v_resume, recede_worst_mps,
+                                                  heading_rad, p, speed_budget_mps, memory)
+                                    : v_own_ned_mps;
         return out;
     }
-    if (toward > p.avoid_closing_max_mps) v -= u * (toward - p.avoid_closing_max_mps);
+    // Closing within the horizon: hold the current velocity (the escape so far is part of
+    // it), cap the closing speed, and add what the miss distance still lacks.
+    Vec3f v = v_own_ned_mps;
+    const float toward = v.dot(u);
+    const float toward_max = towardMax(p, recede_worst_mps);
+    if (toward > toward_max) v -= u * (toward - toward_max);
     const Vec3f dir = latchedEscape(t, a.r_ca_m, u, heading_rad, p, memory);
     const float t_go = a.tca_s > p.min_time_to_go_s ? a.tca_s : p.min_time_to_go_s;
     // Velocity change along the escape that puts the closest approach avoid_radius onto the

@@ -52,6 +52,11 @@ struct AvoidMemory {
     uint16_t id = 0;
     bool engaged = false;
     Vec3f dir_ned = Vec3f::Zero();
+    // The range the primary target last closed to by a tenth, and when: a target that has not
+    // closed by that much for a few seconds holds off, whatever its range rate reads. Kept
+    // across the escape's own resets (an opening target ends the escape, not the watch).
+    float held_range_m = 0.0f;
+    uint64_t held_since_us = 0;
 };
 
 // Avoid: escape velocity out of the collision cone, away from the predicted closest-approach
@@ -61,7 +66,10 @@ struct AvoidMemory {
 // and its predicted miss stays under twice the radius, and the escape keeps its side unless
 // the predicted closest approach moves a metre onto that side. v_resume_ned_mps is the velocity
 // the vehicle flies again once handed back (its mission's; null: the velocity now): a threat
-// the escape alone makes open, or one still ahead on that way, is not passed.
+// the escape alone makes open, or one still ahead on that way, is not passed. Behind a target
+// that recedes and has held its range off for a few seconds (one being overtaken), the vehicle
+// flies that resumed velocity instead of holding its escape, its closing speed capped and with
+// just the escape the worst case still needs, so it passes the target instead of trailing it.
 LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
                    const LawParams& p, float speed_budget_mps, AvoidMemory* memory = nullptr,
                    const Vec3f* v_resume_ned_mps = nullptr) noexcept;

@@ -84,7 +84,7 @@ struct LawParams {
     float s_y = 0.4f;
     float avoid_radius_m = 5.0f;         // miss distance the escape aims for
     float avoid_horizon_s = 6.0f;        // threats further in the future than this are ignored
-    float avoid_closing_max_mps = 2.0f;  // own speed toward the threat is reduced to this
+    float avoid_closing_max_mps = 2.0f;  // closing speed on a threat is reduced to this
     float min_time_to_go_s = 0.2f;       // urgency saturates here
     float net_distance_m = 1.0f;         // net capture distance
     // The net's capture zone, half width and half height: the dead zone is also bounded by

@@ -320,6 +320,7 @@ TargetState Tracker::stateOf(const Track& t, const VehicleState& veh) const noex
     s.valid = true;
     s.id = t.id;
     s.fresh = t.updated_last_scan;
+    s.time_us = veh.time_us;
     s.r_ned_m = pred.x.head<3>() - veh.p_ned_m;
     s.v_target_ned_mps = pred.x.tail<3>();
     s.v_rel_ned_mps = s.v_target_ned_mps - veh.v_ned_mps;

@@ -42,6 +42,7 @@ struct TargetState {
     bool valid = false;
     uint16_t id = 0;
     bool fresh = false;                   // updated by the latest scan
+    uint64_t time_us = 0;                 // the time the state is predicted to
     Vec3f r_ned_m = Vec3f::Zero();        // target - vehicle
     Vec3f v_rel_ned_mps = Vec3f::Zero();  // target - vehicle
     Vec3f v_target_ned_mps = Vec3f::Zero();

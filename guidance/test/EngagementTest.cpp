@@ -264,6 +264,77 @@ TEST(Engagement, AThreatIsPassedOnlyOpeningBehindTheResumedPathAndNoThreatOnIt) 
     CHECK_FALSE(avoidLaw(headOn(15.0f, 6.0f, 0.5f), v_mission, 0.0f, lp, 5.0f).passed);
 }
 
+TEST(Engagement, TheClosingSpeedIsCappedNotTheOwnSpeedTowardARecedingThreat) {
+    // GIVEN a target 15 m ahead flying the vehicle's way at 2 m/s, the vehicle at 5 m/s, the
+    // closing speed known to 0.2 m/s: 3.4 m/s at the worst case, 4.4 s to go, dead ahead
+    const LawParams lp;
+    const Vec3f v_own(5.0f, 0.0f, 0.0f);
+    const LawOutput out =
+        avoidLaw(targetAt(Vec3f(15.0f, 0.0f, 0.0f), Vec3f(-3.0f, 0.0f, 0.0f), 0.2f), v_own, 0.0f, lp, 5.0f);
+    // THEN it is a threat and the vehicle closes at the cap: 2 m/s plus the 1.6 m/s the target
+    // recedes at, at the worst case (capping the own speed at 2 m/s would never close on it)
+    CHECK(out.threat);
+    DOUBLES_EQUAL(2.0f + 1.6f, out.sp.v_ned_mps.x(), 0.05f);
+    CHECK(std::fabs(out.sp.v_ned_mps.y()) > 1.0f);  // and escapes across the LOS
+    // AND a head-on threat adds nothing: the own speed toward it is the cap
+    const LawOutput head_on = avoidLaw(headOn(15.0f, 8.0f, 0.2f), v_own, 0.0f, lp, 5.0f);
+    DOUBLES_EQUAL(2.0f, head_on.sp.v_ned_mps.x(), 0.05f);
+}
+
+namespace {
+
+// The avoid law at 20 Hz for duration_s on a target ahead flying north at 2 m/s, the vehicle
+// at v_own (an escape held: 2 m/s north, 1 m/s east), the mission 5 m/s north; the range
+// shrinks by shrink_mps (0: the target holds it off). The last setpoint, and the fastest
+// northward one in *max_north_mps.
+Vec3f trail(const Vec3f& r0, float shrink_mps, float duration_s, AvoidMemory& mem,
+            float* max_north_mps = nullptr) {
+    const LawParams lp;
+    const Vec3f v_own(2.0f, 1.0f, 0.0f);
+    const Vec3f v_mission(5.0f, 0.0f, 0.0f);
+    const Vec3f v_target(2.0f, 0.0f, 0.0f);
+    Vec3f sp = Vec3f::Zero();
+    for (int k = 0; k * 0.05f <= duration_s; ++k) {
+        const float t_s = static_cast<float>(k) * 0.05f;
+        const Vec3f r = r0 * ((r0.norm() - shrink_mps * t_s) / r0.norm());
+        TargetState t = targetAt(r, v_target - v_own, 1.3f);
+        t.time_us = 1000000u + static_cast<uint64_t>(k) * 50000u;
+        sp = avoidLaw(t, v_own, 0.0f, lp, 5.0f, &mem, &v_mission).sp.v_ned_mps;
+        if (max_north_mps != nullptr && (k == 0 || sp.x() > *max_north_mps)) *max_north_mps = sp.x();
+    }
+    return sp;
+}
+
+}  // namespace
+
+TEST(Engagement, BehindATargetThatHoldsItsRangeOffTheVehicleFliesItsMissionPastIt) {
+    // GIVEN a vehicle trailing a 2 m/s target 27 m ahead, 10 m to the west of its track, with
+    // the held escape of an early, uncertain closing speed (1.3 m/s sigma: the worst case
+    // cannot tell the target recedes)
+    const Vec3f ahead(25.0f, -10.0f, 0.0f);
+    // WHEN the range holds for 2.9 s, THEN the law still holds the escape
+    AvoidMemory early;
+    const Vec3f held = trail(ahead, 0.0f, 2.9f, early);
+    CHECK((held - Vec3f(2.0f, 1.0f, 0.0f)).norm() < 1e-3f);
+    // WHEN it has held for 3 s, THEN the vehicle flies its mission's 5 m/s: flown, the target
+    // passes over 5 m to the west even at the worst case
+    AvoidMemory late;
+    const Vec3f on = trail(ahead, 0.0f, 3.1f, late);
+    CHECK((on - Vec3f(5.0f, 0.0f, 0.0f)).norm() < 1e-3f);
+    // AND a target the filter reads as receding while its range shrinks (a head-on target
+    // early in its track) never sends the vehicle on at its mission's speed
+    AvoidMemory closing;
+    float fastest_mps = 0.0f;
+    (void)trail(ahead, 3.0f, 5.0f, closing, &fastest_mps);
+    CHECK(fastest_mps < 2.5f);
+    // AND right behind it, the vehicle flies on at the capped closing speed with an escape
+    AvoidMemory behind;
+    const Vec3f past = trail(Vec3f(25.0f, -0.5f, 0.0f), 0.0f, 3.1f, behind);
+    const Vec3f u = Vec3f(25.0f, -0.5f, 0.0f).normalized();
+    CHECK(past.dot(u) <= 2.0f + 1e-3f);
+    CHECK(past.y() > 0.3f);  // away from the target, to the east
+}
+
 TEST(Engagement, TheEscapeKeepsItsSideWhileTheMissEstimateWanders) {
     // GIVEN an escape chosen to the left of a threat predicted to pass 2 m to the right
     const LawParams lp;

@@ -12,3 +12,4 @@ enemies:
 expect:
   min_separation_m: 3
   collided: false
+  max_offboard_entries: 1
