@@ -104,7 +104,7 @@ bool dumpRanging(const RangingDumpOptions& o, std::string* error) {
         const Eigen::Vector3f at = cam.pointAt(pose, uni(-0.05f, 1.05f) * w, uni(-0.05f, 1.05f) * h, range);
         // Face-on or side-on to the line of sight, within 10 degrees, tilted as it flies.
         const Eigen::Vector3f los = at - pose.p_ned;
-        const float aspect = 90.0f * std::floor(uni(0.0f, 4.0f)) + uni(-10.0f, 10.0f);
+        const float aspect = o.any_heading ? uni(-180.0f, 180.0f) : 90.0f * std::floor(uni(0.0f, 4.0f)) + uni(-10.0f, 10.0f);
         const float yaw = std::atan2(los.y(), los.x()) + aspect * kDeg;
         const int cls = static_cast<int>(u01(rng) * 3.0f) % 3;
         world::World scene;

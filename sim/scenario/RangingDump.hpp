@@ -12,6 +12,9 @@ struct RangingDumpOptions {
     int width_px = 640;
     int height_px = 480;
     float jitter_px = 1.0f;    // sigma of each box edge: the oracle detector's default
+    // The enemy at any heading to the line of sight, not face-on or side-on: a quad seen
+    // diagonally is wider than its span, which a size table cannot know.
+    bool any_heading = false;
     float min_range_m = 1.5f;
     float max_range_m = 40.0f;
     // Approach sequences written beside the pairs (tracks_path): 0 = count / 250, at least 20.
@@ -22,7 +25,7 @@ struct RangingDumpOptions {
 // row is one enemy of a random size class at a log-uniform range, anywhere in the frame (some
 // boxes cross its edge), face-on or side-on within 10 degrees (the aspects of head-on and
 // crossing encounters, where the box width is the class span), tilted up to 20 degrees as it
-// flies, seen by the Pi Camera V2 model; its box is the truth box (the mesh's extent, clamped to
+// flies (any_heading: at any heading), seen by the Pi Camera V2 model; its box is the truth box (the mesh's extent, clamped to
 // the frame) with the oracle's edge jitter. Columns (header row first):
 //   image_w_px,image_h_px,x0_px,y0_px,x1_px,y1_px,class,range_m,truth_clipped,aspect_deg
 // Beside it, PATH with "_tracks" before ".csv": head-on approach sequences for the tracker, each

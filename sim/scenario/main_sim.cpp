@@ -20,6 +20,8 @@ const char kUsage[] =
     "                                                           tools/calibrate\n"
     "  --ranging-jitter PX      --dump-ranging: sigma of each box edge (default 1, the oracle's; 0: exact\n"
     "                           ground-truth boxes)\n"
+    "  --ranging-any-heading    --dump-ranging: enemies at any heading to the line of sight (default:\n"
+    "                           face-on or side-on within 10 degrees, where the box shows the span)\n"
     "  --seed N                 override the scenario's seed\n"
     "  --detector oracle        detections from ground truth with the scenario's noise (default)\n"
     "  --detector vision        render every camera frame (640x480, 30 Hz) into the firmware's own\n"
@@ -77,6 +79,7 @@ int main(int argc, char** argv) {
     long dataset_count = 0;
     long ranging_count = 0;
     float ranging_jitter_px = 1.0f;
+    bool ranging_any_heading = false;
     sim::scenario::RunOptions opt;
     opt.quiet = true;
     for (int i = 1; i < argc; ++i) {
@@ -99,6 +102,8 @@ int main(int argc, char** argv) {
             char* end = nullptr;
             ranging_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
             if (v == nullptr || *end != '\0' || ranging_count <= 0 || ranging_count > 10000000) return usage("bad pair count", v ? v : "");
+        } else if (a == "--ranging-any-heading") {
+            ranging_any_heading = true;
         } else if (a == "--ranging-jitter") {
             const char* v = value(a.c_str());
             char* end = nullptr;
@@ -179,7 +184,7 @@ int main(int argc, char** argv) {
         d.count = static_cast<uint32_t>(ranging_count);
         d.seed = opt.seed_given ? opt.seed : 1;
         d.jitter_px = ranging_jitter_px;
-        d.jitter_px = ranging_jitter_px;
+        d.any_heading = ranging_any_heading;
         std::string error;
         std::system(("mkdir -p '" + opt.out_dir + "'").c_str());
         if (!sim::scenario::dumpRanging(d, &error)) {
