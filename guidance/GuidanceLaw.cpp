@@ -16,6 +16,7 @@ constexpr float kThreatSigma = 2.0f;     // closing speed judged this many sigma
 constexpr float kResumeMin_mps = 0.5f;  // slower than this, the resumed flight has no direction
 constexpr float kHeldOffFrac = 0.1f;  // closing by less than this fraction of the range ...
 constexpr uint64_t kHeldOffUs = 3000000;  // ... for this long: the target holds off
+constexpr float kHeldOffJumpFrac = 0.25f;  // a range this much beyond the watch's: another target
 
 float clampf(float v, float lo, float hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
 
@@ -124,12 +125,13 @@ void endEscape(AvoidMemory& memory) noexcept {
 // kHeldOffUs), kept in memory; without memory, never. The watch is on the primary target's
 // range whichever track holds it: range noise splits one target into two tracks that take
 // turns as the primary, and a watch per track restarted at every turn (the overtaking
-// scenario, seed 3, ids 2 and 6 for 15 s). A nearer target closes the watch's range and
-// restarts it.
+// scenario, seed 3, ids 2 and 6 for 15 s). A nearer target closes the watch's range, a much
+// farther one jumps it, and no target at all (avoidLaw) ends it: each restarts the watch.
 bool heldOff(const TargetState& t, AvoidMemory* memory) noexcept {
     if (memory == nullptr) return false;
     if (memory->held_since_us == 0 || t.time_us < memory->held_since_us ||
-        t.range_m < memory->held_range_m * (1.0f - kHeldOffFrac)) {
+        t.range_m < memory->held_range_m * (1.0f - kHeldOffFrac) ||
+        t.range_m > memory->held_range_m * (1.0f + kHeldOffJumpFrac)) {
         memory->held_range_m = t.range_m;
         memory->held_since_us = t.time_us != 0 ? t.time_us : 1;
         return false;
@@ -223,7 +225,10 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
                    const LawParams& p, float speed_budget_mps, AvoidMemory* memory,
                    const Vec3f* v_resume_ned_mps) noexcept {
     LawOutput out;
-    if (!t.valid || !(t.range_m > 1e-3f)) return out;
+    if (!t.valid || !(t.range_m > 1e-3f)) {
+        if (memory != nullptr) memory->held_since_us = 0;  // no target: the watch ends
+        return out;
+    }
     out.valid = true;
     out.mode = LawMode::kAvoid;
     out.sp.yaw_rad = azimuthOf(t.r_ned_m);  // keep the threat in the camera
@@ -333,6 +338,7 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
 LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
                        bool has_net, const LawParams& p, float speed_budget_mps,
                        AvoidMemory* memory, const Vec3f* v_resume_ned_mps) noexcept {
+    if (has_net && memory != nullptr) memory->held_since_us = 0;  // the watch is the avoid law's
     return has_net ? trackLaw(t, heading_rad, p)
                    : avoidLaw(t, v_own_ned_mps, heading_rad, p, speed_budget_mps, memory,
                               v_resume_ned_mps);

@@ -335,6 +335,30 @@ TEST(Engagement, BehindATargetThatHoldsItsRangeOffTheVehicleFliesItsMissionPastI
     CHECK(past.y() > 0.3f);  // away from the target, to the east
 }
 
+TEST(Engagement, TheWatchOnARangeHeldOffEndsWithTheTargetAndRestartsForAFartherOne) {
+    // GIVEN the watch of the test above, held off after 3.1 s
+    const LawParams lp;
+    const Vec3f v_own(2.0f, 1.0f, 0.0f);
+    const Vec3f v_mission(5.0f, 0.0f, 0.0f);
+    const Vec3f v_target(2.0f, 0.0f, 0.0f);
+    const Vec3f ahead(25.0f, -10.0f, 0.0f);
+    auto at = [&](const Vec3f& r, uint64_t time_us, AvoidMemory& mem) {
+        TargetState t = targetAt(r, v_target - v_own, 1.3f);
+        t.time_us = time_us;
+        return avoidLaw(t, v_own, 0.0f, lp, 5.0f, &mem, &v_mission).sp.v_ned_mps;
+    };
+    AvoidMemory mem;
+    CHECK((trail(ahead, 0.0f, 3.1f, mem) - v_mission).norm() < 1e-3f);
+    const uint64_t t_us = 1000000u + 63u * 50000u;
+    // WHEN no target is seen for a tick, THEN the same geometry holds the escape again
+    (void)avoidLaw(TargetState{}, v_own, 0.0f, lp, 5.0f, &mem, &v_mission);
+    CHECK((at(ahead, t_us + 50000u, mem) - v_own).norm() < 1e-3f);
+    // AND a target 40 % farther than the one watched (another one) restarts the watch
+    AvoidMemory jump;
+    (void)trail(ahead, 0.0f, 3.1f, jump);
+    CHECK((at(ahead * 1.4f, t_us + 50000u, jump) - v_own).norm() < 1e-3f);
+}
+
 TEST(Engagement, TheEscapeKeepsItsSideWhileTheMissEstimateWanders) {
     // GIVEN an escape chosen to the left of a threat predicted to pass 2 m to the right
     const LawParams lp;
