@@ -280,7 +280,10 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     // it), cap the closing speed, and add what the miss distance still lacks.
     Vec3f v = v_own_ned_mps;
     const float toward = v.dot(u);
-    const float toward_max = towardMax(p, recede_worst_mps);
+    // Only a target that has held off adds its recession: early in a track the filter has
+    // read a 12 m/s head-on target as receding at 10 m/s, 5 m/s sigma, still receding at
+    // the worst case.
+    const float toward_max = towardMax(p, receding ? recede_worst_mps : 0.0f);
     if (toward > toward_max) v -= u * (toward - toward_max);
     const Vec3f dir = latchedEscape(t, a.r_ca_m, u, heading_rad, p, memory);
     const float t_go = a.tca_s > p.min_time_to_go_s ? a.tca_s : p.min_time_to_go_s;

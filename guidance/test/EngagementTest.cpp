@@ -266,19 +266,32 @@ TEST(Engagement, AThreatIsPassedOnlyOpeningBehindTheResumedPathAndNoThreatOnIt) 
 
 TEST(Engagement, TheClosingSpeedIsCappedNotTheOwnSpeedTowardARecedingThreat) {
     // GIVEN a target 15 m ahead flying the vehicle's way at 2 m/s, the vehicle at 5 m/s, the
-    // closing speed known to 0.2 m/s: 3.4 m/s at the worst case, 4.4 s to go, dead ahead
+    // closing speed known to 0.2 m/s: 3.4 m/s at the worst case, 4.4 s to go, dead ahead; the
+    // range held for 3 s (the target holds off)
     const LawParams lp;
     const Vec3f v_own(5.0f, 0.0f, 0.0f);
-    const LawOutput out =
-        avoidLaw(targetAt(Vec3f(15.0f, 0.0f, 0.0f), Vec3f(-3.0f, 0.0f, 0.0f), 0.2f), v_own, 0.0f, lp, 5.0f);
+    auto run = [&](const TargetState& target, uint64_t hold_us) {
+        AvoidMemory mem;
+        LawOutput out;
+        for (uint64_t t_us = 1000000u; t_us <= 1000000u + hold_us; t_us += 50000u) {
+            TargetState t = target;
+            t.time_us = t_us;
+            out = avoidLaw(t, v_own, 0.0f, lp, 5.0f, &mem, &v_own);
+        }
+        return out;
+    };
+    const TargetState receding = targetAt(Vec3f(15.0f, 0.0f, 0.0f), Vec3f(-3.0f, 0.0f, 0.0f), 0.2f);
+    const LawOutput out = run(receding, 3100000u);
     // THEN it is a threat and the vehicle closes at the cap: 2 m/s plus the 1.6 m/s the target
     // recedes at, at the worst case (capping the own speed at 2 m/s would never close on it)
     CHECK(out.threat);
     DOUBLES_EQUAL(2.0f + 1.6f, out.sp.v_ned_mps.x(), 0.05f);
     CHECK(std::fabs(out.sp.v_ned_mps.y()) > 1.0f);  // and escapes across the LOS
+    // AND before its range has held off, a recession read on the estimate alone adds nothing
+    // (early in a track the filter has read a 12 m/s head-on target as receding at 10 m/s)
+    DOUBLES_EQUAL(2.0f, run(receding, 0u).sp.v_ned_mps.x(), 0.05f);
     // AND a head-on threat adds nothing: the own speed toward it is the cap
-    const LawOutput head_on = avoidLaw(headOn(15.0f, 8.0f, 0.2f), v_own, 0.0f, lp, 5.0f);
-    DOUBLES_EQUAL(2.0f, head_on.sp.v_ned_mps.x(), 0.05f);
+    DOUBLES_EQUAL(2.0f, run(headOn(15.0f, 8.0f, 0.2f), 3100000u).sp.v_ned_mps.x(), 0.05f);
 }
 
 namespace {
