@@ -180,6 +180,25 @@ TEST(Suite, EveryScenarioMeetsItsExpectationsWithTheOracle) {
     }
 }
 
+TEST(Suite, OvertakingPassesTheSlowerEnemyOnOneEntryAndHandsBack) {
+    // GIVEN the ally at 5 m/s behind a 2 m/s enemy on its track, with the seeds that trailed it
+    // (3: 39 s in Offboard, never handed back; 17: handed back after 35 s and engaged again)
+    for (const uint32_t seed : {3u, 17u}) {
+        Scenario s;
+        std::string error;
+        CHECK_TEXT(loadScenario("sim/scenarios/overtaking.yaml", s, error), error.c_str());
+        RunOptions o;
+        o.video = false;
+        o.seed_given = true;
+        o.seed = seed;
+        const RunResult r = runScenario(s, o);
+        // THEN it takes one Offboard entry and is back in its mission before the run ends
+        LONGS_EQUAL(1, r.metrics.offboard_entries);
+        CHECK(r.metrics.return_to_mission_s >= 0.0);
+        CHECK(r.metrics.min_separation_m >= 3.0);
+    }
+}
+
 // kestrel-sim --params: the in-process firmware loads a .params file through the firmware's own
 // loader, over the simulator's class size table.
 TEST_GROUP(Params) {
