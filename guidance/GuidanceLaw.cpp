@@ -114,6 +114,24 @@ float towardMax(const LawParams& p, float recede_worst_mps) noexcept {
     return p.avoid_closing_max_mps + (recede_worst_mps > 0.0f ? recede_worst_mps : 0.0f);
 }
 
+// Cuts v's speed toward the threat (along u) to toward_max; true when it was over.
+bool capToward(Vec3f& v, const Vec3f& u, float toward_max) noexcept {
+    const float toward = v.dot(u);
+    if (!(toward > toward_max)) return false;
+    v -= u * (toward - toward_max);
+    return true;
+}
+
+// Velocity along the escape dir that puts the closest approach avoid_radius onto its far side
+// by the time to go (urgency saturating at min_time_to_go); 0 once it is already that far.
+// Only the miss along the escape counts: the part across it is mostly the filter's velocity
+// noise (1 m/s for 3 s reads as a 3 m miss), not separation gained.
+float escapeShortfall(const Approach& a, const Vec3f& dir, const LawParams& p) noexcept {
+    const float t_go = a.tca_s > p.min_time_to_go_s ? a.tca_s : p.min_time_to_go_s;
+    const float s_away = -a.r_ca_m.dot(dir);
+    return s_away < p.avoid_radius_m ? (p.avoid_radius_m - s_away) / t_go : 0.0f;
+}
+
 // Forgets the escape (its side and target), not the watch on the range.
 void endEscape(AvoidMemory& memory) noexcept {
     memory.id = 0;
@@ -154,18 +172,13 @@ Vec3f resumeClear(const TargetState& t, const Vec3f& u, const Vec3f& v_own, cons
         return v_resume;
     }
     Vec3f v = v_resume;
-    const float toward_max = towardMax(p, recede_worst_mps);
-    const float toward = v.dot(u);
-    if (toward > toward_max) {
-        v -= u * (toward - toward_max);
+    if (capToward(v, u, towardMax(p, recede_worst_mps))) {
         resumed.v_rel_ned_mps = t.v_rel_ned_mps + (v_own - v);
         a = worstApproach(resumed, u);
         if (!(a.closing_mps > 0.0f)) return v;
     }
     const Vec3f dir = latchedEscape(resumed, a.r_ca_m, u, heading_rad, p, memory);
-    const float t_go = a.tca_s > p.min_time_to_go_s ? a.tca_s : p.min_time_to_go_s;
-    const float s_away = -a.r_ca_m.dot(dir);
-    if (s_away < p.avoid_radius_m) v += dir * ((p.avoid_radius_m - s_away) / t_go);
+    v += dir * escapeShortfall(a, dir, p);
     return prioritiseEscape(v, u, budget);
 }
 
@@ -279,20 +292,14 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     // Closing within the horizon: hold the current velocity (the escape so far is part of
     // it), cap the closing speed, and add what the miss distance still lacks.
     Vec3f v = v_own_ned_mps;
-    const float toward = v.dot(u);
     // Only a target that has held off adds its recession: early in a track the filter has
     // read a 12 m/s head-on target as receding at 10 m/s, 5 m/s sigma, still receding at
     // the worst case.
-    const float toward_max = towardMax(p, receding ? recede_worst_mps : 0.0f);
-    if (toward > toward_max) v -= u * (toward - toward_max);
+    (void)capToward(v, u, towardMax(p, receding ? recede_worst_mps : 0.0f));
     const Vec3f dir = latchedEscape(t, a.r_ca_m, u, heading_rad, p, memory);
-    const float t_go = a.tca_s > p.min_time_to_go_s ? a.tca_s : p.min_time_to_go_s;
-    // Velocity change along the escape that puts the closest approach avoid_radius onto the
-    // far side by t_go; k1 and k2 scale its horizontal and vertical parts (urgency grows as
-    // t_go shrinks). Only the miss along the escape counts: the part across it is mostly the
-    // filter's velocity noise (1 m/s for 3 s reads as a 3 m miss), not separation gained.
-    const float s_away = -a.r_ca_m.dot(dir);
-    const float dv = s_away < p.avoid_radius_m ? (p.avoid_radius_m - s_away) / t_go : 0.0f;
+    // What the escape still lacks; k1 and k2 scale its horizontal and vertical parts (urgency
+    // grows as the time to go shrinks).
+    const float dv = escapeShortfall(a, dir, p);
     v += Vec3f(p.k1 * dv * dir.x(), p.k1 * dv * dir.y(), p.k2 * dv * dir.z());
     out.sp.v_ned_mps = prioritiseEscape(v, u, speed_budget_mps);
     return out;
