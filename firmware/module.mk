@@ -2,13 +2,15 @@
 CORE_SRCS += firmware/Executive.cpp firmware/Log.cpp firmware/App.cpp \
   firmware/tasks/CameraTask.cpp firmware/tasks/Int8DetectTask.cpp firmware/tasks/GncTask.cpp \
   firmware/link/FrameQueue.cpp firmware/link/LinkSet.cpp firmware/link/MavRxTask.cpp firmware/link/HeartbeatTask.cpp \
-  firmware/detect/DetectionDatagram.cpp firmware/detect/DetectionInTask.cpp firmware/detect/WindowSchedule.cpp firmware/params/GuidanceParamTable.cpp
+  firmware/detect/DetectionDatagram.cpp firmware/detect/DetectionInTask.cpp firmware/detect/WindowSchedule.cpp firmware/detect/ModelClasses.cpp \
+  firmware/params/GuidanceParamTable.cpp
 
 TEST_SUITES += executive_tests
 executive_tests_SRCS := test/TestMain.cpp firmware/test/ExecutiveTest.cpp \
   firmware/test/JobSlicerTest.cpp firmware/test/JitterHistogramTest.cpp \
   firmware/test/OptionsTest.cpp firmware/main/Options.cpp firmware/test/OutboxTest.cpp \
-  firmware/test/DetectionDatagramTest.cpp firmware/test/WindowScheduleTest.cpp
+  firmware/test/DetectionDatagramTest.cpp firmware/test/WindowScheduleTest.cpp \
+  firmware/test/ModelClassesTest.cpp
 executive_tests_PORTABLE := 1
 
 CORE_SRCS += firmware/TimingReport.cpp

@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "firmware/tasks/Int8DetectTask.hpp"
 
-#include <cstring>
-
 #include "firmware/Log.hpp"
+#include "firmware/detect/ModelClasses.hpp"
 #include "vision/ModelLoader.hpp"
 #include "vision/kernels/Reference.hpp"
 
@@ -17,15 +16,6 @@ vision::PixelLayout layoutOf(hal::PixelFormat f) noexcept {
         case hal::PixelFormat::kGray8: return vision::PixelLayout::kGray8;
     }
     return vision::PixelLayout::kGray8;
-}
-
-// Model class names to the guidance class size table: "bird" is not a target; every drone
-// class ranges as the medium (0.35 m) airframe until the model carries a size per class.
-constexpr uint8_t kNotATarget = 0xFF;
-uint8_t guidanceClassOf(const vision::Model& m, uint16_t model_class) noexcept {
-    if (model_class >= vision::kMaxClasses) return kNotATarget;
-    if (std::strncmp(m.classes[model_class].name, "bird", vision::kClassNameBytes) == 0) return kNotATarget;
-    return 1;
 }
 
 }  // namespace
