@@ -6,7 +6,7 @@
 namespace sim::render {
 
 std::string yoloLine(const GroundTruth& g, const CameraModel& camera, int class_id) {
-    if (!g.visible || g.kind != GroundTruth::Kind::kEnemy) return std::string();
+    if (!g.visible) return std::string();
     const double w = camera.width_px;
     const double h = camera.height_px;
     char line[96];

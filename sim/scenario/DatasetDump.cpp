@@ -19,6 +19,11 @@ namespace sim::scenario {
 namespace {
 
 constexpr float kDeg = 3.14159265358979f / 180.0f;
+constexpr float kRenderTime_s = 1.0f;  // every scene is rendered at this time
+// Birds are labelled (class 1) so that evaluation can count the drone boxes they draw; whether
+// training learns them as a class or as background is the model's choice (tools/train/net.py).
+constexpr int kDroneClass = 0;
+constexpr int kBirdClass = 1;
 
 bool makeDir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
 
@@ -46,6 +51,18 @@ struct Scene {
     bool has_birds = false;
 };
 
+// A hovering enemy at at_ned of a random size class, attitude and grey.
+world::EnemyUav randomEnemy(std::mt19937& rng, const Eigen::Vector3f& at_ned) {
+    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
+    world::EnemyUav e(sizeClassOf(static_cast<int>(u01(rng) * 3.0f) % 3), world::Trajectory::hover(at_ned));
+    e.has_fixed_attitude = true;
+    e.fixed_q_body_to_ned = world::quatFromEuler(uni(-30, 30) * kDeg, uni(-30, 30) * kDeg, uni(-180, 180) * kDeg);
+    const float grey = uni(0.05f, 0.6f);
+    e.body_rgb = Eigen::Vector3f(grey, grey * uni(0.9f, 1.1f), grey * uni(0.9f, 1.15f)).cwiseMin(1.0f);
+    return e;
+}
+
 Scene drawScene(std::mt19937& rng, const render::CameraModel& cam) {
     std::uniform_real_distribution<float> u01(0.0f, 1.0f);
     auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
@@ -60,18 +77,35 @@ Scene drawScene(std::mt19937& rng, const render::CameraModel& cam) {
         const float v = uni(-0.05f, 1.05f) * static_cast<float>(cam.height_px);
         Eigen::Vector3f at = cam.pointAt(s.pose, u, v, range);
         if (at.z() > -0.3f) at.z() = -0.3f;  // never below the ground
-        world::EnemyUav e(sizeClassOf(static_cast<int>(u01(rng) * 3.0f) % 3), world::Trajectory::hover(at));
-        e.has_fixed_attitude = true;
-        e.fixed_q_body_to_ned = world::quatFromEuler(uni(-30, 30) * kDeg, uni(-30, 30) * kDeg, uni(-180, 180) * kDeg);
-        const float grey = uni(0.05f, 0.6f);
-        e.body_rgb = Eigen::Vector3f(grey, grey * uni(0.9f, 1.1f), grey * uni(0.9f, 1.15f)).cwiseMin(1.0f);
-        s.world.enemies.push_back(e);
+        s.world.enemies.push_back(randomEnemy(rng, at));
     }
     if (u01(rng) < 0.3f) {
         s.has_birds = true;
         const Eigen::Vector3f ahead = cam.pointAt(s.pose, uni(0.2f, 0.8f) * static_cast<float>(cam.width_px),
                                                   uni(0.2f, 0.8f) * static_cast<float>(cam.height_px), uni(8, 60));
         s.world.addBirds(static_cast<uint32_t>(rng()), 1 + static_cast<int>(u01(rng) * 3.0f), ahead, 15.0f);
+    }
+    return s;
+}
+
+// A close look at the ground: the camera 1.5-20 m up, pitched 10-55 deg down. The main draw
+// sees the ground from 5-60 m at a shallow angle, where its patches are small; close up, the
+// corner of a dark patch fills a drone-sized box and scored as a drone in flight. A drone is in
+// a third of these frames, so the view itself does not say "no drone".
+Scene drawGroundScene(std::mt19937& rng, const render::CameraModel& cam) {
+    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
+    Scene s;
+    const Eigen::Vector3f p(uni(-200, 200), uni(-200, 200), -std::exp(uni(std::log(1.5f), std::log(20.0f))));
+    const Eigen::Quaternionf q = world::quatFromEuler(uni(-20, 20) * kDeg, uni(-45, -10) * kDeg, uni(-180, 180) * kDeg);
+    s.pose = world::cameraPoseFromVehicle(p, q, uni(-10, 10) * kDeg,
+                                          Eigen::Vector3f(uni(-0.4f, 0.4f), uni(-0.4f, 0.4f), uni(-0.6f, 0.6f)));
+    if (u01(rng) < 0.33f) {
+        const float range = std::exp(uni(std::log(1.0f), std::log(20.0f)));
+        Eigen::Vector3f at = cam.pointAt(s.pose, uni(0.0f, 1.0f) * static_cast<float>(cam.width_px),
+                                         uni(0.0f, 1.0f) * static_cast<float>(cam.height_px), range);
+        if (at.z() > -0.3f) at.z() = -0.3f;
+        s.world.enemies.push_back(randomEnemy(rng, at));
     }
     return s;
 }
@@ -98,12 +132,16 @@ DatasetSummary dumpDataset(const DatasetOptions& o) {
     std::vector<render::GroundTruth> truth;
     cv::Mat bgr;
     const std::vector<int> jpeg = {cv::IMWRITE_JPEG_QUALITY, o.jpeg_quality};
-    for (uint32_t i = 0; i < o.count; ++i) {
+    // The ground looks draw from their own generator, after the main draw, so the first count
+    // images are the same whatever ground_count is.
+    std::mt19937 ground_rng(o.seed * 2654435761u + 17u);
+    const uint32_t total = o.count + o.ground_count;
+    for (uint32_t i = 0; i < total; ++i) {
         if (i % o.frames_per_look == 0) {
             renderer = std::make_unique<render::Renderer>(cam, render::Appearance::randomised(o.seed * 7919u + i));
         }
-        Scene s = drawScene(rng, cam);
-        renderer->render(s.pose, s.world, 1.0, bgr, truth);
+        Scene s = i < o.count ? drawScene(rng, cam) : drawGroundScene(ground_rng, cam);
+        renderer->render(s.pose, s.world, kRenderTime_s, bgr, truth);
         char name[32];
         std::snprintf(name, sizeof name, "%06u", static_cast<unsigned>(i));
         const std::string image = o.out_dir + "/images/" + name + ".jpg";
@@ -112,25 +150,29 @@ DatasetSummary dumpDataset(const DatasetOptions& o) {
             return sum;
         }
         std::vector<std::string> labels;
+        uint32_t drones = 0;
         for (const auto& g : truth) {
-            if (g.kind != render::GroundTruth::Kind::kEnemy) continue;
-            const std::string line = render::yoloLine(g, cam, 0);
-            if (!line.empty()) labels.push_back(line);
+            const bool bird = g.kind == render::GroundTruth::Kind::kBird;
+            const std::string line = render::yoloLine(g, cam, bird ? kBirdClass : kDroneClass);
+            if (line.empty()) continue;
+            labels.push_back(line);
+            ++(bird ? sum.bird_boxes : drones);
         }
         if (!writeLines(o.out_dir + "/labels/" + name + ".txt", labels)) {
             sum.error = std::string("cannot write the label of ") + name;
             return sum;
         }
         ++sum.images;
-        sum.boxes += static_cast<uint32_t>(labels.size());
-        if (!labels.empty()) ++sum.with_enemy;
+        sum.boxes += drones;
+        if (drones > 0) ++sum.with_enemy;
         else ++sum.empty;
         if (s.has_birds) ++sum.with_birds;
+        if (i >= o.count) ++sum.ground_looks;
         // 64 / 16 / 20, interleaved so every split sees every look.
         const uint32_t slot = i % 25;
         (slot < 16 ? train : (slot < 20 ? val : test)).push_back("images/" + std::string(name) + ".jpg");
-        if ((i + 1) % 500 == 0 || i + 1 == o.count) {
-            std::fprintf(stderr, "\rdataset: %u/%u images", i + 1, o.count);
+        if ((i + 1) % 500 == 0 || i + 1 == total) {
+            std::fprintf(stderr, "\rdataset: %u/%u images", i + 1, total);
             std::fflush(stderr);
         }
     }
@@ -139,7 +181,7 @@ DatasetSummary dumpDataset(const DatasetOptions& o) {
                        writeLines(o.out_dir + "/test.txt", test) &&
                        writeLines(o.out_dir + "/dataset.yaml",
                                   {"# kestrel synthetic drone dataset (kestrel-sim --dump-dataset)", "path: .",
-                                   "train: train.txt", "val: val.txt", "test: test.txt", "names:", "  0: drone"});
+                                   "train: train.txt", "val: val.txt", "test: test.txt", "names:", "  0: drone", "  1: bird"});
     if (!lists) {
         sum.error = "cannot write the split lists in " + o.out_dir;
         return sum;

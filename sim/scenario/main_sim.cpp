@@ -15,7 +15,9 @@ namespace {
 const char kUsage[] =
     "usage: kestrel-sim --scenario FILE --out DIR [options]\n"
     "       kestrel-sim --suite DIR --out DIR [options]\n"
-    "       kestrel-sim --dump-dataset N --out DIR [--seed N]   synthetic training images + YOLO labels\n"
+    "       kestrel-sim --dump-dataset N --out DIR [--seed N] [--ground-looks M]\n"
+    "                                            synthetic training images + YOLO labels (drone 0, bird 1),\n"
+    "                                            then M close looks at the ground (default 0)\n"
     "       kestrel-sim --dump-ranging N --out DIR [--seed N]   DIR/ranging.csv: N (box, true range) pairs for\n"
     "                                                           tools/calibrate\n"
     "  --ranging-jitter PX      --dump-ranging: sigma of each box edge (default 1, the oracle's; 0: exact\n"
@@ -77,6 +79,7 @@ void printHeader() {
 int main(int argc, char** argv) {
     std::string scenario_file, suite_dir;
     long dataset_count = 0;
+    long ground_count = 0;
     long ranging_count = 0;
     float ranging_jitter_px = 1.0f;
     bool ranging_any_heading = false;
@@ -97,6 +100,11 @@ int main(int argc, char** argv) {
             char* end = nullptr;
             dataset_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
             if (v == nullptr || *end != '\0' || dataset_count <= 0 || dataset_count > 10000000) return usage("bad image count", v ? v : "");
+        } else if (a == "--ground-looks") {
+            const char* v = value(a.c_str());
+            char* end = nullptr;
+            ground_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
+            if (v == nullptr || *end != '\0' || ground_count < 0 || ground_count > 10000000) return usage("bad ground look count", v ? v : "");
         } else if (a == "--dump-ranging") {
             const char* v = value(a.c_str());
             char* end = nullptr;
@@ -198,14 +206,17 @@ int main(int argc, char** argv) {
         sim::scenario::DatasetOptions d;
         d.out_dir = opt.out_dir;
         d.count = static_cast<uint32_t>(dataset_count);
+        d.ground_count = static_cast<uint32_t>(ground_count);
         d.seed = opt.seed_given ? opt.seed : 1;
         const auto sum = sim::scenario::dumpDataset(d);
         if (!sum.ok) {
             std::fprintf(stderr, "kestrel-sim: %s\n", sum.error.c_str());
             return 2;
         }
-        std::printf("dataset: %u images in %s (%u with an enemy, %u boxes, %u with birds, %u with no drone)\n", sum.images,
-                    d.out_dir.c_str(), sum.with_enemy, sum.boxes, sum.with_birds, sum.empty);
+        std::printf("dataset: %u images in %s (%u with an enemy, %u drone boxes, %u with birds, %u bird boxes, %u with no drone, "
+                    "%u ground looks)\n",
+                    sum.images, d.out_dir.c_str(), sum.with_enemy, sum.boxes, sum.with_birds, sum.bird_boxes, sum.empty,
+                    sum.ground_looks);
         return 0;
     }
     if (scenario_file.empty() == suite_dir.empty()) return usage("give exactly one of --scenario, --suite or --dump-dataset", "");

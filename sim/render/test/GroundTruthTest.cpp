@@ -152,9 +152,9 @@ TEST(GroundTruth, BirdsAreReportedAfterEnemiesWithTheirOwnKind) {
     CHECK(truth[1].x_px + truth[1].w_px < cam.cx_px);
 }
 
-TEST(GroundTruth, YoloLineIsNormalisedCentreAndSizeAndOnlyForVisibleEnemies) {
+TEST(GroundTruth, YoloLineIsNormalisedCentreAndSizeAndOnlyForVisibleObjects) {
     // GIVEN a 32 x 24 px box at (64, 48) in a 640 x 480 frame THEN its line is centre and size over
-    // the frame size; birds and invisible enemies get none
+    // the frame size, birds too under the class given; an invisible object gets none
     GroundTruth g;
     g.visible = true;
     g.x_px = 64.0f;
@@ -163,7 +163,7 @@ TEST(GroundTruth, YoloLineIsNormalisedCentreAndSizeAndOnlyForVisibleEnemies) {
     g.h_px = 24.0f;
     STRCMP_EQUAL("0 0.125000 0.125000 0.050000 0.050000", sim::render::yoloLine(g, cam, 0).c_str());
     g.kind = GroundTruth::Kind::kBird;
-    STRCMP_EQUAL("", sim::render::yoloLine(g, cam, 0).c_str());
+    STRCMP_EQUAL("1 0.125000 0.125000 0.050000 0.050000", sim::render::yoloLine(g, cam, 1).c_str());
     g.kind = GroundTruth::Kind::kEnemy;
     g.visible = false;
     STRCMP_EQUAL("", sim::render::yoloLine(g, cam, 0).c_str());

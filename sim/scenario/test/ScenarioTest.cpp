@@ -125,17 +125,22 @@ TEST(DatasetDump, ImagesLabelsAndSplitsAreWrittenAndRepeatable) {
     std::system("rm -rf build/host/test-out/ds_a build/host/test-out/ds_b && mkdir -p build/host/test-out");
     sim::scenario::DatasetOptions o;
     o.count = 25;
+    o.ground_count = 5;
     o.seed = 5;
     o.width_px = 320;
     o.height_px = 240;
     o.out_dir = "build/host/test-out/ds_a";
     const auto a = sim::scenario::dumpDataset(o);
     CHECK_TEXT(a.ok, a.error.c_str());
-    LONGS_EQUAL(25, a.images);
+    LONGS_EQUAL(30, a.images);
+    LONGS_EQUAL(5, a.ground_looks);
     CHECK(a.with_enemy > 10);
     CHECK(a.empty >= 1);
-    // Every label line is "0 cx cy w h" with normalised values inside the image.
-    for (int i = 0; i < 25; ++i) {
+    CHECK(a.bird_boxes >= 1);
+    // Every label line is "class cx cy w h", class 0 (drone) or 1 (bird), with normalised values
+    // inside the image; both classes occur.
+    uint32_t lines_of[2] = {0, 0};
+    for (int i = 0; i < 30; ++i) {
         char path[96];
         std::snprintf(path, sizeof path, "build/host/test-out/ds_a/labels/%06d.txt", i);
         std::ifstream f(path);
@@ -143,11 +148,14 @@ TEST(DatasetDump, ImagesLabelsAndSplitsAreWrittenAndRepeatable) {
         int cls = -1;
         float cx = 0, cy = 0, w = 0, h = 0;
         while (f >> cls >> cx >> cy >> w >> h) {
-            LONGS_EQUAL(0, cls);
+            CHECK(cls == 0 || cls == 1);
+            ++lines_of[cls == 1 ? 1 : 0];
             CHECK(cx >= 0 && cx <= 1 && cy >= 0 && cy <= 1 && w > 0 && w <= 1 && h > 0 && h <= 1);
         }
     }
-    // 64 / 16 / 20
+    LONGS_EQUAL(a.boxes, lines_of[0]);
+    LONGS_EQUAL(a.bird_boxes, lines_of[1]);
+    // 64 / 16 / 20 of the 25, the 5 ground looks interleaved on after them (slots 0-4: train)
     auto lines = [](const char* p) {
         std::ifstream f(p);
         int n = 0;
@@ -155,11 +163,15 @@ TEST(DatasetDump, ImagesLabelsAndSplitsAreWrittenAndRepeatable) {
         while (std::getline(f, l)) ++n;
         return n;
     };
-    LONGS_EQUAL(16, lines("build/host/test-out/ds_a/train.txt"));
+    LONGS_EQUAL(21, lines("build/host/test-out/ds_a/train.txt"));
     LONGS_EQUAL(4, lines("build/host/test-out/ds_a/val.txt"));
     LONGS_EQUAL(5, lines("build/host/test-out/ds_a/test.txt"));
+    // The same seed without the ground looks draws the same first images.
     o.out_dir = "build/host/test-out/ds_b";
-    CHECK(sim::scenario::dumpDataset(o).ok);
+    o.ground_count = 0;
+    const auto b = sim::scenario::dumpDataset(o);
+    CHECK(b.ok);
+    LONGS_EQUAL(25, b.images);
     CHECK(slurp("build/host/test-out/ds_a/images/000007.jpg") == slurp("build/host/test-out/ds_b/images/000007.jpg"));
     CHECK(slurp("build/host/test-out/ds_a/labels/000007.txt") == slurp("build/host/test-out/ds_b/labels/000007.txt"));
 }
