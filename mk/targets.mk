@@ -16,7 +16,7 @@ tests: $(ALL_SUITE_BINS)
 
 test: deps
 	@$(MAKE) --no-print-directory tests
-	@bash test/run_tests.sh "" $(ALL_SUITE_BINS)
+	@bash test/run_tests.sh "" $(ALL_SUITE_BINS) $(PY_TEST_SCRIPTS)
 
 # The main job on a host: fly the default scenario in the simulator, firmware in the loop.
 # The firmware's own int8 detector on the rendered frames (RUN_DETECTOR=oracle: ground truth).

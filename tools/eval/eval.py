@@ -39,8 +39,9 @@ def run_detect(detect, model, engine, images, out_json, threshold):
         if f not in sizes:
             sizes[f] = Image.open(f).size
         w, h = sizes[f]
-        b = np.array([[x["x0"] / w, x["y0"] / h, x["x1"] / w, x["y1"] / h] for x in r["boxes"]]).reshape(-1, 4)
-        s = np.array([x["score"] for x in r["boxes"]])
+        drones = [x for x in r["boxes"] if x["class"] == "drone"]  # a bird box is no detection
+        b = np.array([[x["x0"] / w, x["y0"] / h, x["x1"] / w, x["y1"] / h] for x in drones]).reshape(-1, 4)
+        s = np.array([x["score"] for x in drones])
         preds[f] = (b, s)
     return [preds.get(f, (np.zeros((0, 4)), np.zeros(0))) for f in images]
 
@@ -54,6 +55,29 @@ def split_metrics(preds, gts):
         if n:
             res["by_size"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks)}
     return res
+
+
+def false_alarms(preds, gts, birds, threshold, iou_thr=0.3):
+    """Drone boxes at or above threshold that overlap no drone (IoU < iou_thr): how many lie on
+    a labelled bird and how many on nothing, per 100 frames; and the share of birds that carry
+    such a box. These are what starts a track on no drone."""
+    on_bird = on_nothing = birds_hit = birds_n = 0
+    for (b, s), g, bd in zip(preds, gts, birds):
+        birds_n += len(bd)
+        false = b[s >= threshold]
+        if len(g) and len(false):
+            false = false[metrics.iou_matrix(g, false).max(0) < iou_thr]
+        if len(false) == 0:
+            continue
+        near = metrics.iou_matrix(bd, false) >= iou_thr  # birds x false boxes
+        n_on_bird = int(near.any(0).sum())
+        on_bird += n_on_bird
+        on_nothing += len(false) - n_on_bird
+        birds_hit += int(near.any(1).sum())
+    n = max(1, len(preds))
+    return {"frames": len(preds), "birds": birds_n, "threshold": threshold,
+            "on_bird_per_100_frames": 100.0 * on_bird / n, "on_nothing_per_100_frames": 100.0 * on_nothing / n,
+            "birds_taken_for_drones": birds_hit / birds_n if birds_n else None}
 
 
 def recall_at(preds, gts, threshold, iou_thr):
@@ -138,6 +162,10 @@ def main(argv):
         sets["real_test"] = sorted(os.path.join(a.real, "images", n) for n in os.listdir(os.path.join(a.real, "images"))
                                    if n.startswith("test_"))
     truth = lambda f: labels.corners(labels.read_yolo(labels.label_path(f)))
+
+    def bird_truth(f):
+        o = labels.read_yolo(labels.label_path(f), with_class=True)
+        return labels.corners(o[o[:, 4] == labels.BIRD, :4])
     results = {"model": os.path.basename(a.model), "threshold": a.threshold}
     curves = {}
     for name, images in sets.items():
@@ -147,6 +175,7 @@ def main(argv):
             results.setdefault(name, {})[eng] = split_metrics(preds, gts)
             sc, tp, total = metrics.match_scores(preds, gts, 0.5)
             curves[(name, eng)] = metrics.pr_curve(sc, tp, total)
+            results[name][eng]["false_alarms"] = false_alarms(preds, gts, [bird_truth(f) for f in images], a.threshold)
     if a.sweep:
         rows = list(csv.DictReader(open(os.path.join(a.sweep, "sweep.csv"))))
         images = [os.path.join(a.sweep, r["file"]) for r in rows]
@@ -216,6 +245,12 @@ def print_summary(r):
             sizes = ", ".join(f"{k}: {v['map50']:.3f} ({v['boxes']})" for k, v in m["by_size"].items())
             print(f"eval: {name} {eng}: mAP@0.5 {m['map50']:.3f}, mAP@0.5:0.95 {m['map50_95']:.3f} "
                   f"on {m['images']} images / {m['boxes']} boxes; by size {sizes}")
+            fa = m.get("false_alarms")
+            if fa:
+                taken = "-" if fa["birds_taken_for_drones"] is None else f"{fa['birds_taken_for_drones']:.3f}"
+                print(f"eval: {name} {eng}: drone boxes >= {fa['threshold']} on no drone per 100 frames: "
+                      f"{fa['on_bird_per_100_frames']:.2f} on a bird, {fa['on_nothing_per_100_frames']:.2f} on nothing; "
+                      f"birds taken for drones {taken} of {fa['birds']}")
     sw = r.get("range_sweep_0.35m")
     if sw:
         for eng in ("int8", "opencv", "int8_window"):

@@ -14,7 +14,7 @@ from multiprocessing import Pool
 import numpy as np
 from PIL import Image
 
-from labels import label_path, read_yolo
+from labels import DRONE, label_path, read_yolo
 from net import INPUT_H, INPUT_W
 
 # drone-real-a's share, when it is there, of each training batch and of the calibration frames.
@@ -48,9 +48,13 @@ def _decode(path):
 class Cached:
     """Images of one split as an N x H x W x 3 uint8 memmap plus per-image box arrays."""
 
-    def __init__(self, images, labels, cache_dir, tag, workers=2, progress=None):
+    def __init__(self, images, labels, cache_dir, tag, workers=2, progress=None, classes=1):
+        """classes: how many object classes the model has (YOLO ids 0 .. classes-1); objects of
+        other classes are kept out of the training targets, so they train as background."""
         self.paths = images
-        self.boxes = [read_yolo(p) for p in labels]
+        every = [read_yolo(p, with_class=True) for p in labels]  # (n, 5): cx, cy, w, h, class
+        self.objects = [o[o[:, 4] < classes] for o in every]     # the training targets
+        self.boxes = [o[o[:, 4] == DRONE, :4] for o in every]    # drones: what is scored
         key = hashlib.sha256("\n".join(images).encode()).hexdigest()[:16]
         os.makedirs(cache_dir, exist_ok=True)
         path = os.path.join(cache_dir, f"{tag}-{key}-{INPUT_H}x{INPUT_W}.u8")
@@ -75,16 +79,18 @@ class Cached:
     def digest(self):
         """sha256 over the image and label files' names and sizes (cheap, order-stable)."""
         h = hashlib.sha256()
-        for p, b in zip(self.paths, self.boxes):
+        for p, o in zip(self.paths, self.objects):  # the targets trained on
             h.update(os.path.basename(p).encode())
             h.update(str(os.path.getsize(p)).encode())
-            h.update(b.tobytes())
+            h.update(np.ascontiguousarray(o[:, :4]).tobytes())
+            if (o[:, 4] != DRONE).any():  # drones alone hash as they did before classes were read
+                h.update(o[:, 4].tobytes())
         return h.hexdigest()
 
 
 def augment(pixels, boxes, rng):
     """pixels: B x H x W x 3 uint8 -> float32 B x 3 x H x W in the model's real input range;
-    boxes: list of (n, 4) YOLO arrays, mirrored with the image."""
+    boxes: list of (n, 4 or more) YOLO arrays (cx first), mirrored with the image."""
     x = pixels.astype(np.float32)
     out_boxes = []
     for i in range(x.shape[0]):

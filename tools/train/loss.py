@@ -22,13 +22,16 @@ def yolo_corners(b):
 
 
 def match(gt, anchors, anchor_corners):
-    """gt: (G, 4) YOLO. Returns labels (A,) long in {-1 ignore, 0 background, 1 drone} and
-    (A, 4) regression targets (valid where label 1)."""
+    """gt: (G, 5) YOLO boxes with the class id in column 4. Returns labels (A,) long: -1 ignore,
+    0 background, class id + 1 (the model's class index) for a positive; and (A, 4) regression
+    targets (valid where positive)."""
     a = anchors.shape[0]
     labels = torch.zeros(a, dtype=torch.long)
     targets = torch.zeros(a, 4)
     if gt.shape[0] == 0:
         return labels, targets
+    cls = gt[:, 4].long() + 1
+    gt = gt[:, :4]
     iou = box_iou(yolo_corners(gt), anchor_corners)          # G x A
     best_iou, best_gt = iou.max(0)
     labels[best_iou >= IGNORE_IOU] = -1
@@ -39,8 +42,8 @@ def match(gt, anchors, anchor_corners):
             if j == 0 or topv[g, j] >= TOPK_MIN_IOU:
                 pos[topi[g, j]] = True
                 best_gt[topi[g, j]] = g
-    labels[pos] = 1
     idx = pos.nonzero().squeeze(1)
+    labels[idx] = cls[best_gt[idx]]
     targets[idx] = anc.encode(gt[best_gt[idx]], anchors[idx])
     return labels, targets
 

@@ -12,6 +12,8 @@ EVAL_MODEL ?= models/$(MODEL_NAME).kmodel
 EVAL_OUT ?= build/eval
 EVAL_SWEEP ?= build/data/sweep
 TRAIN_ENV := OMP_WAIT_POLICY=PASSIVE
+# The pipeline's own logic (labels, matching, augmentation, false-alarm counts), run by make test.
+PY_TEST_SCRIPTS += tools/train/test/train_tests.py
 
 .PHONY: model model-install eval
 

@@ -13,6 +13,12 @@ import torch.nn.functional as F
 INPUT_H, INPUT_W = 240, 320
 # Three anchor shapes per cell on every map; the trainer fits their sizes to the box statistics.
 ANCHORS_PER_CELL = 3
+# Model class index = YOLO class id + 1; labelled objects of a class not listed (the dump's
+# birds, YOLO 1) train as background. A ("bird", 0.8, 0.2) entry teaches birds as a class (the
+# firmware drops bird boxes), but at 320x240 a distant drone and a distant bird are the same
+# few pixels: trained so, with 1-3 birds put in view of every bird frame, the model called
+# 40-64 % of the drones at 15-35 m birds, and its whole-frame recall over 1-20 m fell from
+# 0.891 to 0.690 (docs/detector.md, "A bird class").
 CLASSES = [("background", 0.0, 0.0), ("drone", 0.35, 0.35)]
 
 

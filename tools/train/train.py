@@ -37,11 +37,12 @@ def seed_all(seed):
 
 
 def load_sources(a, progress):
-    syn = {s: data.Cached(*data.synthetic_split(a.synthetic, s), a.cache, f"syn-{s}", progress=progress)
+    k = len(netmod.CLASSES) - 1
+    syn = {s: data.Cached(*data.synthetic_split(a.synthetic, s), a.cache, f"syn-{s}", progress=progress, classes=k)
            for s in ("train", "val", "test")}
     real = None
     if a.real and os.path.isdir(os.path.join(a.real, "images")):
-        real = {s: data.Cached(*data.real_split(a.real, s), a.cache, f"real-{s}", progress=progress)
+        real = {s: data.Cached(*data.real_split(a.real, s), a.cache, f"real-{s}", progress=progress, classes=k)
                 for s in ("train", "valid", "test")}
     return syn, real
 
@@ -150,7 +151,7 @@ def main(argv):
     while step < a.steps:
         pick = next(gen)
         pixels = np.stack([(syn["train"] if s == "syn" else real["train"]).pixels[i] for s, i in pick])
-        boxes = [(syn["train"] if s == "syn" else real["train"]).boxes[i] for s, i in pick]
+        boxes = [(syn["train"] if s == "syn" else real["train"]).objects[i] for s, i in pick]
         x, boxes = data.augment(pixels, boxes, rng)
         x = torch.from_numpy(x).contiguous(memory_format=torch.channels_last)
         lab, tgt = zip(*(lossmod.match(torch.from_numpy(b), anchors_t, anchor_corners) for b in boxes))

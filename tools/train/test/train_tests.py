@@ -1,0 +1,123 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Unit tests of the training and evaluation pipeline's own logic (labels, matching,
+augmentation, false-alarm counting). make test runs this beside the CppUTest suites; its last
+line copies CppUTest's summary so test/run_tests.sh counts it the same way."""
+import os
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, ".."))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "eval"))
+import labels  # noqa: E402
+
+
+class Labels(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.path = os.path.join(self.dir.name, "a.txt")
+        with open(self.path, "w") as f:
+            f.write("0 0.5 0.5 0.1 0.1\n1 0.2 0.3 0.04 0.02\n0 0.7 0.7 0.0 0.1\n")
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def test_drones_only_by_default_and_every_class_when_asked(self):
+        drones = labels.read_yolo(self.path)
+        self.assertEqual(drones.shape, (1, 4))  # the bird and the zero-width box are not drones
+        np.testing.assert_allclose(drones[0], [0.5, 0.5, 0.1, 0.1])
+        every = labels.read_yolo(self.path, with_class=True)
+        self.assertEqual(every.shape, (2, 5))
+        self.assertEqual(list(every[:, 4]), [labels.DRONE, labels.BIRD])
+
+    def test_a_malformed_line_names_the_file_and_line(self):
+        with open(self.path, "a") as f:
+            f.write("0 0.5 0.5\n")
+        with self.assertRaisesRegex(ValueError, r"a\.txt:4"):
+            labels.read_yolo(self.path)
+
+
+class Cache(unittest.TestCase):
+    def test_a_class_the_model_lacks_is_no_target_and_only_drones_are_scored(self):
+        import data
+        from PIL import Image
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "images"))
+            os.makedirs(os.path.join(d, "labels"))
+            Image.new("RGB", (640, 480), (90, 120, 200)).save(os.path.join(d, "images", "a.jpg"))
+            with open(os.path.join(d, "labels", "a.txt"), "w") as f:
+                f.write("0 0.5 0.5 0.1 0.1\n1 0.2 0.3 0.04 0.02\n")
+            images = [os.path.join(d, "images", "a.jpg")]
+            labs = [os.path.join(d, "labels", "a.txt")]
+            drone_only = data.Cached(images, labs, os.path.join(d, "cache"), "t1", workers=1, classes=1)
+            self.assertEqual(drone_only.objects[0].shape, (1, 5))  # the bird trains as background
+            self.assertEqual(drone_only.pixels.shape, (1, 240, 320, 3))
+            with_birds = data.Cached(images, labs, os.path.join(d, "cache"), "t2", workers=1, classes=2)
+            self.assertEqual(list(with_birds.objects[0][:, 4]), [labels.DRONE, labels.BIRD])
+            for c in (drone_only, with_birds):
+                self.assertEqual(c.boxes[0].shape, (1, 4))  # evaluation scores the drone alone
+
+
+class Matching(unittest.TestCase):
+    def test_each_box_makes_its_anchors_positive_for_its_own_class(self):
+        import torch
+        import anchors as anc
+        import loss
+        # Two anchors on each object, one far from both.
+        a = torch.tensor([[0.25, 0.25, 0.1, 0.1], [0.26, 0.25, 0.1, 0.1],
+                          [0.75, 0.75, 0.1, 0.1], [0.74, 0.75, 0.1, 0.1], [0.5, 0.1, 0.05, 0.05]])
+        gt = torch.tensor([[0.25, 0.25, 0.1, 0.1, labels.DRONE], [0.75, 0.75, 0.1, 0.1, labels.BIRD]])
+        lab, tgt = loss.match(gt, a, anc.corners(a))
+        self.assertEqual(lab.tolist(), [1, 1, 2, 2, 0])
+        self.assertTrue(torch.allclose(tgt[0], torch.zeros(4), atol=1e-5))  # an anchor on the box encodes to 0
+
+    def test_an_empty_frame_is_all_background(self):
+        import torch
+        import anchors as anc
+        import loss
+        a = torch.tensor([[0.25, 0.25, 0.1, 0.1], [0.75, 0.75, 0.1, 0.1]])
+        lab, _ = loss.match(torch.zeros((0, 5)), a, anc.corners(a))
+        self.assertEqual(lab.tolist(), [0, 0])
+
+
+class Augment(unittest.TestCase):
+    def test_a_mirror_moves_the_box_and_keeps_its_class(self):
+        import data
+        pixels = np.zeros((1, 240, 320, 3), np.uint8)
+        pixels[0, :, :160] = 200  # left half bright
+        boxes = [np.array([[0.2, 0.5, 0.1, 0.1, labels.BIRD]], np.float32)]
+        for seed in range(20):
+            x, out = data.augment(pixels, boxes, np.random.default_rng(seed))
+            mirrored = x[0, 0, 120, 300] > x[0, 0, 120, 20]
+            self.assertAlmostEqual(float(out[0][0, 0]), 0.8 if mirrored else 0.2, places=5)
+            self.assertEqual(out[0][0, 4], labels.BIRD)
+            self.assertEqual(out[0].shape, (1, 5))
+
+
+class FalseAlarms(unittest.TestCase):
+    def test_boxes_off_every_drone_count_on_a_bird_or_on_nothing(self):
+        import eval as ev
+        drone = np.array([[0.1, 0.1, 0.2, 0.2]])
+        bird = np.array([[0.6, 0.6, 0.7, 0.7]])
+        boxes = np.array([[0.1, 0.1, 0.2, 0.2], [0.6, 0.6, 0.7, 0.7], [0.3, 0.8, 0.4, 0.9], [0.4, 0.4, 0.5, 0.5]])
+        scores = np.array([0.9, 0.8, 0.7, 0.2])  # the last is under the threshold
+        fa = ev.false_alarms([(boxes, scores), (np.zeros((0, 4)), np.zeros(0))], [drone, np.zeros((0, 4))],
+                             [bird, bird], 0.5)
+        self.assertEqual(fa["birds"], 2)
+        self.assertAlmostEqual(fa["on_bird_per_100_frames"], 50.0)  # 1 in 2 frames
+        self.assertAlmostEqual(fa["on_nothing_per_100_frames"], 50.0)
+        self.assertAlmostEqual(fa["birds_taken_for_drones"], 0.5)
+
+
+if __name__ == "__main__":
+    result = unittest.TextTestRunner(verbosity=1).run(unittest.defaultTestLoader.loadTestsFromModule(sys.modules[__name__]))
+    failures = len(result.failures) + len(result.errors)
+    if failures:
+        print(f"Errors ({failures} failures, {result.testsRun} tests, {result.testsRun} ran, 0 checks, 0 ignored, 0 filtered out)")
+    else:
+        print(f"OK ({result.testsRun} tests, {result.testsRun} ran, 0 checks, 0 ignored, 0 filtered out)")
+    sys.exit(1 if failures else 0)
