@@ -130,7 +130,7 @@ struct Params {
     bool has_net = false;
     // Full-resolution windows for the detector (firmware/detect/WindowSchedule): 0 none, 1 on
     // guidance's target two frames in three, 2 also searching windows while nothing is tracked
-    // (finds distant drones sooner, and distant birds: the model has no bird class yet).
+    // (finds distant drones sooner, and distant birds: the model cannot tell them apart).
     uint8_t detect_windows = 1;
     // Paper t_R, one value for both users: the tracker coasts a track this long without an
     // update before deleting it, and the mode manager returns to the mission after this long

@@ -11,9 +11,9 @@ namespace fw {
 constexpr uint8_t kNotATarget = 0xFF;
 
 // The guidance size class of model class model_class: background, a class the model does not
-// have and "bird" are not targets (the bird class exists so that a bird is told from a drone and
-// dropped here); every drone class ranges as the medium (0.35 m) airframe, size class 1, until
-// the model carries a size per class.
+// have and "bird" are not targets (a model with a bird class tells birds from drones, and their
+// boxes stop here); every drone class ranges as the medium (0.35 m) airframe, size class 1,
+// until the model carries a size per class.
 uint8_t guidanceClassOf(const vision::Model& model, uint16_t model_class) noexcept;
 
 }  // namespace fw

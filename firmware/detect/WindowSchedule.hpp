@@ -27,8 +27,9 @@ struct WindowHint {
 //   - a large (near) target: every frame whole, at the full rate the close-in laws need;
 //   - nothing tracked: every frame whole, or (hint->search) every other frame whole and the
 //     rest stepping through overlapping search windows, centre first, so a distant threat
-//     anywhere in view is found at double size. Off by default: the model has no bird class,
-//     and at full resolution distant birds score as drones often enough to start tracks.
+//     anywhere in view is found at double size. Off by default: at full resolution distant
+//     birds score as drones often enough to start tracks, and a bird class cost the model its
+//     distant drones (docs/detector.md).
 // Frames smaller than 1.5 times the model input in either side always run whole.
 class WindowSchedule {
 public:
