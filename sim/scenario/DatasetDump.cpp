@@ -51,8 +51,11 @@ struct Scene {
     bool has_birds = false;
 };
 
-// A hovering enemy at at_ned of a random size class, attitude and grey.
-world::EnemyUav randomEnemy(std::mt19937& rng, const Eigen::Vector3f& at_ned) {
+// A hovering enemy of a random size class, attitude and grey, range_m from the camera where it
+// images at (u_px, v_px), never below the ground.
+void addEnemyAt(Scene& s, std::mt19937& rng, const render::CameraModel& cam, float u_px, float v_px, float range_m) {
+    Eigen::Vector3f at_ned = cam.pointAt(s.pose, u_px, v_px, range_m);
+    if (at_ned.z() > -0.3f) at_ned.z() = -0.3f;
     std::uniform_real_distribution<float> u01(0.0f, 1.0f);
     auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
     world::EnemyUav e(sizeClassOf(static_cast<int>(u01(rng) * 3.0f) % 3), world::Trajectory::hover(at_ned));
@@ -60,7 +63,7 @@ world::EnemyUav randomEnemy(std::mt19937& rng, const Eigen::Vector3f& at_ned) {
     e.fixed_q_body_to_ned = world::quatFromEuler(uni(-30, 30) * kDeg, uni(-30, 30) * kDeg, uni(-180, 180) * kDeg);
     const float grey = uni(0.05f, 0.6f);
     e.body_rgb = Eigen::Vector3f(grey, grey * uni(0.9f, 1.1f), grey * uni(0.9f, 1.15f)).cwiseMin(1.0f);
-    return e;
+    s.world.enemies.push_back(e);
 }
 
 Scene drawScene(std::mt19937& rng, const render::CameraModel& cam) {
@@ -75,9 +78,7 @@ Scene drawScene(std::mt19937& rng, const render::CameraModel& cam) {
         const float range = std::exp(uni(std::log(1.0f), std::log(40.0f)));
         const float u = uni(-0.05f, 1.05f) * static_cast<float>(cam.width_px);
         const float v = uni(-0.05f, 1.05f) * static_cast<float>(cam.height_px);
-        Eigen::Vector3f at = cam.pointAt(s.pose, u, v, range);
-        if (at.z() > -0.3f) at.z() = -0.3f;  // never below the ground
-        s.world.enemies.push_back(randomEnemy(rng, at));
+        addEnemyAt(s, rng, cam, u, v, range);
     }
     if (u01(rng) < 0.3f) {
         s.has_birds = true;
@@ -102,10 +103,9 @@ Scene drawGroundScene(std::mt19937& rng, const render::CameraModel& cam) {
                                           Eigen::Vector3f(uni(-0.4f, 0.4f), uni(-0.4f, 0.4f), uni(-0.6f, 0.6f)));
     if (u01(rng) < 0.33f) {
         const float range = std::exp(uni(std::log(1.0f), std::log(20.0f)));
-        Eigen::Vector3f at = cam.pointAt(s.pose, uni(0.0f, 1.0f) * static_cast<float>(cam.width_px),
-                                         uni(0.0f, 1.0f) * static_cast<float>(cam.height_px), range);
-        if (at.z() > -0.3f) at.z() = -0.3f;
-        s.world.enemies.push_back(randomEnemy(rng, at));
+        const float u = uni(0.0f, 1.0f) * static_cast<float>(cam.width_px);
+        const float v = uni(0.0f, 1.0f) * static_cast<float>(cam.height_px);
+        addEnemyAt(s, rng, cam, u, v, range);
     }
     return s;
 }

@@ -74,6 +74,15 @@ void printHeader() {
                 "offb_s", "entr", "max_v", "wall_s", "return_s");
 }
 
+
+// A whole number from min to 10^7 (image, look and pair counts); false for anything else.
+bool parseCount(const char* v, long min, long& out) {
+    if (v == nullptr) return false;
+    char* end = nullptr;
+    out = std::strtol(v, &end, 10);
+    return *end == '\0' && out >= min && out <= 10000000;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -97,19 +106,13 @@ int main(int argc, char** argv) {
             return 0;
         } else if (a == "--dump-dataset") {
             const char* v = value(a.c_str());
-            char* end = nullptr;
-            dataset_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
-            if (v == nullptr || *end != '\0' || dataset_count <= 0 || dataset_count > 10000000) return usage("bad image count", v ? v : "");
+            if (!parseCount(v, 1, dataset_count)) return usage("bad image count", v ? v : "");
         } else if (a == "--ground-looks") {
             const char* v = value(a.c_str());
-            char* end = nullptr;
-            ground_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
-            if (v == nullptr || *end != '\0' || ground_count < 0 || ground_count > 10000000) return usage("bad ground look count", v ? v : "");
+            if (!parseCount(v, 0, ground_count)) return usage("bad ground look count", v ? v : "");
         } else if (a == "--dump-ranging") {
             const char* v = value(a.c_str());
-            char* end = nullptr;
-            ranging_count = v == nullptr ? 0 : std::strtol(v, &end, 10);
-            if (v == nullptr || *end != '\0' || ranging_count <= 0 || ranging_count > 10000000) return usage("bad pair count", v ? v : "");
+            if (!parseCount(v, 1, ranging_count)) return usage("bad pair count", v ? v : "");
         } else if (a == "--ranging-any-heading") {
             ranging_any_heading = true;
         } else if (a == "--ranging-jitter") {

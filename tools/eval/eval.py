@@ -161,26 +161,26 @@ def main(argv):
     if a.real and os.path.isdir(os.path.join(a.real, "images")):
         sets["real_test"] = sorted(os.path.join(a.real, "images", n) for n in os.listdir(os.path.join(a.real, "images"))
                                    if n.startswith("test_"))
-    truth = lambda f: labels.corners(labels.read_yolo(labels.label_path(f)))
+    def truth(images):
+        """Drone and bird boxes (corners) of each image, its label file read once."""
+        objects = [labels.read_yolo(labels.label_path(f), with_class=True) for f in images]
+        return ([labels.corners(o[o[:, 4] == c, :4]) for o in objects] for c in (labels.DRONE, labels.BIRD))
 
-    def bird_truth(f):
-        o = labels.read_yolo(labels.label_path(f), with_class=True)
-        return labels.corners(o[o[:, 4] == labels.BIRD, :4])
     results = {"model": os.path.basename(a.model), "threshold": a.threshold}
     curves = {}
     for name, images in sets.items():
-        gts = [truth(f) for f in images]
+        gts, birds = truth(images)
         for eng in engines:
             preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"{name}-{eng}.jsonl"), 0.05)
             results.setdefault(name, {})[eng] = split_metrics(preds, gts)
             sc, tp, total = metrics.match_scores(preds, gts, 0.5)
             curves[(name, eng)] = metrics.pr_curve(sc, tp, total)
-            results[name][eng]["false_alarms"] = false_alarms(preds, gts, [bird_truth(f) for f in images], a.threshold)
+            results[name][eng]["false_alarms"] = false_alarms(preds, gts, birds, a.threshold)
     if a.sweep:
         rows = list(csv.DictReader(open(os.path.join(a.sweep, "sweep.csv"))))
         images = [os.path.join(a.sweep, r["file"]) for r in rows]
         ranges = np.array([float(r["range_m"]) for r in rows])
-        gts = [truth(f) for f in images]
+        gts, _ = truth(images)
         sweep = {"frames": len(rows), "bins_m": []}
         for eng in engines:
             preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"sweep-{eng}.jsonl"), 0.05)
