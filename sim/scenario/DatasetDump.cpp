@@ -12,6 +12,7 @@
 
 #include "sim/render/Renderer.hpp"
 #include "sim/render/YoloLabel.hpp"
+#include "sim/world/Draws.hpp"
 #include "sim/world/Frames.hpp"
 #include "sim/world/World.hpp"
 
@@ -34,12 +35,13 @@ world::SizeClass sizeClassOf(int i) {
 }  // namespace
 
 world::CameraPose randomCameraPose(std::mt19937& rng) {
-    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
-    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
-    const Eigen::Vector3f p(uni(-200, 200), uni(-200, 200), -uni(5.0f, 60.0f));
-    const Eigen::Quaternionf q = world::quatFromEuler(uni(-15, 15) * kDeg, uni(-12, 12) * kDeg, uni(-180, 180) * kDeg);
-    return world::cameraPoseFromVehicle(p, q, uni(-10, 15) * kDeg,
-                                        Eigen::Vector3f(uni(-0.4f, 0.4f), uni(-0.4f, 0.4f), uni(-0.6f, 0.6f)));
+    world::Draws d(rng);
+    const float down_m = d.uniform(5.0f, 60.0f);
+    const float east_m = d.uniform(-200, 200);
+    const Eigen::Vector3f p(d.uniform(-200, 200), east_m, -down_m);
+    const Eigen::Quaternionf q = d.attitudeDeg(-15, 15, -12, 12, -180, 180);
+    const Eigen::Vector3f w_radps = d.centred(Eigen::Vector3f(0.4f, 0.4f, 0.6f));
+    return world::cameraPoseFromVehicle(p, q, d.uniform(-10, 15) * kDeg, w_radps);
 }
 
 namespace {
@@ -56,35 +58,36 @@ struct Scene {
 void addEnemyAt(Scene& s, std::mt19937& rng, const render::CameraModel& cam, float u_px, float v_px, float range_m) {
     Eigen::Vector3f at_ned = cam.pointAt(s.pose, u_px, v_px, range_m);
     if (at_ned.z() > -0.3f) at_ned.z() = -0.3f;
-    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
-    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
-    world::EnemyUav e(sizeClassOf(static_cast<int>(u01(rng) * 3.0f) % 3), world::Trajectory::hover(at_ned));
+    world::Draws d(rng);
+    world::EnemyUav e(sizeClassOf(static_cast<int>(d.unit() * 3.0f) % 3), world::Trajectory::hover(at_ned));
     e.has_fixed_attitude = true;
-    e.fixed_q_body_to_ned = world::quatFromEuler(uni(-30, 30) * kDeg, uni(-30, 30) * kDeg, uni(-180, 180) * kDeg);
-    const float grey = uni(0.05f, 0.6f);
-    e.body_rgb = Eigen::Vector3f(grey, grey * uni(0.9f, 1.1f), grey * uni(0.9f, 1.15f)).cwiseMin(1.0f);
+    e.fixed_q_body_to_ned = d.attitudeDeg(-30, 30, -30, 30, -180, 180);
+    const float grey = d.uniform(0.05f, 0.6f);
+    const float blue = grey * d.uniform(0.9f, 1.15f);
+    e.body_rgb = Eigen::Vector3f(grey, grey * d.uniform(0.9f, 1.1f), blue).cwiseMin(1.0f);
     s.world.enemies.push_back(e);
 }
 
 Scene drawScene(std::mt19937& rng, const render::CameraModel& cam) {
-    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
-    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
+    world::Draws d(rng);
     Scene s;
     s.pose = randomCameraPose(rng);
-    const float r = u01(rng);
+    const float r = d.unit();
     const int enemies = r < 0.10f ? 0 : (r < 0.88f ? 1 : 2);
     for (int k = 0; k < enemies; ++k) {
         // Range log-uniform over 1-40 m; any pixel of the frame (a margin lets boxes clip).
-        const float range = std::exp(uni(std::log(1.0f), std::log(40.0f)));
-        const float u = uni(-0.05f, 1.05f) * static_cast<float>(cam.width_px);
-        const float v = uni(-0.05f, 1.05f) * static_cast<float>(cam.height_px);
+        const float range = std::exp(d.uniform(std::log(1.0f), std::log(40.0f)));
+        const float u = d.uniform(-0.05f, 1.05f) * static_cast<float>(cam.width_px);
+        const float v = d.uniform(-0.05f, 1.05f) * static_cast<float>(cam.height_px);
         addEnemyAt(s, rng, cam, u, v, range);
     }
-    if (u01(rng) < 0.3f) {
+    if (d.unit() < 0.3f) {
         s.has_birds = true;
-        const Eigen::Vector3f ahead = cam.pointAt(s.pose, uni(0.2f, 0.8f) * static_cast<float>(cam.width_px),
-                                                  uni(0.2f, 0.8f) * static_cast<float>(cam.height_px), uni(8, 60));
-        s.world.addBirds(static_cast<uint32_t>(rng()), 1 + static_cast<int>(u01(rng) * 3.0f), ahead, 15.0f);
+        const float range_m = d.uniform(8, 60);
+        const float v_px = d.uniform(0.2f, 0.8f) * static_cast<float>(cam.height_px);
+        const Eigen::Vector3f ahead = cam.pointAt(s.pose, d.uniform(0.2f, 0.8f) * static_cast<float>(cam.width_px), v_px, range_m);
+        const int birds = 1 + static_cast<int>(d.unit() * 3.0f);
+        s.world.addBirds(static_cast<uint32_t>(rng()), birds, ahead, 15.0f);
     }
     return s;
 }
@@ -94,17 +97,18 @@ Scene drawScene(std::mt19937& rng, const render::CameraModel& cam) {
 // corner of a dark patch fills a drone-sized box and scored as a drone in flight. A drone is in
 // a third of these frames, so the view itself does not say "no drone".
 Scene drawGroundScene(std::mt19937& rng, const render::CameraModel& cam) {
-    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
-    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
+    world::Draws d(rng);
     Scene s;
-    const Eigen::Vector3f p(uni(-200, 200), uni(-200, 200), -std::exp(uni(std::log(1.5f), std::log(20.0f))));
-    const Eigen::Quaternionf q = world::quatFromEuler(uni(-20, 20) * kDeg, uni(-45, -10) * kDeg, uni(-180, 180) * kDeg);
-    s.pose = world::cameraPoseFromVehicle(p, q, uni(-10, 10) * kDeg,
-                                          Eigen::Vector3f(uni(-0.4f, 0.4f), uni(-0.4f, 0.4f), uni(-0.6f, 0.6f)));
-    if (u01(rng) < 0.33f) {
-        const float range = std::exp(uni(std::log(1.0f), std::log(20.0f)));
-        const float u = uni(0.0f, 1.0f) * static_cast<float>(cam.width_px);
-        const float v = uni(0.0f, 1.0f) * static_cast<float>(cam.height_px);
+    const float up_m = std::exp(d.uniform(std::log(1.5f), std::log(20.0f)));
+    const float east_m = d.uniform(-200, 200);
+    const Eigen::Vector3f p(d.uniform(-200, 200), east_m, -up_m);
+    const Eigen::Quaternionf q = d.attitudeDeg(-20, 20, -45, -10, -180, 180);
+    const Eigen::Vector3f w_radps = d.centred(Eigen::Vector3f(0.4f, 0.4f, 0.6f));
+    s.pose = world::cameraPoseFromVehicle(p, q, d.uniform(-10, 10) * kDeg, w_radps);
+    if (d.unit() < 0.33f) {
+        const float range = std::exp(d.uniform(std::log(1.0f), std::log(20.0f)));
+        const float u = d.uniform(0.0f, 1.0f) * static_cast<float>(cam.width_px);
+        const float v = d.uniform(0.0f, 1.0f) * static_cast<float>(cam.height_px);
         addEnemyAt(s, rng, cam, u, v, range);
     }
     return s;

@@ -52,7 +52,8 @@ bool writeTracks(const RangingDumpOptions& o, const std::string& path, std::stri
     const Eigen::Quaternionf level = Eigen::Quaternionf::Identity();  // heading north, level
     for (uint32_t s = 0; s < n; ++s) {
         const float v_ally = uni(0.0f, 5.0f), v_enemy = uni(3.0f, 8.0f);
-        const Eigen::Vector3f start(40.0f, uni(-3.0f, 3.0f), -20.0f + uni(-2.0f, 2.0f));
+        const float dz_m = uni(-2.0f, 2.0f);  // one draw per statement (sim/world/Draws.hpp)
+        const Eigen::Vector3f start(40.0f, uni(-3.0f, 3.0f), -20.0f + dz_m);
         world::World scene;
         scene.enemies.emplace_back(sizeClassOf(static_cast<int>(s % 3)),
                                    world::Trajectory::constantVelocity(start, Eigen::Vector3f(-v_enemy, 0.0f, 0.0f)));
@@ -96,21 +97,34 @@ bool dumpRanging(const RangingDumpOptions& o, std::string* error) {
     std::fprintf(f, "image_w_px,image_h_px,x0_px,y0_px,x1_px,y1_px,class,range_m,truth_clipped,aspect_deg\n");
     for (uint32_t written = 0; written < o.count;) {
         // A level-ish camera (the ally cruising), one enemy somewhere in (or just off) its frame.
-        const Eigen::Vector3f p(uni(-100, 100), uni(-100, 100), -uni(10.0f, 40.0f));
+        // One draw per statement, in the order GCC took them when this was one expression each
+        // (sim/world/Draws.hpp), so the dump is the same under every compiler.
+        const float down_m = uni(10.0f, 40.0f);
+        const float east_m = uni(-100, 100);
+        const Eigen::Vector3f p(uni(-100, 100), east_m, -down_m);
         const float heading = uni(-180, 180) * kDeg;
-        const Eigen::Quaternionf q = world::quatFromEuler(uni(-10, 10) * kDeg, uni(-10, 10) * kDeg, heading);
+        const float cam_pitch = uni(-10, 10) * kDeg;
+        const Eigen::Quaternionf q = world::quatFromEuler(uni(-10, 10) * kDeg, cam_pitch, heading);
         const world::CameraPose pose = world::cameraPoseFromVehicle(p, q, 0.0f);
         const float range = std::exp(uni(std::log(o.min_range_m), std::log(o.max_range_m)));
-        const Eigen::Vector3f at = cam.pointAt(pose, uni(-0.05f, 1.05f) * w, uni(-0.05f, 1.05f) * h, range);
+        const float v_px = uni(-0.05f, 1.05f) * h;
+        const Eigen::Vector3f at = cam.pointAt(pose, uni(-0.05f, 1.05f) * w, v_px, range);
         // Face-on or side-on to the line of sight, within 10 degrees, tilted as it flies.
         const Eigen::Vector3f los = at - pose.p_ned;
-        const float aspect = o.any_heading ? uni(-180.0f, 180.0f) : 90.0f * std::floor(uni(0.0f, 4.0f)) + uni(-10.0f, 10.0f);
+        float aspect = 0.0f;
+        if (o.any_heading) {
+            aspect = uni(-180.0f, 180.0f);
+        } else {
+            const float side_deg = 90.0f * std::floor(uni(0.0f, 4.0f));
+            aspect = side_deg + uni(-10.0f, 10.0f);
+        }
         const float yaw = std::atan2(los.y(), los.x()) + aspect * kDeg;
         const int cls = static_cast<int>(u01(rng) * 3.0f) % 3;
         world::World scene;
         world::EnemyUav e(sizeClassOf(cls), world::Trajectory::hover(at));
         e.has_fixed_attitude = true;
-        e.fixed_q_body_to_ned = world::quatFromEuler(uni(-20, 20) * kDeg, uni(-20, 20) * kDeg, yaw);
+        const float tilt_pitch = uni(-20, 20) * kDeg;
+        e.fixed_q_body_to_ned = world::quatFromEuler(uni(-20, 20) * kDeg, tilt_pitch, yaw);
         scene.enemies.push_back(e);
         const GroundTruth truth(cam, scene);
         const std::vector<TruthBox> boxes = truth.compute(pose, 0.0, std::vector<bool>{true});

@@ -8,7 +8,7 @@ $(patsubst %.cpp,$(BUILD)/obj/%.o,$(SIM_WORLD_SRCS)): FLAGS = $(BACKEND_FLAGS)
 
 TEST_SUITES += sim_world_tests
 sim_world_tests_SRCS := test/TestMain.cpp sim/world/test/TrajectoryTest.cpp \
-  sim/world/test/EnemyUavTest.cpp sim/world/test/FramesBirdTest.cpp
+  sim/world/test/EnemyUavTest.cpp sim/world/test/FramesBirdTest.cpp sim/world/test/DrawsTest.cpp
 # Until mk/ archives SIM_SRCS into $(BUILD)/libkestrel_sim.a (and sets SIM_LIB), the suite
 # compiles the simulator sources it needs itself.
 ifndef SIM_LIB

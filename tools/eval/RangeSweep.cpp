@@ -17,6 +17,7 @@
 #include "sim/render/Renderer.hpp"
 #include "sim/render/YoloLabel.hpp"
 #include "sim/scenario/DatasetDump.hpp"
+#include "sim/world/Draws.hpp"
 #include "sim/world/World.hpp"
 
 namespace {
@@ -28,7 +29,6 @@ const char* kUsage =
     "camera poses and looks. Writes DIR/images/NNNNNN.jpg, DIR/labels/NNNNNN.txt (YOLO) and\n"
     "DIR/sweep.csv (file,range_m,x0_px,y0_px,x1_px,y1_px).\n";
 
-constexpr float kDeg = 3.14159265358979f / 180.0f;
 
 bool makeDir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
 
@@ -56,19 +56,18 @@ bool parse(int argc, char** argv, Options& o) {
 // One try at a frame: false when the drone came out clipped or hidden.
 bool renderOne(std::mt19937& rng, sim::render::Renderer& r, float range_m, cv::Mat& bgr,
                sim::render::GroundTruth& truth) {
-    std::uniform_real_distribution<float> u01(0.0f, 1.0f);
-    auto uni = [&](float a, float b) { return a + (b - a) * u01(rng); };
+    sim::world::Draws d(rng);
     const auto& cam = r.camera();
     const sim::world::CameraPose pose = sim::scenario::randomCameraPose(rng);
     sim::world::World w;
-    const float u = uni(0.1f, 0.9f) * static_cast<float>(cam.width_px);
-    const float v = uni(0.1f, 0.9f) * static_cast<float>(cam.height_px);
+    const float u = d.uniform(0.1f, 0.9f) * static_cast<float>(cam.width_px);
+    const float v = d.uniform(0.1f, 0.9f) * static_cast<float>(cam.height_px);
     Eigen::Vector3f at = cam.pointAt(pose, u, v, range_m);
     if (at.z() > -0.3f) return false;
     sim::world::EnemyUav e(sim::world::SizeClass::kMedium, sim::world::Trajectory::hover(at));
     e.has_fixed_attitude = true;
-    e.fixed_q_body_to_ned = sim::world::quatFromEuler(uni(-30, 30) * kDeg, uni(-30, 30) * kDeg, uni(-180, 180) * kDeg);
-    const float grey = uni(0.05f, 0.6f);
+    e.fixed_q_body_to_ned = d.attitudeDeg(-30, 30, -30, 30, -180, 180);
+    const float grey = d.uniform(0.05f, 0.6f);
     e.body_rgb = Eigen::Vector3f(grey, grey, grey);
     w.enemies.push_back(e);
     std::vector<sim::render::GroundTruth> gts;
