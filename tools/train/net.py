@@ -63,17 +63,20 @@ class Conv(nn.Module):
         if depthwise:
             cout = cin
         self.k, self.stride, self.depthwise, self.relu6 = k, stride, depthwise, relu6
-        self.conv = nn.Conv2d(cin, cout, k, stride, padding=0, groups=cin if depthwise else 1,
-                              bias=not bn)
+        # At stride 1 an odd kernel's SAME padding is symmetric, so the convolution pads itself
+        # (one pass over the tensor instead of two); at stride 2 it may be one-sided (same_pad).
+        self.pad_inside = stride == 1 and k % 2 == 1
+        self.conv = nn.Conv2d(cin, cout, k, stride, padding=(k - 1) // 2 if self.pad_inside else 0,
+                              groups=cin if depthwise else 1, bias=not bn)
         self.bn = nn.BatchNorm2d(cout) if bn else None
 
     def forward(self, v):
         x, tid = v
-        y = self.conv(same_pad(x, self.k, self.stride))
+        y = self.conv(x if self.pad_inside else same_pad(x, self.k, self.stride))
         if self.bn is not None:
             y = self.bn(y)
         if self.relu6:
-            y = torch.clamp(y, 0.0, 6.0)
+            y = F.relu6(y)  # hardtanh: a fused backward, a third of a step faster than clamp's
         rec = Recorder.active
         if rec is None:
             return y, None

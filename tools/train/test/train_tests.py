@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """Unit tests of the training and evaluation pipeline's own logic (labels, matching,
-augmentation, false-alarm counting). make test runs this beside the CppUTest suites; its last
+augmentation, false-alarm counting, the network's padding). make test runs this beside the CppUTest suites; its last
 line copies CppUTest's summary so test/run_tests.sh counts it the same way."""
 import os
 import sys
@@ -111,6 +111,30 @@ class FalseAlarms(unittest.TestCase):
         self.assertAlmostEqual(fa["on_bird_per_100_frames"], 50.0)  # 1 in 2 frames
         self.assertAlmostEqual(fa["on_nothing_per_100_frames"], 50.0)
         self.assertAlmostEqual(fa["birds_taken_for_drones"], 0.5)
+
+class Network(unittest.TestCase):
+    def test_every_convolution_pads_the_tensorflow_same_way(self):
+        """The float net must see the pixels the int8 engine sees; the stride-1 layers pad inside
+        the convolution (for speed), which must equal the explicit SAME pad of the others."""
+        import torch
+        import torch.nn.functional as F
+        import net
+        torch.manual_seed(0)
+        model = net.Detector(fine_head=True).eval()
+        convs = [m for m in model.modules() if isinstance(m, net.Conv)]
+        self.assertTrue(any(c.pad_inside for c in convs) and not all(c.pad_inside for c in convs))
+        for c in convs:
+            for h, w in ((30, 40), (15, 20), (8, 10)):
+                x = torch.randn(1, c.conv.in_channels, h, w)
+                ref = F.conv2d(net.same_pad(x, c.k, c.stride), c.conv.weight, c.conv.bias, c.stride,
+                               0, 1, c.conv.groups)
+                if c.bn is not None:
+                    ref = c.bn(ref)
+                if c.relu6:
+                    ref = torch.clamp(ref, 0.0, 6.0)
+                got, _ = c((x, None))
+                self.assertEqual(got.shape, ref.shape)
+                self.assertTrue(torch.allclose(got, ref, atol=1e-5), f"k {c.k} stride {c.stride} at {h}x{w}")
 
 
 if __name__ == "__main__":
