@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -23,10 +24,13 @@ struct Text {
     char buf[kTextBytes];
     size_t len = 0;
     bool overflow = false;
-    template <typename... A>
-    void add(const char* fmt, A... args) noexcept {
+    // printf-checked (the attribute), which a template forwarding its format could not be.
+    __attribute__((format(printf, 2, 3))) void add(const char* fmt, ...) noexcept {
         if (overflow) return;
-        const int n = std::snprintf(buf + len, kTextBytes - len, fmt, args...);
+        va_list args;
+        va_start(args, fmt);
+        const int n = std::vsnprintf(buf + len, kTextBytes - len, fmt, args);
+        va_end(args);
         if (n < 0 || static_cast<size_t>(n) >= kTextBytes - len) overflow = true;
         else len += static_cast<size_t>(n);
     }

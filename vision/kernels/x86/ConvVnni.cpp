@@ -11,7 +11,9 @@
 //
 // GCC 12's AVX-512 headers trip -Wmaybe-uninitialized on their own _mm512_undefined
 // placeholders (GCC bug 105593), so that warning is off for this file only.
+#if defined(__GNUC__) && !defined(__clang__)  // Clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <cstring>
 
 #include "vision/kernels/Taps.hpp"

@@ -7,7 +7,9 @@
 // vpackssdw puts the channels back in order. The input zero point is folded into the bias, and
 // a tap outside the input reads a row of zero points, which then adds exactly nothing.
 // Built with -mavx512f -mavx512bw.
+#if defined(__GNUC__) && !defined(__clang__)  // Clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC bug 105593, see ConvVnni.cpp
+#endif
 #include <cstring>
 
 #include "vision/kernels/Taps.hpp"
