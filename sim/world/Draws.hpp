@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // Uniform random draws in a written-down order, for the generators of data (the dataset dump,
-// the ranging dump, the range sweep).
+// the ranging dump, the range sweep, the randomised sky and ground of a rendered look).
 //
 // C++ leaves the order in which a call's arguments are evaluated to the compiler, so
 // `quatFromEuler(uni(..), uni(..), uni(..))` takes its three draws in one order under GCC and
@@ -33,13 +33,16 @@ public:
         return quatFromEuler(roll * kRadPerDeg, pitch * kRadPerDeg, yaw * kRadPerDeg);
     }
 
-    // Each component uniform in [-half, half] of its own half-width; z drawn first.
-    Eigen::Vector3f centred(const Eigen::Vector3f& half) {
-        const float z = uniform(-half.z(), half.z());
-        const float y = uniform(-half.y(), half.y());
-        const float x = uniform(-half.x(), half.x());
+    // Each component uniform between its own bounds; z drawn first.
+    Eigen::Vector3f within(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
+        const float z = uniform(lo.z(), hi.z());
+        const float y = uniform(lo.y(), hi.y());
+        const float x = uniform(lo.x(), hi.x());
         return Eigen::Vector3f(x, y, z);
     }
+
+    // Each component uniform in [-half, half] of its own half-width; z drawn first.
+    Eigen::Vector3f centred(const Eigen::Vector3f& half) { return within(-half, half); }
 
 private:
     std::mt19937& m_rng;

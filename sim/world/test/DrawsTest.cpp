@@ -51,3 +51,16 @@ TEST(Draws, CentredDrawsZThenYThenX) {
     CHECK(v == Vector3f(x, y, z));
     CHECK_EQUAL(a(), b());
 }
+
+TEST(Draws, WithinDrawsZThenYThenXEachInItsBounds) {
+    std::mt19937 a(8), b(8);
+    Draws da(a), db(b);
+    const Vector3f lo(0.12f, 0.3f, 0.65f), hi(0.3f, 0.5f, 0.9f);
+    const Vector3f v = da.within(lo, hi);
+    const float z = db.uniform(0.65f, 0.9f);
+    const float y = db.uniform(0.3f, 0.5f);
+    const float x = db.uniform(0.12f, 0.3f);
+    CHECK(v == Vector3f(x, y, z));
+    CHECK_EQUAL(a(), b());
+    CHECK((v.array() >= lo.array()).all() && (v.array() <= hi.array()).all());
+}
