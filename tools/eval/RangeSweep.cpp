@@ -29,7 +29,6 @@ const char* kUsage =
     "camera poses and looks. Writes DIR/images/NNNNNN.jpg, DIR/labels/NNNNNN.txt (YOLO) and\n"
     "DIR/sweep.csv (file,range_m,x0_px,y0_px,x1_px,y1_px).\n";
 
-
 bool makeDir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
 
 struct Options {

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """Unit tests of the training and evaluation pipeline's own logic (labels, matching,
-augmentation, false-alarm counting, the network's padding). make test runs this beside the CppUTest suites; its last
-line copies CppUTest's summary so test/run_tests.sh counts it the same way."""
+augmentation, false-alarm counting, the network's padding, the flight sweep's summary). make
+test runs this beside the CppUTest suites; its last line copies CppUTest's summary so
+test/run_tests.sh counts it the same way."""
 import os
 import sys
 import tempfile
@@ -111,6 +112,44 @@ class FalseAlarms(unittest.TestCase):
         self.assertAlmostEqual(fa["on_bird_per_100_frames"], 50.0)  # 1 in 2 frames
         self.assertAlmostEqual(fa["on_nothing_per_100_frames"], 50.0)
         self.assertAlmostEqual(fa["birds_taken_for_drones"], 0.5)
+
+class FlightSummary(unittest.TestCase):
+    @staticmethod
+    def run_metrics(has_net, sep=None, entries=1, captured=False, ttc=None, false_frames=0):
+        return {"has_net": has_net, "min_separation_m": sep, "offboard_entries": entries,
+                "captured": captured, "time_to_capture_s": ttc,
+                "vision": {"frames_false_alarm": false_frames}}
+
+    def test_avoidance_runs_give_the_worst_and_median_separation_and_the_seeds_under_3m(self):
+        import flight
+        m = self.run_metrics
+        s = flight.summarise([(1, m(False, 5.0, false_frames=4)), (2, m(False, 2.5, entries=2)),
+                              (3, None), (4, m(False, 8.0, false_frames=10)),
+                              (5, m(False, 2.9, false_frames=6))])
+        self.assertFalse(s["has_net"])
+        self.assertEqual(s["runs"], 5)
+        self.assertEqual(s["failed_runs"], [3])
+        self.assertAlmostEqual(s["min_separation_m"], 2.5)
+        self.assertAlmostEqual(s["median_separation_m"], (2.9 + 5.0) / 2)
+        self.assertEqual(s["seeds_under_3m"], [2, 5])
+        self.assertEqual(s["repeat_entries"], [2])
+        self.assertAlmostEqual(s["false_alarm_frames_median"], 5.0)
+        row = flight.table({("embedded", "headon"): s})[2]
+        self.assertIn("2.50 / 3.95", row)
+        self.assertIn("| 2 (2, 5) |", row)
+
+    def test_net_runs_count_captures_and_a_missed_capture_has_no_time(self):
+        import flight
+        m = self.run_metrics
+        s = flight.summarise([(1, m(True, captured=True, ttc=6.0)), (2, m(True)),
+                              (3, m(True, captured=True, ttc=5.0, entries=3))])
+        self.assertTrue(s["has_net"])
+        self.assertEqual(s["captures"], 2)
+        self.assertAlmostEqual(s["capture_time_median_s"], 5.5)
+        self.assertEqual(s["repeat_entries"], [3])
+        self.assertNotIn("min_separation_m", s)
+        self.assertIn("| 2 / 3 | 5.5 |", flight.table({("a.kmodel", "track"): s})[2])
+
 
 class Network(unittest.TestCase):
     def test_every_convolution_pads_the_tensorflow_same_way(self):

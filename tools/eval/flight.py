@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+# SPDX-License-Identifier: MIT
+"""Flies scenarios with the real detector over many seeds, for one or more models, as one table.
+
+A model is only worth shipping if the loop flies at least as well on it, and one seed says
+little: this runs `kestrel-sim --detector vision` for every model x scenario x seed (in
+parallel), reads each run's metrics.json and prints, per model and scenario, the figures
+docs/detector.md quotes: the smallest and median separation and the seeds under 3 m (no net),
+captures and the median time to capture (a net on board), the runs that entered Offboard more
+than once, and the median count of frames with a box on nothing. Standard library only.
+
+    tools/eval/flight.py --model embedded --model build/model/kestrel-drone.kmodel \
+        --scenario sim/scenarios/headon_12mps.yaml --scenario sim/scenarios/track_slow.yaml \
+        --seeds 20 --jobs 2
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import statistics
+import subprocess
+import sys
+
+EMBEDDED = "embedded"  # the model compiled into kestrel-sim (models/kestrel-drone.kmodel)
+MIN_SAFE_SEPARATION_M = 3.0
+
+
+def fly(sim, scenario, model, seed, out):
+    """One run; kestrel-sim exits non-zero when a scenario misses its expectations: a result."""
+    os.makedirs(out, exist_ok=True)
+    cmd = [sim, "--scenario", scenario, "--out", out, "--detector", "vision", "--no-video",
+           "--seed", str(seed)]
+    if model != EMBEDDED:
+        cmd += ["--model", model]
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    path = os.path.join(out, "metrics.json")
+    if not os.path.isfile(path):
+        return None  # crashed or refused its input: summarise() counts it
+    with open(path) as f:
+        return json.load(f)
+
+
+def summarise(runs):
+    """runs: [(seed, metrics or None)] of one model and scenario -> the table's figures."""
+    done = [(s, m) for s, m in runs if m is not None]
+    s = {"runs": len(runs), "failed_runs": sorted(seed for seed, m in runs if m is None)}
+    s["repeat_entries"] = sorted(seed for seed, m in done if m["offboard_entries"] > 1)
+    false_frames = [m["vision"]["frames_false_alarm"] for _, m in done if "vision" in m]
+    s["false_alarm_frames_median"] = statistics.median(false_frames) if false_frames else None
+    s["has_net"] = any(m["has_net"] for _, m in done)
+    if s["has_net"]:
+        times = [m["time_to_capture_s"] for _, m in done if m["captured"]]
+        s["captures"] = len(times)
+        s["capture_time_median_s"] = statistics.median(times) if times else None
+    else:
+        seps = [(m["min_separation_m"], seed) for seed, m in done if m["min_separation_m"] is not None]
+        s["min_separation_m"] = min(seps)[0] if seps else None
+        s["median_separation_m"] = statistics.median(v for v, _ in seps) if seps else None
+        s["seeds_under_3m"] = sorted(seed for v, seed in seps if v < MIN_SAFE_SEPARATION_M)
+    return s
+
+
+def fmt(v, digits=2):
+    if v is None:
+        return "–"
+    if isinstance(v, list):
+        return "%d%s" % (len(v), " (%s)" % ", ".join(map(str, v)) if v else "")
+    if isinstance(v, float):
+        return "%.*f" % (digits, v)
+    return str(v)
+
+
+def table(results):
+    """results: {(model, scenario): summary} -> Markdown lines."""
+    lines = ["| model | scenario | smallest / median separation (m) | seeds under 3 m | captures "
+             "| median time to capture (s) | runs with > 1 Offboard entry | median frames with a box on nothing "
+             "| failed runs |", "|---|---|---|---|---|---|---|---|---|"]
+    for (model, scenario), s in results.items():
+        if s["has_net"]:
+            sep, under = "–", "–"
+            caps, ttc = "%d / %d" % (s["captures"], s["runs"]), fmt(s["capture_time_median_s"], 1)
+        else:
+            sep = "%s / %s" % (fmt(s["min_separation_m"]), fmt(s["median_separation_m"]))
+            under, caps, ttc = fmt(s["seeds_under_3m"]), "–", "–"
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            model, scenario, sep, under, caps, ttc, fmt(s["repeat_entries"]),
+            fmt(s["false_alarm_frames_median"], 1), fmt(s["failed_runs"])))
+    return lines
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sim", default="build/host/kestrel-sim")
+    ap.add_argument("--model", action="append", help="a .kmodel, or 'embedded' (default)")
+    ap.add_argument("--scenario", action="append", required=True)
+    ap.add_argument("--seeds", type=int, default=20, help="seeds 1..N")
+    ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--work", default="build/flight")
+    ap.add_argument("--json", help="also write every summary here")
+    a = ap.parse_args(argv)
+    models = a.model or [EMBEDDED]
+    if not os.access(a.sim, os.X_OK):
+        sys.exit("flight: %s is not built (make build/host/kestrel-sim)" % a.sim)
+    for path in [m for m in models if m != EMBEDDED] + a.scenario:
+        if not os.path.isfile(path):
+            sys.exit("flight: no such file: %s" % path)
+    names = {m: (EMBEDDED if m == EMBEDDED else "m%d-%s" % (i, os.path.basename(m)))
+             for i, m in enumerate(models)}
+    jobs = {}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+        for m in models:
+            for sc in a.scenario:
+                stem = os.path.splitext(os.path.basename(sc))[0]
+                for seed in range(1, a.seeds + 1):
+                    out = os.path.join(a.work, names[m], "%s-%d" % (stem, seed))
+                    jobs[(m, stem, seed)] = pool.submit(fly, a.sim, sc, m, seed, out)
+    results = {}
+    for m in models:
+        for sc in a.scenario:
+            stem = os.path.splitext(os.path.basename(sc))[0]
+            runs = [(seed, jobs[(m, stem, seed)].result()) for seed in range(1, a.seeds + 1)]
+            results[(m, stem)] = summarise(runs)
+    print("\n".join(table(results)))
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump([dict(model=m, scenario=sc, **s) for (m, sc), s in results.items()], f, indent=1)
+    return 1 if any(s["failed_runs"] for s in results.values()) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
