@@ -7,11 +7,11 @@
 #include <cstdio>
 #include <memory>
 #include <random>
-#include <sys/stat.h>
 #include <vector>
 
 #include "sim/render/Renderer.hpp"
 #include "sim/render/YoloLabel.hpp"
+#include "sim/scenario/Folders.hpp"
 #include "sim/world/Draws.hpp"
 #include "sim/world/Frames.hpp"
 #include "sim/world/World.hpp"
@@ -25,8 +25,6 @@ constexpr float kRenderTime_s = 1.0f;  // every scene is rendered at this time
 // training learns them as a class or as background is the model's choice (tools/train/net.py).
 constexpr int kDroneClass = 0;
 constexpr int kBirdClass = 1;
-
-bool makeDir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
 
 world::SizeClass sizeClassOf(int i) {
     return i == 0 ? world::SizeClass::kSmall : (i == 1 ? world::SizeClass::kMedium : world::SizeClass::kLarge);
@@ -125,7 +123,7 @@ bool writeLines(const std::string& path, const std::vector<std::string>& lines) 
 
 DatasetSummary dumpDataset(const DatasetOptions& o) {
     DatasetSummary sum;
-    if (!makeDir(o.out_dir) || !makeDir(o.out_dir + "/images") || !makeDir(o.out_dir + "/labels")) {
+    if (!makeFolders(o.out_dir + "/images") || !makeFolders(o.out_dir + "/labels")) {
         sum.error = "cannot create " + o.out_dir + "/images and /labels";
         return sum;
     }

@@ -8,12 +8,12 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
-#include <sys/stat.h>
 
 #include "firmware/detect/DetectionDatagram.hpp"
 #include "sim/scenario/CameraFeed.hpp"
 #include "sim/scenario/ExternalRun.hpp"
 #include "sim/scenario/FirmwareSide.hpp"
+#include "sim/scenario/Folders.hpp"
 #include "sim/scenario/GroundTruth.hpp"
 #include "sim/scenario/Oracle.hpp"
 #include "sim/scenario/Recorder.hpp"
@@ -109,13 +109,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     }
 
     // Outputs.
-    if (!opt.out_dir.empty()) {
-        // Like mkdir -p: every missing folder on the way.
-        for (size_t at = opt.out_dir.find('/', 1); ; at = opt.out_dir.find('/', at + 1)) {
-            mkdir(opt.out_dir.substr(0, at).c_str(), 0755);
-            if (at == std::string::npos) break;
-        }
-    }
+    if (!opt.out_dir.empty()) makeFolders(opt.out_dir);  // a failure shows as the outputs' own errors
     TlogWriter tlog;
     if (!opt.out_dir.empty()) tlog.open(opt.out_dir + "/telemetry.tlog");
     vehicle.addLink([&](const uint8_t* b, size_t n) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/scenario/DatasetDump.hpp"
+#include "sim/scenario/Folders.hpp"
 #include "sim/scenario/RangingDump.hpp"
 #include "sim/scenario/Simulation.hpp"
 
@@ -197,7 +198,10 @@ int main(int argc, char** argv) {
         d.jitter_px = ranging_jitter_px;
         d.any_heading = ranging_any_heading;
         std::string error;
-        std::system(("mkdir -p '" + opt.out_dir + "'").c_str());
+        if (!sim::scenario::makeFolders(opt.out_dir)) {
+            std::fprintf(stderr, "kestrel-sim: cannot create %s\n", opt.out_dir.c_str());
+            return 2;
+        }
         if (!sim::scenario::dumpRanging(d, &error)) {
             std::fprintf(stderr, "kestrel-sim: %s\n", error.c_str());
             return 2;
@@ -231,7 +235,10 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string out_root = opt.out_dir;
-    if (!suite_dir.empty()) std::system(("mkdir -p '" + out_root + "'").c_str());
+    if (!suite_dir.empty() && !sim::scenario::makeFolders(out_root)) {
+        std::fprintf(stderr, "kestrel-sim: cannot create %s\n", out_root.c_str());
+        return 2;
+    }
     int failed = 0, errors = 0;
     std::set<std::string> reported;  // --suite: one file for every scenario, its report once
     printHeader();

@@ -65,7 +65,6 @@ def seeds(sim, path, work, profile, n):
     name = os.path.splitext(os.path.basename(path))[0]
     for seed in range(1, n + 1):
         out = os.path.join(work, "seeds-" + profile, "%s-%d" % (name, seed))
-        os.makedirs(out, exist_ok=True)  # kestrel-sim creates only the last level itself
         run([sim, "--scenario", path, "--out", out, "--profile", profile, "--no-video",
              "--seed", str(seed)])
         m = load(os.path.join(out, "metrics.json"))

@@ -3,7 +3,6 @@
 // detector's detection-probability-against-range picture (make eval). See kUsage.
 #include <opencv2/imgcodecs.hpp>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,12 +10,12 @@
 #include <memory>
 #include <random>
 #include <string>
-#include <sys/stat.h>
 #include <vector>
 
 #include "sim/render/Renderer.hpp"
 #include "sim/render/YoloLabel.hpp"
 #include "sim/scenario/DatasetDump.hpp"
+#include "sim/scenario/Folders.hpp"
 #include "sim/world/Draws.hpp"
 #include "sim/world/World.hpp"
 
@@ -28,8 +27,6 @@ const char* kUsage =
     "view at a range stepped evenly from --min-m to --max-m, any attitude, the dataset's random\n"
     "camera poses and looks. Writes DIR/images/NNNNNN.jpg, DIR/labels/NNNNNN.txt (YOLO) and\n"
     "DIR/sweep.csv (file,range_m,x0_px,y0_px,x1_px,y1_px).\n";
-
-bool makeDir(const std::string& p) { return mkdir(p.c_str(), 0755) == 0 || errno == EEXIST; }
 
 struct Options {
     std::string out;
@@ -87,7 +84,7 @@ int main(int argc, char** argv) {
         std::fputs(kUsage, stderr);
         return 2;
     }
-    if (!makeDir(o.out) || !makeDir(o.out + "/images") || !makeDir(o.out + "/labels")) {
+    if (!sim::scenario::makeFolders(o.out + "/images") || !sim::scenario::makeFolders(o.out + "/labels")) {
         std::fprintf(stderr, "kestrel-range-sweep: cannot create %s/images and /labels\n", o.out.c_str());
         return 3;
     }

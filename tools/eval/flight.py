@@ -26,8 +26,8 @@ MIN_SAFE_SEPARATION_M = 3.0
 
 
 def fly(sim, scenario, model, seed, out):
-    """One run; kestrel-sim exits non-zero when a scenario misses its expectations: a result."""
-    os.makedirs(out, exist_ok=True)
+    """One run; kestrel-sim exits non-zero when a scenario misses its expectations: a result.
+    It makes out and the folders above it itself."""
     cmd = [sim, "--scenario", scenario, "--out", out, "--detector", "vision", "--no-video",
            "--seed", str(seed)]
     if model != EMBEDDED:
@@ -106,20 +106,16 @@ def main(argv):
             sys.exit("flight: no such file: %s" % path)
     names = {m: (EMBEDDED if m == EMBEDDED else "m%d-%s" % (i, os.path.basename(m)))
              for i, m in enumerate(models)}
-    jobs = {}
+    seeds = range(1, a.seeds + 1)
+    runs = {}  # (model, scenario stem) -> [(seed, the run's future)]
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         for m in models:
             for sc in a.scenario:
                 stem = os.path.splitext(os.path.basename(sc))[0]
-                for seed in range(1, a.seeds + 1):
-                    out = os.path.join(a.work, names[m], "%s-%d" % (stem, seed))
-                    jobs[(m, stem, seed)] = pool.submit(fly, a.sim, sc, m, seed, out)
-    results = {}
-    for m in models:
-        for sc in a.scenario:
-            stem = os.path.splitext(os.path.basename(sc))[0]
-            runs = [(seed, jobs[(m, stem, seed)].result()) for seed in range(1, a.seeds + 1)]
-            results[(m, stem)] = summarise(runs)
+                runs[(m, stem)] = [(seed, pool.submit(fly, a.sim, sc, m, seed,
+                                                      os.path.join(a.work, names[m], "%s-%d" % (stem, seed))))
+                                   for seed in seeds]
+    results = {key: summarise([(seed, job.result()) for seed, job in jobs]) for key, jobs in runs.items()}
     print("\n".join(table(results)))
     if a.json:
         with open(a.json, "w") as f:

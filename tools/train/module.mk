@@ -19,12 +19,10 @@ PY_TEST_SCRIPTS += tools/train/test/train_tests.py
 
 $(MODEL_DATA)/test.txt:
 	@$(MAKE) --no-print-directory build/host/kestrel-sim
-	@mkdir -p $(dir $(MODEL_DATA))  # the dump makes only its own folder; a fresh clone has no build/data
 	build/host/kestrel-sim --dump-dataset $(MODEL_COUNT) --out $(MODEL_DATA) --seed $(MODEL_SEED)
 
 $(EVAL_SWEEP)/sweep.csv:
 	@$(MAKE) --no-print-directory build/host/kestrel-range-sweep
-	@mkdir -p $(dir $(EVAL_SWEEP))
 	build/host/kestrel-range-sweep --out $(EVAL_SWEEP) --count 1600
 
 # Retrains from scratch (or resumes from $(MODEL_OUT)/checkpoint.pt) and exports the blob, the

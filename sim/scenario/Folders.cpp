@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: MIT
+#include "sim/scenario/Folders.hpp"
+
+#include <sys/stat.h>
+
+namespace sim::scenario {
+
+bool makeFolders(const std::string& path) {
+    if (path.empty()) return false;
+    // A folder on the way may exist, or be unreadable but present: only the end result counts.
+    for (size_t at = path.find('/', 1);; at = path.find('/', at + 1)) {
+        mkdir(path.substr(0, at).c_str(), 0755);
+        if (at == std::string::npos) break;
+    }
+    struct stat st {};
+    return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+}  // namespace sim::scenario

@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Output folders for the simulator's programs (scenario runs, suites, dataset, ranging and
+// range-sweep dumps): every one is made like `mkdir -p`, so an --out under a folder that a
+// fresh clone lacks (build/data/...) works the same for each of them.
+#include <string>
+
+namespace sim::scenario {
+
+// Makes path and every missing folder above it; true when path is a folder afterwards.
+bool makeFolders(const std::string& path);
+
+}  // namespace sim::scenario
