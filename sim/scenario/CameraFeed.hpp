@@ -24,6 +24,7 @@ public:
     // Renders the view from `pose` at t_s; the image views this feed's buffer until the next call.
     hal::sim::Image render(const world::CameraPose& pose, const world::World& world, double t_s);
     const cv::Mat& lastBgr() const { return m_bgr; }
+    const std::vector<render::GroundTruth>& lastTruth() const { return m_truth; }  // of lastBgr()
     uint32_t frames() const { return m_frames; }
 
 private:

@@ -21,10 +21,6 @@ namespace {
 
 constexpr float kDeg = 3.14159265358979f / 180.0f;
 constexpr float kRenderTime_s = 1.0f;  // every scene is rendered at this time
-// Birds are labelled (class 1) so that evaluation can count the drone boxes they draw; whether
-// training learns them as a class or as background is the model's choice (tools/train/net.py).
-constexpr int kDroneClass = 0;
-constexpr int kBirdClass = 1;
 
 world::SizeClass sizeClassOf(int i) {
     return i == 0 ? world::SizeClass::kSmall : (i == 1 ? world::SizeClass::kMedium : world::SizeClass::kLarge);
@@ -112,13 +108,6 @@ Scene drawGroundScene(std::mt19937& rng, const render::CameraModel& cam) {
     return s;
 }
 
-bool writeLines(const std::string& path, const std::vector<std::string>& lines) {
-    FILE* f = std::fopen(path.c_str(), "w");
-    if (f == nullptr) return false;
-    for (const auto& l : lines) std::fprintf(f, "%s\n", l.c_str());
-    return std::fclose(f) == 0;
-}
-
 }  // namespace
 
 DatasetSummary dumpDataset(const DatasetOptions& o) {
@@ -155,7 +144,7 @@ DatasetSummary dumpDataset(const DatasetOptions& o) {
         uint32_t drones = 0;
         for (const auto& g : truth) {
             const bool bird = g.kind == render::GroundTruth::Kind::kBird;
-            const std::string line = render::yoloLine(g, cam, bird ? kBirdClass : kDroneClass);
+            const std::string line = render::yoloLine(g, cam, render::yoloClass(g));
             if (line.empty()) continue;
             labels.push_back(line);
             ++(bird ? sum.bird_boxes : drones);

@@ -3,6 +3,8 @@
 
 #include <sys/stat.h>
 
+#include <cstdio>
+
 namespace sim::scenario {
 
 bool makeFolders(const std::string& path) {
@@ -14,6 +16,14 @@ bool makeFolders(const std::string& path) {
     }
     struct stat st {};
     return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+bool writeLines(const std::string& path, const std::vector<std::string>& lines) {
+    FILE* f = std::fopen(path.c_str(), "w");
+    if (f == nullptr) return false;
+    bool ok = true;
+    for (const auto& l : lines) ok = std::fprintf(f, "%s\n", l.c_str()) >= 0 && ok;
+    return std::fclose(f) == 0 && ok;
 }
 
 }  // namespace sim::scenario

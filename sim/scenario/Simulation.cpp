@@ -14,6 +14,7 @@
 #include "sim/scenario/ExternalRun.hpp"
 #include "sim/scenario/FirmwareSide.hpp"
 #include "sim/scenario/Folders.hpp"
+#include "sim/scenario/FrameRecipe.hpp"
 #include "sim/scenario/GroundTruth.hpp"
 #include "sim/scenario/Oracle.hpp"
 #include "sim/scenario/Recorder.hpp"
@@ -123,6 +124,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     std::unique_ptr<CameraFeed> feed;
     if (vision) feed = std::make_unique<CameraFeed>(cam.width_px, cam.height_px, seed);
     VisionScore vision_score(sc.oracle.max_range_m);
+    FalseAlarmFrames false_alarms;  // vision: recipes of the frames with a box on nothing
     OnboardDetections onboard;
     std::unique_ptr<VideoRecorder> video;
     if (!opt.out_dir.empty() && opt.video) {
@@ -171,6 +173,9 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
                 // The ring numbers its frames from 1 as camera_seq does: the score pairs them.
                 firmware->cameraFrame(feed->render(pose, seen, t), t_us);
                 vision_score.onCameraFrame(camera_seq, last_truth);
+                FrameRecipe r;
+                r.scenario_file = opt.scenario_file, r.seed = seed, r.t_us = t_us, r.pose = pose, r.active = active;
+                false_alarms.onCameraFrame(camera_seq, r);
             } else {
                 oracle.onFrame(t_us, camera_seq, last_truth);
             }
@@ -208,7 +213,10 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
         }
         const FirmwareView fv = firmware->view();
         if (firmware->takeOnboardDetections(onboard)) {
-            vision_score.onDetections(onboard);
+            if (vision_score.onDetections(onboard)) {
+                const auto& v = onboard.view;
+                false_alarms.onFalseAlarm(onboard.frame_sequence, v.x0_px, v.y0_px, v.x1_px, v.y1_px);
+            }
             if (!onboard.boxes.empty()) {
                 if (first_detection_t < 0) first_detection_t = t;
                 m.last_detection_s = t;
@@ -330,6 +338,14 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
         if (video) {
             video->close();
             result.files.push_back(opt.out_dir + "/run.avi");
+        }
+        // A recipe names its scenario file, so only a run that knows one (kestrel-sim) writes them;
+        // the list's fields are space separated.
+        if (vision && !opt.scenario_file.empty() && opt.scenario_file.find_first_of(" \t\n") == std::string::npos) {
+            std::vector<std::string> lines = {"# frames with a box on nothing: kestrel-sim --render-frames renders them"};
+            for (const FrameRecipe& r : false_alarms.frames()) lines.push_back(formatRecipe(r));
+            const std::string path = opt.out_dir + "/false_alarms.txt";
+            if (writeLines(path, lines)) result.files.push_back(path);
         }
     }
     firmware.reset();  // prints the pool table when asked

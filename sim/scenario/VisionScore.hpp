@@ -21,7 +21,8 @@ public:
 
     explicit VisionScore(double max_range_m) : m_maxRange_m(max_range_m) {}
     void onCameraFrame(uint32_t sequence, const std::vector<TruthBox>& truth);
-    void onDetections(const OnboardDetections& d);
+    // True when the result had a box on nothing (a false alarm).
+    bool onDetections(const OnboardDetections& d);
     const VisionStats& stats() const { return m_stats; }
 
 private:

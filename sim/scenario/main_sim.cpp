@@ -8,6 +8,7 @@
 
 #include "sim/scenario/DatasetDump.hpp"
 #include "sim/scenario/Folders.hpp"
+#include "sim/scenario/FrameRecipe.hpp"
 #include "sim/scenario/RangingDump.hpp"
 #include "sim/scenario/Simulation.hpp"
 
@@ -19,6 +20,9 @@ const char kUsage[] =
     "       kestrel-sim --dump-dataset N --out DIR [--seed N] [--ground-looks M]\n"
     "                                            synthetic training images + YOLO labels (drone 0, bird 1),\n"
     "                                            then M close looks at the ground (default 0)\n"
+    "       kestrel-sim --render-frames LIST --out DIR   renders the frame recipes of LIST (a vision run's\n"
+    "                                            false_alarms.txt, or many joined) as training images +\n"
+    "                                            YOLO labels, cut to the region the detector ran on\n"
     "       kestrel-sim --dump-ranging N --out DIR [--seed N]   DIR/ranging.csv: N (box, true range) pairs for\n"
     "                                                           tools/calibrate\n"
     "  --ranging-jitter PX      --dump-ranging: sigma of each box edge (default 1, the oracle's; 0: exact\n"
@@ -90,6 +94,7 @@ int main(int argc, char** argv) {
     std::string scenario_file, suite_dir;
     long dataset_count = 0;
     long ground_count = 0;
+    std::string frames_list;  // --render-frames
     long ranging_count = 0;
     float ranging_jitter_px = 1.0f;
     bool ranging_any_heading = false;
@@ -111,6 +116,10 @@ int main(int argc, char** argv) {
         } else if (a == "--ground-looks") {
             const char* v = value(a.c_str());
             if (!parseCount(v, 0, ground_count)) return usage("bad ground look count", v ? v : "");
+        } else if (a == "--render-frames") {
+            const char* v = value(a.c_str());
+            if (v == nullptr || *v == '\0') return usage("option needs a value:", a.c_str());
+            frames_list = v;
         } else if (a == "--dump-ranging") {
             const char* v = value(a.c_str());
             if (!parseCount(v, 1, ranging_count)) return usage("bad pair count", v ? v : "");
@@ -183,7 +192,9 @@ int main(int argc, char** argv) {
             return usage("--params is for the in-process firmware; give it to kestrel (kestrel --params FILE):",
                          opt.params_file.c_str());
         }
-        if (ranging_count > 0 || dataset_count > 0) return usage("--params flies scenarios; not used by", "--dump-*");
+        if (ranging_count > 0 || dataset_count > 0 || !frames_list.empty()) {
+            return usage("--params flies scenarios; not used by", "--dump-* / --render-frames");
+        }
         const std::string why = sim::scenario::checkParamFile(opt.params_file);
         if (!why.empty()) {
             std::fprintf(stderr, "kestrel-sim: %s\n%s", why.c_str(), kUsage);
@@ -226,6 +237,16 @@ int main(int argc, char** argv) {
                     sum.ground_looks);
         return 0;
     }
+    if (!frames_list.empty()) {
+        const auto sum = sim::scenario::renderFrames(frames_list, opt.out_dir);
+        if (!sum.ok) {
+            std::fprintf(stderr, "kestrel-sim: %s\n", sum.error.c_str());
+            return 2;
+        }
+        std::printf("frames: %u images in %s (%u drone boxes, %u bird boxes)\n", sum.images, opt.out_dir.c_str(),
+                    sum.drone_boxes, sum.bird_boxes);
+        return 0;
+    }
     if (scenario_file.empty() == suite_dir.empty()) return usage("give exactly one of --scenario, --suite or --dump-dataset", "");
 
     std::vector<std::string> files = suite_dir.empty() ? std::vector<std::string>{scenario_file}
@@ -251,6 +272,7 @@ int main(int argc, char** argv) {
             continue;
         }
         sim::scenario::RunOptions o = opt;
+        o.scenario_file = f;
         if (!suite_dir.empty()) o.out_dir = out_root + "/" + sc.name;
         const auto r = sim::scenario::runScenario(sc, o);
         for (const auto& line : r.params_report) {

@@ -5,7 +5,7 @@ SIM_SRCS += sim/scenario/ScenarioLoader.cpp sim/scenario/WorldBuilder.cpp sim/sc
   sim/scenario/Oracle.cpp sim/scenario/Metrics.cpp sim/scenario/Recorder.cpp sim/scenario/Expectations.cpp \
   sim/scenario/TrajectoryPlot.cpp sim/scenario/VideoRecorder.cpp sim/scenario/Simulation.cpp \
   sim/scenario/InProcessFirmware.cpp sim/scenario/RealtimeFirmware.cpp sim/scenario/DatasetDump.cpp \
-  sim/scenario/CameraFeed.cpp sim/scenario/Folders.cpp sim/scenario/VisionScore.cpp sim/scenario/ExternalVehicle.cpp sim/scenario/ExternalRun.cpp
+  sim/scenario/CameraFeed.cpp sim/scenario/Folders.cpp sim/scenario/FrameRecipe.cpp sim/scenario/VisionScore.cpp sim/scenario/ExternalVehicle.cpp sim/scenario/ExternalRun.cpp
 
 PROGRAMS += kestrel-sim
 kestrel-sim_SIM := 1
@@ -15,7 +15,8 @@ endif
 ifeq ($(TARGET),host)
 TEST_SUITES += sim_scenario_tests
 sim_scenario_tests_SIM := 1
-sim_scenario_tests_SRCS := test/SimTestMain.cpp sim/scenario/test/ScenarioTest.cpp sim/scenario/test/FoldersTest.cpp
+sim_scenario_tests_SRCS := test/SimTestMain.cpp sim/scenario/test/ScenarioTest.cpp sim/scenario/test/FoldersTest.cpp \
+  sim/scenario/test/FrameRecipeTest.cpp
 endif
 
 # --detector vision: rendered frames through the sim camera into the App's own detector.
