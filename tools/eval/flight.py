@@ -9,9 +9,16 @@ docs/detector.md quotes: the smallest and median separation and the seeds under 
 captures and the median time to capture (a net on board), the runs that entered Offboard more
 than once, and the median count of frames with a box on nothing. Standard library only.
 
+With --mine FILE it also joins every run's false_alarms.txt (the recipes of the frames where
+the detector put a box on nothing) into FILE, for `kestrel-sim --render-frames` to render as
+training data. Mine on seeds the tables are not flown on (--first-seed), so that a model
+trained on them is still scored on runs it has not seen.
+
     tools/eval/flight.py --model embedded --model build/model/kestrel-drone.kmodel \
         --scenario sim/scenarios/headon_12mps.yaml --scenario sim/scenarios/track_slow.yaml \
         --seeds 20 --jobs 2
+    tools/eval/flight.py --scenario sim/scenarios/overtaking.yaml --first-seed 101 --seeds 10 \
+        --mine build/data/false_alarms.txt
 """
 import argparse
 import concurrent.futures
@@ -32,6 +39,9 @@ def fly(sim, scenario, model, seed, out):
            "--seed", str(seed)]
     if model != EMBEDDED:
         cmd += ["--model", model]
+    for stale in ("metrics.json", "false_alarms.txt"):  # an earlier run's: not this one's result
+        if os.path.isfile(os.path.join(out, stale)):
+            os.remove(os.path.join(out, stale))
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     path = os.path.join(out, "metrics.json")
     if not os.path.isfile(path):
@@ -58,6 +68,15 @@ def summarise(runs):
         s["median_separation_m"] = statistics.median(v for v, _ in seps) if seps else None
         s["seeds_under_3m"] = sorted(seed for v, seed in seps if v < MIN_SAFE_SEPARATION_M)
     return s
+
+
+def mined_lines(out):
+    """The recipe lines of one run's false_alarms.txt (none when the run wrote none)."""
+    path = os.path.join(out, "false_alarms.txt")
+    if not os.path.isfile(path):
+        return []
+    with open(path) as f:
+        return [line.rstrip("\n") for line in f if line.strip() and not line.startswith("#")]
 
 
 def fmt(v, digits=2):
@@ -93,7 +112,9 @@ def main(argv):
     ap.add_argument("--sim", default="build/host/kestrel-sim")
     ap.add_argument("--model", action="append", help="a .kmodel, or 'embedded' (default)")
     ap.add_argument("--scenario", action="append", required=True)
-    ap.add_argument("--seeds", type=int, default=20, help="seeds 1..N")
+    ap.add_argument("--seeds", type=int, default=20, help="how many seeds")
+    ap.add_argument("--first-seed", type=int, default=1, help="the seeds flown: this one and the next")
+    ap.add_argument("--mine", help="join the runs' frames with a box on nothing into this recipe list")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--work", default="build/flight")
     ap.add_argument("--json", help="also write every summary here")
@@ -106,17 +127,26 @@ def main(argv):
             sys.exit("flight: no such file: %s" % path)
     names = {m: (EMBEDDED if m == EMBEDDED else "m%d-%s" % (i, os.path.basename(m)))
              for i, m in enumerate(models)}
-    seeds = range(1, a.seeds + 1)
+    seeds = range(a.first_seed, a.first_seed + a.seeds)
     runs = {}  # (model, scenario stem) -> [(seed, the run's future)]
+    outs = []  # every run's folder, in table order
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         for m in models:
             for sc in a.scenario:
                 stem = os.path.splitext(os.path.basename(sc))[0]
-                runs[(m, stem)] = [(seed, pool.submit(fly, a.sim, sc, m, seed,
-                                                      os.path.join(a.work, names[m], "%s-%d" % (stem, seed))))
-                                   for seed in seeds]
+                folders = [os.path.join(a.work, names[m], "%s-%d" % (stem, seed)) for seed in seeds]
+                outs += folders
+                runs[(m, stem)] = [(seed, pool.submit(fly, a.sim, sc, m, seed, out))
+                                   for seed, out in zip(seeds, folders)]
     results = {key: summarise([(seed, job.result()) for seed, job in jobs]) for key, jobs in runs.items()}
     print("\n".join(table(results)))
+    if a.mine:
+        lines = [line for out in outs for line in mined_lines(out)]
+        with open(a.mine, "w") as f:
+            f.write("# frames with a box on nothing (tools/eval/flight.py --mine): kestrel-sim --render-frames\n")
+            f.write("# models: %s; seeds %d-%d\n" % (", ".join(models), seeds[0], seeds[-1]))
+            f.writelines(line + "\n" for line in lines)
+        print("flight: %d frames with a box on nothing in %s" % (len(lines), a.mine))
     if a.json:
         with open(a.json, "w") as f:
             json.dump([dict(model=m, scenario=sc, **s) for (m, sc), s in results.items()], f, indent=1)

@@ -8,6 +8,10 @@ MODEL_STEPS ?= 4000
 MODEL_OUT ?= build/model
 MODEL_NAME := kestrel-drone
 REAL_DATA ?= ../shared/datasets/drone-real-a
+# A recipe list of frames where flown runs' detector put a box on nothing (tools/eval/flight.py
+# --mine), rendered into MINED_DATA and trained on with the synthetic frames; empty: none.
+MODEL_MINED ?=
+MINED_DATA ?= build/data/mined
 EVAL_MODEL ?= models/$(MODEL_NAME).kmodel
 EVAL_OUT ?= build/eval
 EVAL_SWEEP ?= build/data/sweep
@@ -25,10 +29,16 @@ $(EVAL_SWEEP)/sweep.csv:
 	@$(MAKE) --no-print-directory build/host/kestrel-range-sweep
 	build/host/kestrel-range-sweep --out $(EVAL_SWEEP) --count 1600
 
+$(MINED_DATA)/train.txt: $(MODEL_MINED)
+	@$(MAKE) --no-print-directory build/host/kestrel-sim
+	rm -rf $(MINED_DATA)
+	build/host/kestrel-sim --render-frames $(MODEL_MINED) --out $(MINED_DATA)
+
 # Retrains from scratch (or resumes from $(MODEL_OUT)/checkpoint.pt) and exports the blob, the
 # ONNX twin and the manifest into $(MODEL_OUT); make model-install copies them into models/.
-model: deps $(MODEL_DATA)/test.txt
+model: deps $(MODEL_DATA)/test.txt $(if $(MODEL_MINED),$(MINED_DATA)/train.txt)
 	$(TRAIN_ENV) /usr/bin/python3 tools/train/train.py --synthetic $(MODEL_DATA) --real $(REAL_DATA) \
+	  $(if $(MODEL_MINED),--mined $(MINED_DATA)) \
 	  --out $(MODEL_OUT) --steps $(MODEL_STEPS) --seed $(MODEL_SEED) --resume
 
 model-install:

@@ -4,7 +4,10 @@
 drone-real-a; checkpoints as it goes (resume with --resume); at the end calibrates, quantises
 and exports the engine's int8 blob, the ONNX twin and the manifest (export.py).
 
-  train.py --synthetic DIR [--real DIR] --out DIR [--steps N] [--batch B] [--seed S] [--resume]
+  train.py --synthetic DIR [--real DIR] [--mined DIR] --out DIR [--steps N] [--batch B] [--seed S] [--resume]
+
+--mined DIR: frames rendered from flown runs' false alarms (`kestrel-sim --render-frames`, a
+train.txt list), trained on as more synthetic frames: they join the synthetic share of each batch.
 
 Reproducible from the seed on the same machine and thread count (CPU kernels are
 deterministic here; data order, augmentation and initialisation all come from the seed)."""
@@ -44,7 +47,11 @@ def load_sources(a, progress):
     if a.real and os.path.isdir(os.path.join(a.real, "images")):
         real = {s: data.Cached(*data.real_split(a.real, s), a.cache, f"real-{s}", progress=progress, classes=k)
                 for s in ("train", "valid", "test")}
-    return syn, real
+    mined = None
+    if a.mined:
+        mined = data.Cached(*data.synthetic_split(a.mined, "train"), a.cache, "mined-train", progress=progress,
+                            classes=k)
+    return syn, real, mined
 
 
 def box_sizes_px(cached):
@@ -79,6 +86,11 @@ def evaluate_split(model, cached, anchors_t, limit=None):
     return {"map50": metrics.average_precision(preds, gts, 0.5), "map50_95": metrics.map_coco(preds, gts)}
 
 
+def pick_source(syn_train, mined, i):
+    """The synthetic share's index i: the dump's frames first, then the mined ones."""
+    return (syn_train, i) if i < len(syn_train) else (mined, i - len(syn_train))
+
+
 def batches(rng, syn_n, real_n, batch):
     """Endless (source, index) lists: a shuffled pass over each source, real ones mixed in."""
     n_real = int(round(batch * data.REAL_FRACTION)) if real_n else 0
@@ -104,6 +116,7 @@ def main(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--synthetic", required=True)
     p.add_argument("--real", default="")
+    p.add_argument("--mined", default="", help="frames rendered from flown false alarms (train only)")
     p.add_argument("--out", required=True)
     p.add_argument("--cache", default="")
     p.add_argument("--steps", type=int, default=4000)
@@ -121,11 +134,13 @@ def main(argv):
     torch.set_num_threads(a.threads)
     seed_all(a.seed)
 
-    syn, real = load_sources(a, tqdm)
+    syn, real, mined = load_sources(a, tqdm)
     model = netmod.Detector(fine_head=bool(a.fine_head))
     sizes = box_sizes_px(syn["train"])
     if real is not None:
         sizes = np.concatenate([sizes, box_sizes_px(real["train"])])
+    if mined is not None:
+        sizes = np.concatenate([sizes, box_sizes_px(mined)])
     shapes = anc.fit_shapes(sizes, seed=a.seed, maps=len(model.box_heads))
     anchors_np = anc.build(model, shapes)
     anchors_t = torch.from_numpy(anchors_np)
@@ -145,13 +160,15 @@ def main(argv):
         print(f"resumed at step {step}")
     # A resumed run draws its batches from the saved generator state: deterministic, though not
     # the very batches the uninterrupted run would have drawn after that step.
-    gen = batches(rng, len(syn["train"]), len(real["train"]) if real else 0, a.batch)
+    syn_n = len(syn["train"]) + (len(mined) if mined is not None else 0)
+    gen = batches(rng, syn_n, len(real["train"]) if real else 0, a.batch)
     bar = tqdm(total=a.steps, initial=step, desc="train", unit="step", dynamic_ncols=True)
     t0 = time.time()
     while step < a.steps:
         pick = next(gen)
-        pixels = np.stack([(syn["train"] if s == "syn" else real["train"]).pixels[i] for s, i in pick])
-        boxes = [(syn["train"] if s == "syn" else real["train"]).objects[i] for s, i in pick]
+        items = [pick_source(syn["train"], mined, i) if s == "syn" else (real["train"], i) for s, i in pick]
+        pixels = np.stack([src.pixels[i] for src, i in items])
+        boxes = [src.objects[i] for src, i in items]
         x, boxes = data.augment(pixels, boxes, rng)
         x = torch.from_numpy(x).contiguous(memory_format=torch.channels_last)
         lab, tgt = zip(*(lossmod.match(torch.from_numpy(b), anchors_t, anchor_corners) for b in boxes))
@@ -183,6 +200,8 @@ def main(argv):
                    data={"synthetic_train_sha256": syn["train"].digest(),
                          "real_train_sha256": real["train"].digest() if real else None,
                          "synthetic_images": len(syn["train"]), "real_images": len(real["train"]) if real else 0})
+    if mined is not None:  # absent otherwise, so a model without them has the manifest it had
+        summary["data"].update(mined_train_sha256=mined.digest(), mined_images=len(mined))
     torch.save(dict(model=model.state_dict(), shapes=shapes, anchors=anchors_np, summary=summary,
                     fine_head=model.fine_head),
                os.path.join(a.out, "final.pt"))

@@ -151,6 +151,26 @@ class FlightSummary(unittest.TestCase):
         self.assertIn("| 2 / 3 | 5.5 |", flight.table({("a.kmodel", "track"): s})[2])
 
 
+    def test_mining_keeps_every_recipe_line_and_no_comment_and_a_run_without_a_list_gives_none(self):
+        import flight
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "false_alarms.txt"), "w") as f:
+                f.write("# frames with a box on nothing\nsim/scenarios/a.yaml 1 870000 0 0\n\n"
+                        "sim/scenarios/a.yaml 1 1370000 0 0\n")
+            self.assertEqual(flight.mined_lines(d), ["sim/scenarios/a.yaml 1 870000 0 0",
+                                                     "sim/scenarios/a.yaml 1 1370000 0 0"])
+            self.assertEqual(flight.mined_lines(os.path.join(d, "no-such-run")), [])
+
+
+class MinedFrames(unittest.TestCase):
+    def test_the_synthetic_share_runs_over_the_dump_then_the_mined_frames(self):
+        import train
+        dump, mined = list(range(5)), list(range(3))
+        self.assertEqual(train.pick_source(dump, mined, 4), (dump, 4))
+        self.assertEqual(train.pick_source(dump, mined, 5), (mined, 0))
+        self.assertEqual(train.pick_source(dump, mined, 7), (mined, 2))
+
+
 class Network(unittest.TestCase):
     def test_every_convolution_pads_the_tensorflow_same_way(self):
         """The float net must see the pixels the int8 engine sees; the stride-1 layers pad inside
