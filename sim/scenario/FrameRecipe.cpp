@@ -120,12 +120,12 @@ bool parseRecipe(const std::string& line, FrameRecipe& out, std::string& error) 
     return true;
 }
 
-void FalseAlarmFrames::onCameraFrame(uint32_t sequence, const FrameRecipe& r) {
+void MinedFrames::onCameraFrame(uint32_t sequence, const FrameRecipe& r) {
     m_recent.emplace_back(sequence, r);
     if (m_recent.size() > 16) m_recent.pop_front();  // as VisionScore remembers them
 }
 
-void FalseAlarmFrames::onFalseAlarm(uint32_t sequence, float x0_px, float y0_px, float x1_px, float y1_px) {
+void MinedFrames::onMined(uint32_t sequence, float x0_px, float y0_px, float x1_px, float y1_px) {
     const auto it = std::find_if(m_recent.begin(), m_recent.end(), [&](const auto& f) { return f.first == sequence; });
     if (it == m_recent.end()) return;
     if (!m_frames.empty() && it->second.t_us < m_frames.back().t_us + kSpacing_us) return;

@@ -6,9 +6,9 @@
 // recipe gives the same pixels the firmware saw without flying the run again, and a list of
 // recipes a few hundred kilobytes long stands for a folder of images.
 //
-// Used to mine the frames where the firmware's detector put a box on nothing
-// (DIR/false_alarms.txt of every --detector vision run) and to render them as training data
-// (kestrel-sim --render-frames LIST --out DIR).
+// Used to mine the frames where the firmware's detector put a box on nothing or missed a drone
+// (DIR/false_alarms.txt and DIR/missed.txt of every --detector vision run) and to render them
+// as training data or to look at (kestrel-sim --render-frames LIST --out DIR).
 #include <cstdint>
 #include <deque>
 #include <string>
@@ -33,17 +33,17 @@ std::string formatRecipe(const FrameRecipe& r);
 // The inverse of formatRecipe; false with the reason when the line is not one.
 bool parseRecipe(const std::string& line, FrameRecipe& out, std::string& error);
 
-// The recipes of the frames where a run's detector put a box on nothing: remembers the recent
-// camera frames by sequence (a result names the frame it ran on, which is older than the
-// newest) and keeps at most one frame per kSpacing_us, since the frames of one false alarm
-// are near copies of each other.
-class FalseAlarmFrames {
+// The recipes of the frames of one kind (a box on nothing, a drone missed) in a run: remembers
+// the recent camera frames by sequence (a result names the frame it ran on, which is older
+// than the newest) and keeps at most one frame per kSpacing_us, since the frames of one false
+// alarm or one miss are near copies of each other.
+class MinedFrames {
 public:
     static constexpr uint64_t kSpacing_us = 500000;
 
     void onCameraFrame(uint32_t sequence, const FrameRecipe& r);
-    // A result on frame `sequence` had a box on nothing, the detector running on `view`.
-    void onFalseAlarm(uint32_t sequence, float x0_px, float y0_px, float x1_px, float y1_px);
+    // The result on frame `sequence` is one of the kind, the detector running on that region.
+    void onMined(uint32_t sequence, float x0_px, float y0_px, float x1_px, float y1_px);
     const std::vector<FrameRecipe>& frames() const { return m_frames; }
 
 private:

@@ -11,7 +11,7 @@ namespace sim::scenario {
 
 struct RunOptions {
     std::string out_dir;          // empty: write nothing
-    std::string scenario_file;    // the file the scenario came from: vision runs name it in false_alarms.txt
+    std::string scenario_file;    // the file the scenario came from: vision runs name it in their frame recipes
     bool seed_given = false;      // --seed overrides the scenario's seed
     uint32_t seed = 1;
     std::string profile = "corrected";  // paper | corrected

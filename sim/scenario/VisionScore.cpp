@@ -20,12 +20,12 @@ void VisionScore::onCameraFrame(uint32_t sequence, const std::vector<TruthBox>& 
     if (m_recent.size() > 16) m_recent.pop_front();
 }
 
-bool VisionScore::onDetections(const OnboardDetections& d) {
+VisionScore::Verdict VisionScore::onDetections(const OnboardDetections& d) {
     const auto it = std::find_if(m_recent.begin(), m_recent.end(),
                                  [&](const auto& r) { return r.first == d.frame_sequence; });
     if (it == m_recent.end()) {
         ++m_stats.unmatched_frames;  // the detector ran on a frame we no longer remember
-        return false;
+        return {};
     }
     ++m_stats.frames;
     bool any_truth = false, frame_matched = false;
@@ -56,7 +56,10 @@ bool VisionScore::onDetections(const OnboardDetections& d) {
     // A box on an enemy beyond the scored range is no false alarm; one on nothing is.
     if (any_false) ++m_stats.frames_false_alarm;
     m_stats.mean_matched_iou = m_stats.boxes_matched > 0 ? m_iouSum / m_stats.boxes_matched : -1.0;
-    return any_false;
+    Verdict verdict;
+    verdict.false_alarm = any_false;
+    verdict.missed = any_truth && !frame_matched;
+    return verdict;
 }
 
 }  // namespace sim::scenario

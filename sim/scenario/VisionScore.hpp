@@ -21,8 +21,11 @@ public:
 
     explicit VisionScore(double max_range_m) : m_maxRange_m(max_range_m) {}
     void onCameraFrame(uint32_t sequence, const std::vector<TruthBox>& truth);
-    // True when the result had a box on nothing (a false alarm).
-    bool onDetections(const OnboardDetections& d);
+    struct Verdict {
+        bool false_alarm = false;  // a box on nothing
+        bool missed = false;       // a drone in the region it ran on, and no box on it
+    };
+    Verdict onDetections(const OnboardDetections& d);
     const VisionStats& stats() const { return m_stats; }
 
 private:

@@ -187,17 +187,17 @@ TEST(FrameRecipe, ABadListNamesItsLine) {
     STRCMP_CONTAINS("cannot read", sum.error.c_str());
 }
 
-TEST(FrameRecipe, FalseAlarmsKeepTheFrameTheResultRanOnAtMostTwiceASecond) {
-    FalseAlarmFrames f;
+TEST(FrameRecipe, MiningKeepsTheFrameTheResultRanOnAtMostTwiceASecond) {
+    MinedFrames f;
     for (uint32_t seq = 1; seq <= 40; ++seq) {
         FrameRecipe r;
         r.scenario_file = kScenario;
         r.t_us = seq * 33333ull;
         f.onCameraFrame(seq, r);
     }
-    f.onFalseAlarm(38, 10, 20, 330, 260);  // a result names a frame older than the newest
-    f.onFalseAlarm(39, 0, 0, 640, 480);    // 33 ms later: the same false alarm
-    f.onFalseAlarm(3, 0, 0, 640, 480);     // no longer remembered
+    f.onMined(38, 10, 20, 330, 260);  // a result names a frame older than the newest
+    f.onMined(39, 0, 0, 640, 480);    // 33 ms later: the same false alarm
+    f.onMined(3, 0, 0, 640, 480);     // no longer remembered
     CHECK_EQUAL(1u, f.frames().size());
     CHECK_EQUAL(38u * 33333ull, f.frames()[0].t_us);
     CHECK_TRUE(f.frames()[0].view_x0_px == 10.0f && f.frames()[0].view_y1_px == 260.0f);
@@ -206,9 +206,9 @@ TEST(FrameRecipe, FalseAlarmsKeepTheFrameTheResultRanOnAtMostTwiceASecond) {
         r.t_us = seq * 33333ull;
         f.onCameraFrame(seq, r);
     }
-    f.onFalseAlarm(53, 0, 0, 640, 480);  // 499,995 us after frame 38: still too soon
+    f.onMined(53, 0, 0, 640, 480);  // 499,995 us after frame 38: still too soon
     CHECK_EQUAL(1u, f.frames().size());
-    f.onFalseAlarm(54, 0, 0, 640, 480);  // over 0.5 s after it
+    f.onMined(54, 0, 0, 640, 480);  // over 0.5 s after it
     CHECK_EQUAL(2u, f.frames().size());
     CHECK_EQUAL(54u * 33333ull, f.frames()[1].t_us);
 }
