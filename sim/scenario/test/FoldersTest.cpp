@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "sim/scenario/Folders.hpp"
+#include "sim/scenario/test/TestFiles.hpp"
 // CppUTest last: its leak-detector macros must not see the standard headers.
 #include "CppUTest/TestHarness.h"
 
@@ -19,13 +21,14 @@ bool isFolder(const std::string& p) {
 }  // namespace
 
 TEST_GROUP(Folders) {
+    std::unique_ptr<sim::scenario::test::TempFolder> tmp;
     std::string root;
     void setup() override {
-        char tmpl[] = "/tmp/kestrel-folders-XXXXXX";
-        CHECK(mkdtemp(tmpl) != nullptr);
-        root = tmpl;
+        tmp = std::make_unique<sim::scenario::test::TempFolder>("kestrel-folders");
+        root = tmp->path();
+        CHECK_FALSE(root.empty());
     }
-    void teardown() override { CHECK_EQUAL(0, std::system(("rm -rf '" + root + "'").c_str())); }
+    void teardown() override { tmp.reset(); }
 };
 
 TEST(Folders, MakesEveryMissingFolderOnTheWayAndAcceptsOnesThatExist) {

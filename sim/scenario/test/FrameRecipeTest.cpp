@@ -1,21 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 
-#include <unistd.h>
-
 #include "sim/scenario/CameraFeed.hpp"
 #include "sim/scenario/Folders.hpp"
 #include "sim/scenario/FrameRecipe.hpp"
 #include "sim/scenario/Scenario.hpp"
 #include "sim/scenario/WorldBuilder.hpp"
+#include "sim/scenario/test/TestFiles.hpp"
 // CppUTest last: its leak-detector macros must not see the standard headers.
 #include "CppUTest/TestHarness.h"
 
@@ -56,23 +54,17 @@ std::string withToken(const std::string& line, size_t index, const std::string& 
     return out;
 }
 
-std::string readAll(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::ostringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
 }  // namespace
 
 TEST_GROUP(FrameRecipe) {
+    std::unique_ptr<test::TempFolder> tmp;
     std::string root;
     void setup() override {
-        char tmpl[] = "/tmp/kestrel-recipe-XXXXXX";
-        CHECK(mkdtemp(tmpl) != nullptr);
-        root = tmpl;
+        tmp = std::make_unique<test::TempFolder>("kestrel-recipe");
+        root = tmp->path();
+        CHECK_FALSE(root.empty());
     }
-    void teardown() override { CHECK_EQUAL(0, std::system(("rm -rf '" + root + "'").c_str())); }
+    void teardown() override { tmp.reset(); }
     void writeList(const std::vector<std::string>& lines) { CHECK_TRUE(writeLines(root + "/list.txt", lines)); }
 };
 
@@ -128,7 +120,7 @@ TEST(FrameRecipe, RendersThePixelsTheRunSawCutToTheDetectorsView) {
     CHECK_TRUE_TEXT(sum.ok, sum.error.c_str());
     CHECK_EQUAL(1u, sum.images);
     CHECK_EQUAL(1u, sum.drone_boxes);
-    STRCMP_EQUAL("images/000000.jpg\n", readAll(root + "/out/train.txt").c_str());
+    STRCMP_EQUAL("images/000000.jpg\n", test::slurp(root + "/out/train.txt").c_str());
 
     // What the run's camera feed drew for the firmware, cut to the window and encoded alike.
     Scenario sc;
@@ -141,7 +133,7 @@ TEST(FrameRecipe, RendersThePixelsTheRunSawCutToTheDetectorsView) {
     feed.render(r.pose, seen, static_cast<double>(r.t_us) * 1e-6);
     std::vector<uchar> jpeg;
     CHECK_TRUE(cv::imencode(".jpg", feed.lastBgr()(cv::Rect(200, 100, 320, 240)), jpeg, {cv::IMWRITE_JPEG_QUALITY, 92}));
-    const std::string written = readAll(root + "/out/images/000000.jpg");
+    const std::string written = test::slurp(root + "/out/images/000000.jpg");
     CHECK_EQUAL(jpeg.size(), written.size());
     CHECK_TRUE(std::string(jpeg.begin(), jpeg.end()) == written);
 
@@ -150,7 +142,7 @@ TEST(FrameRecipe, RendersThePixelsTheRunSawCutToTheDetectorsView) {
     CHECK_TRUE(g.visible && g.x_px > 200 && g.x_px + g.w_px < 520 && g.y_px > 100 && g.y_px + g.h_px < 340);
     int cls = -1;
     float cx = 0, cy = 0, w = 0, h = 0;
-    CHECK_EQUAL(5, std::sscanf(readAll(root + "/out/labels/000000.txt").c_str(), "%d %f %f %f %f", &cls, &cx, &cy, &w, &h));
+    CHECK_EQUAL(5, std::sscanf(test::slurp(root + "/out/labels/000000.txt").c_str(), "%d %f %f %f %f", &cls, &cx, &cy, &w, &h));
     CHECK_EQUAL(0, cls);
     DOUBLES_EQUAL((g.x_px + 0.5 * g.w_px - 200) / 320, cx, 1e-6);
     DOUBLES_EQUAL((g.y_px + 0.5 * g.h_px - 100) / 240, cy, 1e-6);
@@ -166,7 +158,7 @@ TEST(FrameRecipe, AnEnemyOffInTheMaskIsNeitherDrawnNorLabelled) {
     const RenderFramesSummary sum = renderFrames(root + "/list.txt", root + "/out");
     CHECK_TRUE_TEXT(sum.ok, sum.error.c_str());
     CHECK_EQUAL(0u, sum.drone_boxes);
-    STRCMP_EQUAL("", readAll(root + "/out/labels/000000.txt").c_str());
+    STRCMP_EQUAL("", test::slurp(root + "/out/labels/000000.txt").c_str());
 }
 
 TEST(FrameRecipe, ABadListNamesItsLine) {

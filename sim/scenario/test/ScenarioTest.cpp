@@ -11,18 +11,14 @@
 #include "sim/scenario/FirmwareSide.hpp"
 #include "sim/scenario/Scenario.hpp"
 #include "sim/scenario/Simulation.hpp"
+#include "sim/scenario/test/TestFiles.hpp"
 // CppUTest last: its leak-detector macros must not see the standard headers.
 #include "CppUTest/TestHarness.h"
 
 using namespace sim::scenario;
 
 namespace {
-std::string slurp(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+using test::slurp;
 }  // namespace
 
 TEST_GROUP(ScenarioLoader){};
