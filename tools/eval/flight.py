@@ -5,9 +5,10 @@
 A model is only worth shipping if the loop flies at least as well on it, and one seed says
 little: this runs `kestrel-sim --detector vision` for every model x scenario x seed (in
 parallel), reads each run's metrics.json and prints, per model and scenario, the figures
-docs/detector.md quotes: the smallest and median separation and the seeds under 3 m (no net),
-captures and the median time to capture (a net on board), the runs that entered Offboard more
-than once, and the median count of frames with a box on nothing. Standard library only.
+docs/detector.md quotes: the smallest and median separation and the seeds under 3 m (counted
+while no net is on board, so a run that releases its net has both), captures and the median
+time to capture (a net on board), the runs that entered Offboard more than once, and the
+median count of frames with a box on nothing. Standard library only.
 
 With --mine FILE it also joins every run's false_alarms.txt (the recipes of the frames where
 the detector put a box on nothing) into FILE, for `kestrel-sim --render-frames` to render as
@@ -62,11 +63,12 @@ def summarise(runs):
         times = [m["time_to_capture_s"] for _, m in done if m["captured"]]
         s["captures"] = len(times)
         s["capture_time_median_s"] = statistics.median(times) if times else None
-    else:
-        seps = [(m["min_separation_m"], seed) for seed, m in done if m["min_separation_m"] is not None]
-        s["min_separation_m"] = min(seps)[0] if seps else None
-        s["median_separation_m"] = statistics.median(v for v, _ in seps) if seps else None
-        s["seeds_under_3m"] = sorted(seed for v, seed in seps if v < MIN_SAFE_SEPARATION_M)
+    # Separation counts only while no net is on board (kestrel-sim's metrics), so a run that
+    # releases its net has one too: both are shown.
+    seps = [(m["min_separation_m"], seed) for seed, m in done if m["min_separation_m"] is not None]
+    s["min_separation_m"] = min(seps)[0] if seps else None
+    s["median_separation_m"] = statistics.median(v for v, _ in seps) if seps else None
+    s["seeds_under_3m"] = sorted(seed for v, seed in seps if v < MIN_SAFE_SEPARATION_M) if seps else None
     return s
 
 
@@ -95,12 +97,12 @@ def table(results):
              "| median time to capture (s) | runs with > 1 Offboard entry | median frames with a box on nothing "
              "| failed runs |", "|---|---|---|---|---|---|---|---|---|"]
     for (model, scenario), s in results.items():
-        if s["has_net"]:
-            sep, under = "–", "–"
-            caps, ttc = "%d / %d" % (s["captures"], s["runs"]), fmt(s["capture_time_median_s"], 1)
-        else:
+        sep, under, caps, ttc = "–", "–", "–", "–"
+        if s["min_separation_m"] is not None:
             sep = "%s / %s" % (fmt(s["min_separation_m"]), fmt(s["median_separation_m"]))
-            under, caps, ttc = fmt(s["seeds_under_3m"]), "–", "–"
+            under = fmt(s["seeds_under_3m"])
+        if s["has_net"]:
+            caps, ttc = "%d / %d" % (s["captures"], s["runs"]), fmt(s["capture_time_median_s"], 1)
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             model, scenario, sep, under, caps, ttc, fmt(s["repeat_entries"]),
             fmt(s["false_alarm_frames_median"], 1), fmt(s["failed_runs"])))

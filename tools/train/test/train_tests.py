@@ -147,9 +147,18 @@ class FlightSummary(unittest.TestCase):
         self.assertEqual(s["captures"], 2)
         self.assertAlmostEqual(s["capture_time_median_s"], 5.5)
         self.assertEqual(s["repeat_entries"], [3])
-        self.assertNotIn("min_separation_m", s)
-        self.assertIn("| 2 / 3 | 5.5 |", flight.table({("a.kmodel", "track"): s})[2])
+        self.assertIsNone(s["min_separation_m"])  # a net the whole run: no separation to judge
+        row = flight.table({("a.kmodel", "track"): s})[2]
+        self.assertIn("| a.kmodel | track | – | – | 2 / 3 | 5.5 |", row)
 
+    def test_a_run_that_releases_its_net_shows_its_captures_and_its_separation(self):
+        import flight
+        m = self.run_metrics
+        s = flight.summarise([(1, m(True, sep=5.4)), (2, m(True, sep=2.0)), (3, m(True, sep=8.0))])
+        self.assertEqual(s["captures"], 0)
+        self.assertAlmostEqual(s["min_separation_m"], 2.0)
+        self.assertEqual(s["seeds_under_3m"], [2])
+        self.assertIn("| 2.00 / 5.40 | 1 (2) | 0 / 3 |", flight.table({("embedded", "net_release"): s})[2])
 
     def test_mining_keeps_every_recipe_line_and_no_comment_and_a_run_without_a_list_gives_none(self):
         import flight
