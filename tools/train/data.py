@@ -55,7 +55,10 @@ class Cached:
         every = [read_yolo(p, with_class=True) for p in labels]  # (n, 5): cx, cy, w, h, class
         self.objects = [o[o[:, 4] < classes] for o in every]     # the training targets
         self.boxes = [o[o[:, 4] == DRONE, :4] for o in every]    # drones: what is scored
-        key = hashlib.sha256("\n".join(images).encode()).hexdigest()[:16]
+        # The same names can hold other pictures (a mined list rendered again into the same
+        # folder), so each file's size and time of writing are part of the key too.
+        stamp = ["%s %d %d" % (p, os.stat(p).st_size, os.stat(p).st_mtime_ns) for p in images]
+        key = hashlib.sha256("\n".join(stamp).encode()).hexdigest()[:16]
         os.makedirs(cache_dir, exist_ok=True)
         path = os.path.join(cache_dir, f"{tag}-{key}-{INPUT_H}x{INPUT_W}.u8")
         shape = (len(images), INPUT_H, INPUT_W, 3)

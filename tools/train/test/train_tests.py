@@ -62,6 +62,20 @@ class Cache(unittest.TestCase):
             for c in (drone_only, with_birds):
                 self.assertEqual(c.boxes[0].shape, (1, 4))  # evaluation scores the drone alone
 
+    def test_a_picture_written_again_under_the_same_name_is_decoded_again(self):
+        import data
+        from PIL import Image
+        with tempfile.TemporaryDirectory() as d:
+            image, label = os.path.join(d, "a.jpg"), os.path.join(d, "a.txt")
+            open(label, "w").close()
+            Image.new("RGB", (320, 240), (10, 10, 10)).save(image)
+            os.utime(image, ns=(1, 1))  # written long ago: the rewrite below is surely later
+            first = data.Cached([image], [label], os.path.join(d, "cache"), "m", workers=1)
+            self.assertLess(int(first.pixels[0].max()), 40)
+            Image.new("RGB", (320, 240), (250, 250, 250)).save(image)
+            again = data.Cached([image], [label], os.path.join(d, "cache"), "m", workers=1)
+            self.assertGreater(int(again.pixels[0].min()), 200)
+
 
 class Matching(unittest.TestCase):
     def test_each_box_makes_its_anchors_positive_for_its_own_class(self):
