@@ -108,6 +108,37 @@ def sweep_bins(hit, ranges, sweep, key):
     sweep[f"{key}_reach_0.9_m"] = reach
 
 
+# Luma levels between a drone and what lies around it: where misses at mid range come from
+# (docs/detector.md, "Against the targets": a dark quadcopter on dark grass).
+CONTRAST_EDGES = (0.0, 15.0, 30.0, 60.0, 256.0)
+CONTRAST_RANGE_M = (8.0, 20.0)
+
+
+def drone_contrast(gray, box):
+    """gray: H x W luma; box: (x0, y0, x1, y1) pixels. The gap between the drone box's darkest
+    tenth (a quadcopter's body and arms) and the median of a ring around it one box wide (at
+    least 4 px)."""
+    h, w = gray.shape
+    x0, y0 = max(0, int(round(box[0]))), max(0, int(round(box[1])))
+    x1, y1 = min(w - 1, max(int(round(box[2])), x0 + 1)), min(h - 1, max(int(round(box[3])), y0 + 1))
+    pad = max(4, x1 - x0)
+    X0, Y0, X1, Y1 = max(0, x0 - pad), max(0, y0 - pad), min(w, x1 + pad + 1), min(h, y1 + pad + 1)
+    around = np.ones((Y1 - Y0, X1 - X0), bool)
+    around[y0 - Y0:y1 - Y0 + 1, x0 - X0:x1 - X0 + 1] = False
+    inner = gray[y0:y1 + 1, x0:x1 + 1]
+    return float(abs(np.percentile(inner, 10) - np.median(gray[Y0:Y1, X0:X1][around])))
+
+
+def recall_by_contrast(hit, ranges, contrast):
+    """[lo, hi, frames, recall] per contrast bin, over the sweep's frames at CONTRAST_RANGE_M."""
+    near = (ranges >= CONTRAST_RANGE_M[0]) & (ranges <= CONTRAST_RANGE_M[1])
+    out = []
+    for lo, hi in zip(CONTRAST_EDGES[:-1], CONTRAST_EDGES[1:]):
+        m = near & (contrast >= lo) & (contrast < hi)
+        out.append([lo, hi, int(m.sum()), float(hit[m].mean()) if m.any() else None])
+    return out
+
+
 def window_sweep(a, images, ranges, gts, sweep):
     """The sweep as the firmware sees a tracked target: a model-sized window (320x240) cut from
     the full-resolution frame around where guidance predicts it, off by up to 48 x 36 px (the
@@ -182,10 +213,16 @@ def main(argv):
         ranges = np.array([float(r["range_m"]) for r in rows])
         gts, _ = truth(images)
         sweep = {"frames": len(rows), "bins_m": []}
+        boxes_px = [[float(r[k]) for k in ("x0_px", "y0_px", "x1_px", "y1_px")] for r in rows]
+        contrast = np.array([drone_contrast(np.asarray(Image.open(p).convert("L"), np.float32), b)
+                             for p, b in zip(images, boxes_px)])
         for eng in engines:
             preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"sweep-{eng}.jsonl"), 0.05)
             for iou_thr in (0.5, 0.3):
-                sweep_bins(recall_at(preds, gts, a.threshold, iou_thr), ranges, sweep, f"{eng}_iou{iou_thr}")
+                hit = recall_at(preds, gts, a.threshold, iou_thr)
+                sweep_bins(hit, ranges, sweep, f"{eng}_iou{iou_thr}")
+                if iou_thr == 0.5:
+                    sweep[f"{eng}_iou0.5_by_contrast"] = recall_by_contrast(hit, ranges, contrast)
         if "int8" in engines:
             window_sweep(a, images, ranges, gts, sweep)
         results["range_sweep_0.35m"] = sweep
@@ -258,6 +295,11 @@ def print_summary(r):
                 print(f"eval: sweep {eng}: recall (score >= {r['threshold']}, IoU >= 0.5) 1-20 m "
                       f"{sw[f'{eng}_iou0.5_recall_to_20m']:.3f}, >= 0.9 out to {sw[f'{eng}_iou0.5_reach_0.9_m']:.0f} m; "
                       f"IoU >= 0.3: {sw[f'{eng}_iou0.3_recall_to_20m']:.3f}, out to {sw[f'{eng}_iou0.3_reach_0.9_m']:.0f} m")
+            bins = sw.get(f"{eng}_iou0.5_by_contrast")
+            if bins:
+                print(f"eval: sweep {eng}: recall at {CONTRAST_RANGE_M[0]:.0f}-{CONTRAST_RANGE_M[1]:.0f} m by the drone's "
+                      "contrast with its surround (luma levels): " + ", ".join(
+                          f"{lo:.0f}-{hi:.0f}: " + ("-" if r is None else f"{r:.3f}") + f" ({n})" for lo, hi, n, r in bins))
 
 
 if __name__ == "__main__":

@@ -127,6 +127,28 @@ class FalseAlarms(unittest.TestCase):
         self.assertAlmostEqual(fa["on_nothing_per_100_frames"], 50.0)
         self.assertAlmostEqual(fa["birds_taken_for_drones"], 0.5)
 
+
+class Contrast(unittest.TestCase):
+    def test_a_dark_drone_on_dark_grass_has_little_contrast_and_on_bright_sky_much(self):
+        import eval as ev
+        grass = np.full((480, 640), 50.0, np.float32)
+        grass[200:210, 300:320] = 40.0  # the quadcopter, a little darker than the grass
+        self.assertAlmostEqual(ev.drone_contrast(grass, (300, 200, 319, 209)), 10.0)
+        sky = np.full((480, 640), 200.0, np.float32)
+        sky[200:210, 300:320] = 40.0
+        self.assertAlmostEqual(ev.drone_contrast(sky, (300, 200, 319, 209)), 160.0)
+        self.assertGreaterEqual(ev.drone_contrast(sky, (-5, -5, 3, 3)), 0.0)  # at the corner: clipped, no error
+
+    def test_recall_is_binned_by_contrast_over_the_mid_ranges_only(self):
+        import eval as ev
+        hit = np.array([True, False, True, True, False])
+        ranges = np.array([10.0, 12.0, 15.0, 30.0, 5.0])  # the last two are out of 8-20 m
+        contrast = np.array([10.0, 20.0, 100.0, 5.0, 100.0])
+        bins = ev.recall_by_contrast(hit, ranges, contrast)
+        self.assertEqual([b[2] for b in bins], [1, 1, 0, 1])
+        self.assertEqual([b[3] for b in bins], [1.0, 0.0, None, 1.0])
+
+
 class FlightSummary(unittest.TestCase):
     @staticmethod
     def run_metrics(has_net, sep=None, entries=1, captured=False, ttc=None, false_frames=0):
