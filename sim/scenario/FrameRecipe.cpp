@@ -125,13 +125,14 @@ void MinedFrames::onCameraFrame(uint32_t sequence, const FrameRecipe& r) {
     if (m_recent.size() > 16) m_recent.pop_front();  // as VisionScore remembers them
 }
 
-void MinedFrames::onMined(uint32_t sequence, float x0_px, float y0_px, float x1_px, float y1_px) {
+void MinedFrames::onMined(Kind kind, uint32_t sequence, float x0_px, float y0_px, float x1_px, float y1_px) {
     const auto it = std::find_if(m_recent.begin(), m_recent.end(), [&](const auto& f) { return f.first == sequence; });
     if (it == m_recent.end()) return;
-    if (!m_frames.empty() && it->second.t_us < m_frames.back().t_us + kSpacing_us) return;
+    std::vector<FrameRecipe>& frames = m_frames[static_cast<size_t>(kind)];
+    if (!frames.empty() && it->second.t_us < frames.back().t_us + kSpacing_us) return;
     FrameRecipe r = it->second;
     r.view_x0_px = x0_px, r.view_y0_px = y0_px, r.view_x1_px = x1_px, r.view_y1_px = y1_px;
-    m_frames.push_back(r);
+    frames.push_back(r);
 }
 
 RenderFramesSummary renderFrames(const std::string& list_path, const std::string& out_dir) {
@@ -183,10 +184,11 @@ RenderFramesSummary renderFrames(const std::string& list_path, const std::string
             g.x_px = x0 - static_cast<float>(cut.x), g.y_px = y0 - static_cast<float>(cut.y);
             g.w_px = x1 - x0, g.h_px = y1 - y0;
             g.visible = g.visible && g.w_px > 0.0f && g.h_px > 0.0f;
-            const std::string label = render::yoloLine(g, crop_cam, render::yoloClass(g));
+            const int cls = render::yoloClass(g);
+            const std::string label = render::yoloLine(g, crop_cam, cls);
             if (label.empty()) continue;
             labels.push_back(label);
-            ++(render::yoloClass(g) == render::kYoloBirdClass ? sum.bird_boxes : sum.drone_boxes);
+            ++(cls == render::kYoloBirdClass ? sum.bird_boxes : sum.drone_boxes);
         }
         char name[32];
         std::snprintf(name, sizeof name, "%06u", static_cast<unsigned>(sum.images));

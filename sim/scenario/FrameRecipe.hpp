@@ -9,6 +9,7 @@
 // Used to mine the frames where the firmware's detector put a box on nothing or missed a drone
 // (DIR/false_alarms.txt and DIR/missed.txt of every --detector vision run) and to render them
 // as training data or to look at (kestrel-sim --render-frames LIST --out DIR).
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <string>
@@ -33,22 +34,23 @@ std::string formatRecipe(const FrameRecipe& r);
 // The inverse of formatRecipe; false with the reason when the line is not one.
 bool parseRecipe(const std::string& line, FrameRecipe& out, std::string& error);
 
-// The recipes of the frames of one kind (a box on nothing, a drone missed) in a run: remembers
-// the recent camera frames by sequence (a result names the frame it ran on, which is older
-// than the newest) and keeps at most one frame per kSpacing_us, since the frames of one false
-// alarm or one miss are near copies of each other.
+// The recipes of a run's frames with a box on nothing and of those with a drone missed:
+// remembers the recent camera frames by sequence (a result names the frame it ran on, which is
+// older than the newest) and keeps, of each kind, at most one frame per kSpacing_us, since the
+// frames of one false alarm or one miss are near copies of each other.
 class MinedFrames {
 public:
+    enum class Kind : uint8_t { kFalseAlarm, kMissed };
     static constexpr uint64_t kSpacing_us = 500000;
 
     void onCameraFrame(uint32_t sequence, const FrameRecipe& r);
-    // The result on frame `sequence` is one of the kind, the detector running on that region.
-    void onMined(uint32_t sequence, float x0_px, float y0_px, float x1_px, float y1_px);
-    const std::vector<FrameRecipe>& frames() const { return m_frames; }
+    // The result on frame `sequence` is of this kind, the detector running on that region.
+    void onMined(Kind kind, uint32_t sequence, float x0_px, float y0_px, float x1_px, float y1_px);
+    const std::vector<FrameRecipe>& frames(Kind kind) const { return m_frames[static_cast<size_t>(kind)]; }
 
 private:
     std::deque<std::pair<uint32_t, FrameRecipe>> m_recent;
-    std::vector<FrameRecipe> m_frames;
+    std::array<std::vector<FrameRecipe>, 2> m_frames;
 };
 
 struct RenderFramesSummary {

@@ -124,7 +124,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     std::unique_ptr<CameraFeed> feed;
     if (vision) feed = std::make_unique<CameraFeed>(cam.width_px, cam.height_px, seed);
     VisionScore vision_score(sc.oracle.max_range_m);
-    MinedFrames false_alarms, misses;  // vision: recipes of the frames with a box on nothing / a drone missed
+    MinedFrames mined;  // vision: recipes of the frames with a box on nothing or a drone missed
     OnboardDetections onboard;
     std::unique_ptr<VideoRecorder> video;
     if (!opt.out_dir.empty() && opt.video) {
@@ -175,8 +175,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
                 vision_score.onCameraFrame(camera_seq, last_truth);
                 FrameRecipe r;
                 r.scenario_file = opt.scenario_file, r.seed = seed, r.t_us = t_us, r.pose = pose, r.active = active;
-                false_alarms.onCameraFrame(camera_seq, r);
-                misses.onCameraFrame(camera_seq, r);
+                mined.onCameraFrame(camera_seq, r);
             } else {
                 oracle.onFrame(t_us, camera_seq, last_truth);
             }
@@ -216,8 +215,12 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
         if (firmware->takeOnboardDetections(onboard)) {
             const VisionScore::Verdict verdict = vision_score.onDetections(onboard);
             const auto& v = onboard.view;
-            if (verdict.false_alarm) false_alarms.onMined(onboard.frame_sequence, v.x0_px, v.y0_px, v.x1_px, v.y1_px);
-            if (verdict.missed) misses.onMined(onboard.frame_sequence, v.x0_px, v.y0_px, v.x1_px, v.y1_px);
+            if (verdict.false_alarm) {
+                mined.onMined(MinedFrames::Kind::kFalseAlarm, onboard.frame_sequence, v.x0_px, v.y0_px, v.x1_px, v.y1_px);
+            }
+            if (verdict.missed) {
+                mined.onMined(MinedFrames::Kind::kMissed, onboard.frame_sequence, v.x0_px, v.y0_px, v.x1_px, v.y1_px);
+            }
             if (!onboard.boxes.empty()) {
                 if (first_detection_t < 0) first_detection_t = t;
                 m.last_detection_s = t;
@@ -343,14 +346,14 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
         // A recipe names its scenario file, so only a run that knows one (kestrel-sim) writes them;
         // the list's fields are space separated.
         if (vision && !opt.scenario_file.empty() && opt.scenario_file.find_first_of(" \t\n") == std::string::npos) {
-            const auto write = [&](const MinedFrames& frames, const char* name, const char* what) {
+            const auto write = [&](MinedFrames::Kind kind, const char* name, const char* what) {
                 std::vector<std::string> lines = {std::string("# frames ") + what + ": kestrel-sim --render-frames renders them"};
-                for (const FrameRecipe& r : frames.frames()) lines.push_back(formatRecipe(r));
+                for (const FrameRecipe& r : mined.frames(kind)) lines.push_back(formatRecipe(r));
                 const std::string path = opt.out_dir + "/" + name;
                 if (writeLines(path, lines)) result.files.push_back(path);
             };
-            write(false_alarms, "false_alarms.txt", "with a box on nothing");
-            write(misses, "missed.txt", "with a drone in view and no box on it");
+            write(MinedFrames::Kind::kFalseAlarm, "false_alarms.txt", "with a box on nothing");
+            write(MinedFrames::Kind::kMissed, "missed.txt", "with a drone in view and no box on it");
         }
     }
     firmware.reset();  // prints the pool table when asked

@@ -180,6 +180,7 @@ TEST(FrameRecipe, ABadListNamesItsLine) {
 }
 
 TEST(FrameRecipe, MiningKeepsTheFrameTheResultRanOnAtMostTwiceASecond) {
+    constexpr MinedFrames::Kind kFa = MinedFrames::Kind::kFalseAlarm;
     MinedFrames f;
     for (uint32_t seq = 1; seq <= 40; ++seq) {
         FrameRecipe r;
@@ -187,20 +188,26 @@ TEST(FrameRecipe, MiningKeepsTheFrameTheResultRanOnAtMostTwiceASecond) {
         r.t_us = seq * 33333ull;
         f.onCameraFrame(seq, r);
     }
-    f.onMined(38, 10, 20, 330, 260);  // a result names a frame older than the newest
-    f.onMined(39, 0, 0, 640, 480);    // 33 ms later: the same false alarm
-    f.onMined(3, 0, 0, 640, 480);     // no longer remembered
-    CHECK_EQUAL(1u, f.frames().size());
-    CHECK_EQUAL(38u * 33333ull, f.frames()[0].t_us);
-    CHECK_TRUE(f.frames()[0].view_x0_px == 10.0f && f.frames()[0].view_y1_px == 260.0f);
+    f.onMined(kFa, 38, 10, 20, 330, 260);  // a result names a frame older than the newest
+    f.onMined(kFa, 39, 0, 0, 640, 480);    // 33 ms later: the same false alarm
+    f.onMined(kFa, 3, 0, 0, 640, 480);     // no longer remembered
+    CHECK_EQUAL(1u, f.frames(kFa).size());
+    CHECK_EQUAL(38u * 33333ull, f.frames(kFa)[0].t_us);
+    CHECK_TRUE(f.frames(kFa)[0].view_x0_px == 10.0f && f.frames(kFa)[0].view_y1_px == 260.0f);
     for (uint32_t seq = 41; seq <= 60; ++seq) {
         FrameRecipe r;
         r.t_us = seq * 33333ull;
         f.onCameraFrame(seq, r);
     }
-    f.onMined(53, 0, 0, 640, 480);  // 499,995 us after frame 38: still too soon
-    CHECK_EQUAL(1u, f.frames().size());
-    f.onMined(54, 0, 0, 640, 480);  // over 0.5 s after it
-    CHECK_EQUAL(2u, f.frames().size());
-    CHECK_EQUAL(54u * 33333ull, f.frames()[1].t_us);
+    f.onMined(kFa, 53, 0, 0, 640, 480);  // 499,995 us after frame 38: still too soon
+    CHECK_EQUAL(1u, f.frames(kFa).size());
+    f.onMined(kFa, 54, 0, 0, 640, 480);  // over 0.5 s after it
+    CHECK_EQUAL(2u, f.frames(kFa).size());
+    CHECK_EQUAL(54u * 33333ull, f.frames(kFa)[1].t_us);
+    // A miss keeps its own list and its own spacing: the frame of a false alarm can be one too.
+    f.onMined(MinedFrames::Kind::kMissed, 54, 0, 0, 640, 480);
+    f.onMined(MinedFrames::Kind::kMissed, 55, 0, 0, 640, 480);
+    CHECK_EQUAL(1u, f.frames(MinedFrames::Kind::kMissed).size());
+    CHECK_EQUAL(54u * 33333ull, f.frames(MinedFrames::Kind::kMissed)[0].t_us);
+    CHECK_EQUAL(2u, f.frames(kFa).size());
 }
