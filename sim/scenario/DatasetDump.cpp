@@ -143,8 +143,9 @@ DatasetSummary dumpDataset(const DatasetOptions& o) {
         std::vector<std::string> labels;
         uint32_t drones = 0;
         for (const auto& g : truth) {
-            const bool bird = g.kind == render::GroundTruth::Kind::kBird;
-            const std::string line = render::yoloLine(g, cam, render::yoloClass(g));
+            const int cls = render::yoloClass(g);
+            const bool bird = cls == render::kYoloBirdClass;
+            const std::string line = render::yoloLine(g, cam, cls);
             if (line.empty()) continue;
             labels.push_back(line);
             ++(bird ? sum.bird_boxes : drones);
