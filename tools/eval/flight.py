@@ -10,9 +10,9 @@ while no net is on board, so a run that releases its net has both), captures and
 time to capture (a net on board), the runs that entered Offboard more than once, and the
 median count of frames with a box on nothing. Standard library only.
 
-With --mine FILE it also joins every run's false_alarms.txt (the recipes of the frames where
-the detector put a box on nothing) into FILE, for `kestrel-sim --render-frames` to render as
-training data. Mine on seeds the tables are not flown on (--first-seed), so that a model
+With --mine FILE it also joins every run's false_alarms.txt and missed.txt (the recipes of the
+frames where the detector put a box on nothing, and of those where it found no box on a drone
+it looked at) into FILE, for `kestrel-sim --render-frames` to render as training data. Mine on seeds the tables are not flown on (--first-seed), so that a model
 trained on them is still scored on runs it has not seen.
 
     tools/eval/flight.py --model embedded --model build/model/kestrel-drone.kmodel \
@@ -31,6 +31,7 @@ import sys
 
 EMBEDDED = "embedded"  # the model compiled into kestrel-sim (models/kestrel-drone.kmodel)
 MIN_SAFE_SEPARATION_M = 3.0
+MINED_FILES = ("false_alarms.txt", "missed.txt")  # kestrel-sim's frame recipes of a vision run
 
 
 def fly(sim, scenario, model, seed, out):
@@ -40,7 +41,7 @@ def fly(sim, scenario, model, seed, out):
            "--seed", str(seed)]
     if model != EMBEDDED:
         cmd += ["--model", model]
-    for stale in ("metrics.json", "false_alarms.txt"):  # an earlier run's: not this one's result
+    for stale in ("metrics.json",) + MINED_FILES:  # an earlier run's: not this one's result
         if os.path.isfile(os.path.join(out, stale)):
             os.remove(os.path.join(out, stale))
     subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -73,12 +74,14 @@ def summarise(runs):
 
 
 def mined_lines(out):
-    """The recipe lines of one run's false_alarms.txt (none when the run wrote none)."""
-    path = os.path.join(out, "false_alarms.txt")
-    if not os.path.isfile(path):
-        return []
-    with open(path) as f:
-        return [line.rstrip("\n") for line in f if line.strip() and not line.startswith("#")]
+    """The recipe lines of one run's false_alarms.txt and missed.txt (none when it wrote none)."""
+    lines = []
+    for name in MINED_FILES:
+        path = os.path.join(out, name)
+        if os.path.isfile(path):
+            with open(path) as f:
+                lines += [line.rstrip("\n") for line in f if line.strip() and not line.startswith("#")]
+    return lines
 
 
 def fmt(v, digits=2):
@@ -116,7 +119,7 @@ def main(argv):
     ap.add_argument("--scenario", action="append", required=True)
     ap.add_argument("--seeds", type=int, default=20, help="how many seeds")
     ap.add_argument("--first-seed", type=int, default=1, help="the seeds flown: this one and the next")
-    ap.add_argument("--mine", help="join the runs' frames with a box on nothing into this recipe list")
+    ap.add_argument("--mine", help="join the runs' frames the detector got wrong into this recipe list")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--work", default="build/flight")
     ap.add_argument("--json", help="also write every summary here")
@@ -145,10 +148,11 @@ def main(argv):
     if a.mine:
         lines = [line for out in outs for line in mined_lines(out)]
         with open(a.mine, "w") as f:
-            f.write("# frames with a box on nothing (tools/eval/flight.py --mine): kestrel-sim --render-frames\n")
+            f.write("# frames with a box on nothing or a drone missed (tools/eval/flight.py --mine): "
+                    "kestrel-sim --render-frames\n")
             f.write("# models: %s; seeds %d-%d\n" % (", ".join(models), seeds[0], seeds[-1]))
             f.writelines(line + "\n" for line in lines)
-        print("flight: %d frames with a box on nothing in %s" % (len(lines), a.mine))
+        print("flight: %d frames the detector got wrong in %s" % (len(lines), a.mine))
     if a.json:
         with open(a.json, "w") as f:
             json.dump([dict(model=m, scenario=sc, **s) for (m, sc), s in results.items()], f, indent=1)

@@ -196,7 +196,7 @@ class FlightSummary(unittest.TestCase):
         self.assertEqual(s["seeds_under_3m"], [2])
         self.assertIn("| 2.00 / 5.40 | 1 (2) | 0 / 3 |", flight.table({("embedded", "net_release"): s})[2])
 
-    def test_mining_keeps_every_recipe_line_and_no_comment_and_a_run_without_a_list_gives_none(self):
+    def test_mining_keeps_every_recipe_line_of_both_lists_and_no_comment_and_a_run_without_a_list_gives_none(self):
         import flight
         with tempfile.TemporaryDirectory() as d:
             with open(os.path.join(d, "false_alarms.txt"), "w") as f:
@@ -204,6 +204,9 @@ class FlightSummary(unittest.TestCase):
                         "sim/scenarios/a.yaml 1 1370000 0 0\n")
             self.assertEqual(flight.mined_lines(d), ["sim/scenarios/a.yaml 1 870000 0 0",
                                                      "sim/scenarios/a.yaml 1 1370000 0 0"])
+            with open(os.path.join(d, "missed.txt"), "w") as f:
+                f.write("# frames with a drone and no box on it\nsim/scenarios/a.yaml 1 2070000 0 0\n")
+            self.assertEqual(flight.mined_lines(d)[2:], ["sim/scenarios/a.yaml 1 2070000 0 0"])
             self.assertEqual(flight.mined_lines(os.path.join(d, "no-such-run")), [])
 
 
