@@ -8,10 +8,16 @@ MODEL_STEPS ?= 4000
 MODEL_OUT ?= build/model
 MODEL_NAME := kestrel-drone
 REAL_DATA ?= ../shared/datasets/drone-real-a
-# A recipe list of frames where flown runs' detector put a box on nothing (tools/eval/flight.py
-# --mine), rendered into MINED_DATA and trained on with the synthetic frames; empty: none.
+# A recipe list of frames where flown runs' detector put a box on nothing or missed a drone
+# (tools/eval/flight.py --mine), rendered into MINED_DATA and trained on with the synthetic
+# frames; empty: none.
 MODEL_MINED ?=
 MINED_DATA ?= build/data/mined
+# A final.pt to fine-tune instead of training from scratch (fresh optimiser and schedule; its
+# anchors stay); drone-real-a's share of each batch; the peak learning rate.
+MODEL_INIT ?=
+MODEL_REAL_FRACTION ?= 0.25
+MODEL_LR ?= 3e-3
 EVAL_MODEL ?= models/$(MODEL_NAME).kmodel
 EVAL_OUT ?= build/eval
 EVAL_SWEEP ?= build/data/sweep
@@ -38,7 +44,8 @@ $(MINED_DATA)/train.txt: $(MODEL_MINED)
 # ONNX twin and the manifest into $(MODEL_OUT); make model-install copies them into models/.
 model: deps $(MODEL_DATA)/test.txt $(if $(MODEL_MINED),$(MINED_DATA)/train.txt)
 	$(TRAIN_ENV) /usr/bin/python3 tools/train/train.py --synthetic $(MODEL_DATA) --real $(REAL_DATA) \
-	  $(if $(MODEL_MINED),--mined $(MINED_DATA)) \
+	  $(if $(MODEL_MINED),--mined $(MINED_DATA)) $(if $(MODEL_INIT),--init $(MODEL_INIT)) \
+	  --real-fraction $(MODEL_REAL_FRACTION) --lr $(MODEL_LR) \
 	  --out $(MODEL_OUT) --steps $(MODEL_STEPS) --seed $(MODEL_SEED) --resume
 
 model-install:

@@ -5,13 +5,17 @@ drone-real-a; checkpoints as it goes (resume with --resume); at the end calibrat
 and exports the engine's int8 blob, the ONNX twin and the manifest (export.py).
 
   train.py --synthetic DIR [--real DIR] [--mined DIR] --out DIR [--steps N] [--batch B] [--seed S] [--resume]
+           [--init FINAL.pt] [--real-fraction F] [--lr LR]
 
---mined DIR: frames rendered from flown runs' false alarms (`kestrel-sim --render-frames`, a
+--mined DIR: frames rendered from flown runs' mistakes (`kestrel-sim --render-frames`, a
 train.txt list), trained on as more synthetic frames: they join the synthetic share of each batch.
+--init FINAL.pt: fine-tunes a trained model (its weights and anchors) with a fresh optimiser and
+schedule, instead of training from scratch; --real-fraction: drone-real-a's share of each batch.
 
 Reproducible from the seed on the same machine and thread count (CPU kernels are
 deterministic here; data order, augmentation and initialisation all come from the seed)."""
 import argparse
+import hashlib
 import json
 import math
 import os
@@ -86,14 +90,23 @@ def evaluate_split(model, cached, anchors_t, limit=None):
     return {"map50": metrics.average_precision(preds, gts, 0.5), "map50_95": metrics.map_coco(preds, gts)}
 
 
+def load_init(path):
+    """A final.pt's weights, anchor shapes and head layout, with the file's sha256 and summary."""
+    ck = torch.load(path)
+    with open(path, "rb") as f:
+        digest = hashlib.sha256(f.read()).hexdigest()
+    return dict(model=ck["model"], shapes=ck["shapes"], fine_head=ck["fine_head"], sha256=digest,
+                summary=ck.get("summary"))
+
+
 def pick_source(syn_train, mined, i):
     """The synthetic share's index i: the dump's frames first, then the mined ones."""
     return (syn_train, i) if i < len(syn_train) else (mined, i - len(syn_train))
 
 
-def batches(rng, syn_n, real_n, batch):
+def batches(rng, syn_n, real_n, batch, real_fraction=data.REAL_FRACTION):
     """Endless (source, index) lists: a shuffled pass over each source, real ones mixed in."""
-    n_real = int(round(batch * data.REAL_FRACTION)) if real_n else 0
+    n_real = int(round(batch * real_fraction)) if real_n else 0
     syn_order, real_order = [], []
     while True:
         if len(syn_order) < batch:
@@ -128,20 +141,29 @@ def main(argv):
     p.add_argument("--resume", action="store_true")
     p.add_argument("--no-export", action="store_true")
     p.add_argument("--fine-head", type=int, default=1, help="1: a head on the stride-4 map too")
+    p.add_argument("--init", default="", help="a final.pt to fine-tune instead of starting from scratch")
+    p.add_argument("--real-fraction", type=float, default=data.REAL_FRACTION)
     a = p.parse_args(argv)
+    if not 0.0 <= a.real_fraction < 1.0:
+        p.error("--real-fraction must lie in [0, 1)")
     a.cache = a.cache or os.path.join(a.out, "cache")
     os.makedirs(a.out, exist_ok=True)
     torch.set_num_threads(a.threads)
     seed_all(a.seed)
 
     syn, real, mined = load_sources(a, tqdm)
-    model = netmod.Detector(fine_head=bool(a.fine_head))
-    sizes = box_sizes_px(syn["train"])
-    if real is not None:
-        sizes = np.concatenate([sizes, box_sizes_px(real["train"])])
-    if mined is not None:
-        sizes = np.concatenate([sizes, box_sizes_px(mined)])
-    shapes = anc.fit_shapes(sizes, seed=a.seed, maps=len(model.box_heads))
+    init = load_init(a.init) if a.init else None
+    model = netmod.Detector(fine_head=bool(init["fine_head"] if init else a.fine_head))
+    if init:  # its head was trained on its anchors: they stay
+        shapes = init["shapes"]
+        model.load_state_dict(init["model"])
+    else:
+        sizes = box_sizes_px(syn["train"])
+        if real is not None:
+            sizes = np.concatenate([sizes, box_sizes_px(real["train"])])
+        if mined is not None:
+            sizes = np.concatenate([sizes, box_sizes_px(mined)])
+        shapes = anc.fit_shapes(sizes, seed=a.seed, maps=len(model.box_heads))
     anchors_np = anc.build(model, shapes)
     anchors_t = torch.from_numpy(anchors_np)
     anchor_corners = anc.corners(anchors_t)
@@ -161,7 +183,7 @@ def main(argv):
     # A resumed run draws its batches from the saved generator state: deterministic, though not
     # the very batches the uninterrupted run would have drawn after that step.
     syn_n = len(syn["train"]) + (len(mined) if mined is not None else 0)
-    gen = batches(rng, syn_n, len(real["train"]) if real else 0, a.batch)
+    gen = batches(rng, syn_n, len(real["train"]) if real else 0, a.batch, a.real_fraction)
     bar = tqdm(total=a.steps, initial=step, desc="train", unit="step", dynamic_ncols=True)
     t0 = time.time()
     while step < a.steps:
@@ -195,6 +217,7 @@ def main(argv):
     if real is not None:
         val["real"] = evaluate_split(model, real["valid"], anchors_t)
     summary = dict(steps=a.steps, batch=a.batch, seed=a.seed, fine_head=model.fine_head,
+                   lr=a.lr, real_fraction=a.real_fraction if real else 0.0,
                    train_seconds=round(elapsed, 1),
                    anchor_shapes_px=shapes, val_float=val,
                    data={"synthetic_train_sha256": syn["train"].digest(),
@@ -202,6 +225,8 @@ def main(argv):
                          "synthetic_images": len(syn["train"]), "real_images": len(real["train"]) if real else 0})
     if mined is not None:  # absent otherwise, so a model without them has the manifest it had
         summary["data"].update(mined_train_sha256=mined.digest(), mined_images=len(mined))
+    if init:  # what it was fine-tuned from, and how that one was made
+        summary["init"] = dict(sha256=init["sha256"], summary=init["summary"])
     torch.save(dict(model=model.state_dict(), shapes=shapes, anchors=anchors_np, summary=summary,
                     fine_head=model.fine_head),
                os.path.join(a.out, "final.pt"))

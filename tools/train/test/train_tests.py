@@ -219,6 +219,42 @@ class MinedFrames(unittest.TestCase):
         self.assertEqual(train.pick_source(dump, mined, 7), (mined, 2))
 
 
+class Batches(unittest.TestCase):
+    def test_the_real_share_of_each_batch_follows_the_fraction_asked_for(self):
+        import train
+        for fraction, n_real in ((0.25, 4), (0.5, 8), (0.0, 0)):
+            gen = train.batches(np.random.default_rng(1), 100, 40, 16, fraction)
+            for _ in range(12):  # past a whole pass over the real frames
+                pick = next(gen)
+                self.assertEqual(len(pick), 16)
+                self.assertEqual(sum(s == "real" for s, _ in pick), n_real)
+        no_real = next(train.batches(np.random.default_rng(1), 100, 0, 16, 0.5))
+        self.assertTrue(all(s == "syn" for s, _ in no_real))
+
+
+class FineTune(unittest.TestCase):
+    def test_init_gives_back_the_weights_anchors_and_head_it_was_saved_with_and_its_hash(self):
+        import hashlib
+        import torch
+        import net
+        import train
+        torch.manual_seed(3)
+        model = net.Detector(fine_head=False)
+        shapes = [[[3.0, 2.0]]] * len(model.box_heads)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "final.pt")
+            torch.save(dict(model=model.state_dict(), shapes=shapes, fine_head=False,
+                            summary={"steps": 7}), path)
+            init = train.load_init(path)
+            with open(path, "rb") as f:
+                self.assertEqual(init["sha256"], hashlib.sha256(f.read()).hexdigest())
+        self.assertEqual((init["shapes"], init["fine_head"], init["summary"]), (shapes, False, {"steps": 7}))
+        again = net.Detector(fine_head=init["fine_head"])
+        again.load_state_dict(init["model"])
+        for k, v in model.state_dict().items():
+            self.assertTrue(torch.equal(v, again.state_dict()[k]), k)
+
+
 class Network(unittest.TestCase):
     def test_every_convolution_pads_the_tensorflow_same_way(self):
         """The float net must see the pixels the int8 engine sees; the stride-1 layers pad inside
