@@ -12,14 +12,15 @@ median count of frames with a box on nothing. Standard library only.
 
 With --mine FILE it also joins every run's false_alarms.txt and missed.txt (the recipes of the
 frames where the detector put a box on nothing, and of those where it found no box on a drone
-it looked at) into FILE, for `kestrel-sim --render-frames` to render as training data. Mine on seeds the tables are not flown on (--first-seed), so that a model
-trained on them is still scored on runs it has not seen.
+it looked at) into FILE, for `kestrel-sim --render-frames` to render as training data. Mine on
+seeds the tables are not flown on (--first-seed), so that a model trained on them is still
+scored on runs it has not seen.
 
     tools/eval/flight.py --model embedded --model build/model/kestrel-drone.kmodel \
         --scenario sim/scenarios/headon_12mps.yaml --scenario sim/scenarios/track_slow.yaml \
         --seeds 20 --jobs 2
     tools/eval/flight.py --scenario sim/scenarios/overtaking.yaml --first-seed 101 --seeds 10 \
-        --mine build/data/false_alarms.txt
+        --mine build/data/mined.txt
 """
 import argparse
 import concurrent.futures
@@ -116,7 +117,8 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sim", default="build/host/kestrel-sim")
     ap.add_argument("--model", action="append", help="a .kmodel, or 'embedded' (default)")
-    ap.add_argument("--scenario", action="append", required=True)
+    ap.add_argument("--scenario", action="extend", nargs="+", required=True,
+                    help="scenario files; repeat it or name several at once")
     ap.add_argument("--seeds", type=int, default=20, help="how many seeds")
     ap.add_argument("--first-seed", type=int, default=1, help="the seeds flown: this one and the next")
     ap.add_argument("--mine", help="join the runs' frames the detector got wrong into this recipe list")

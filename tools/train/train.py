@@ -129,7 +129,7 @@ def main(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--synthetic", required=True)
     p.add_argument("--real", default="")
-    p.add_argument("--mined", default="", help="frames rendered from flown false alarms (train only)")
+    p.add_argument("--mined", default="", help="frames rendered from what flown runs got wrong (train only)")
     p.add_argument("--out", required=True)
     p.add_argument("--cache", default="")
     p.add_argument("--steps", type=int, default=4000)

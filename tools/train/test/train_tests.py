@@ -210,6 +210,16 @@ class FlightSummary(unittest.TestCase):
             self.assertEqual(flight.mined_lines(os.path.join(d, "no-such-run")), [])
 
 
+    def test_one_scenario_flag_takes_several_files_and_each_is_checked(self):
+        import flight
+        with tempfile.TemporaryDirectory() as d:
+            first = os.path.join(d, "a.yaml")
+            open(first, "w").close()
+            missing = os.path.join(d, "b.yaml")
+            with self.assertRaises(SystemExit) as e:
+                flight.main(["--sim", sys.executable, "--scenario", first, missing])
+            self.assertEqual(str(e.exception), "flight: no such file: %s" % missing)
+
 class MinedFrames(unittest.TestCase):
     def test_the_synthetic_share_runs_over_the_dump_then_the_mined_frames(self):
         import train
