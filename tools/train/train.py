@@ -63,19 +63,6 @@ def box_sizes_px(cached):
     return np.stack([b[:, 2] * netmod.INPUT_W, b[:, 3] * netmod.INPUT_H], 1)
 
 
-def fit_anchor_shapes(syn_train, real_train, mined, seed, maps):
-    """Anchor shapes fitted to the boxes of the dump and of the real set, never of mined frames.
-
-    Mined frames are picked for being wrong, not drawn from what the camera sees: their missed
-    drones are mostly seen edge-on (median aspect 3.4 against the dump's 2.0), and when they
-    shaped the anchors the first map traded its 6.7 x 2.6 px anchor for a 19.9 x 1.3 px one."""
-    del mined  # trained on, with the anchors the sampled data gives
-    sizes = box_sizes_px(syn_train)
-    if real_train is not None:
-        sizes = np.concatenate([sizes, box_sizes_px(real_train)])
-    return anc.fit_shapes(sizes, seed=seed, maps=maps)
-
-
 def predict(model, pixels, anchors_t, threshold=0.05, batch=32):
     """Float detections per image: (boxes (n, 4) normalised, scores (n,))."""
     model.eval()
@@ -171,8 +158,12 @@ def main(argv):
         shapes = init["shapes"]
         model.load_state_dict(init["model"])
     else:
-        shapes = fit_anchor_shapes(syn["train"], real["train"] if real else None, mined, a.seed,
-                                   len(model.box_heads))
+        sizes = box_sizes_px(syn["train"])
+        if real is not None:
+            sizes = np.concatenate([sizes, box_sizes_px(real["train"])])
+        if mined is not None:
+            sizes = np.concatenate([sizes, box_sizes_px(mined)])
+        shapes = anc.fit_shapes(sizes, seed=a.seed, maps=len(model.box_heads))
     anchors_np = anc.build(model, shapes)
     anchors_t = torch.from_numpy(anchors_np)
     anchor_corners = anc.corners(anchors_t)

@@ -229,20 +229,6 @@ class MinedFrames(unittest.TestCase):
         self.assertEqual(train.pick_source(dump, mined, 7), (mined, 2))
 
 
-    def test_mined_boxes_train_but_do_not_shape_the_anchors(self):
-        import types
-        import train
-        rng = np.random.default_rng(2)
-        def cached(n, w_px, h_px):
-            wh = np.stack([rng.uniform(*w_px, n) / 320, rng.uniform(*h_px, n) / 240], 1)
-            return types.SimpleNamespace(boxes=[np.concatenate([np.full((1, 2), 0.5), r[None]], 1)
-                                                for r in wh.astype(np.float32)])
-        syn, real = cached(400, (2, 12), (2, 8)), cached(60, (3, 10), (3, 8))
-        slivers = cached(300, (18, 22), (1.0, 1.5))
-        without = train.fit_anchor_shapes(syn, real, None, 1, 6)
-        self.assertEqual(train.fit_anchor_shapes(syn, real, slivers, 1, 6), without)
-        self.assertNotEqual(train.fit_anchor_shapes(slivers, real, None, 1, 6), without)
-
 class Batches(unittest.TestCase):
     def test_the_real_share_of_each_batch_follows_the_fraction_asked_for(self):
         import train
