@@ -57,7 +57,10 @@ class Cached:
         self.boxes = [o[o[:, 4] == DRONE, :4] for o in every]    # drones: what is scored
         # The same names can hold other pictures (a mined list rendered again into the same
         # folder), so each file's size and time of writing are part of the key too.
-        stamp = ["%s %d %d" % (p, os.stat(p).st_size, os.stat(p).st_mtime_ns) for p in images]
+        stamp = []
+        for p in images:
+            st = os.stat(p)  # once per file: the 20,000-frame dump is stat'ed on every start
+            stamp.append("%s %d %d" % (p, st.st_size, st.st_mtime_ns))
         key = hashlib.sha256("\n".join(stamp).encode()).hexdigest()[:16]
         os.makedirs(cache_dir, exist_ok=True)
         path = os.path.join(cache_dir, f"{tag}-{key}-{INPUT_H}x{INPUT_W}.u8")

@@ -16,6 +16,7 @@ Reproducible from the seed on the same machine and thread count (CPU kernels are
 deterministic here; data order, augmentation and initialisation all come from the seed)."""
 import argparse
 import hashlib
+import io
 import json
 import math
 import os
@@ -92,9 +93,10 @@ def evaluate_split(model, cached, anchors_t, limit=None):
 
 def load_init(path):
     """A final.pt's weights, anchor shapes and head layout, with the file's sha256 and summary."""
-    ck = torch.load(path)
     with open(path, "rb") as f:
-        digest = hashlib.sha256(f.read()).hexdigest()
+        raw = f.read()  # read once: hashed, then loaded from the same bytes
+    ck = torch.load(io.BytesIO(raw))
+    digest = hashlib.sha256(raw).hexdigest()
     return dict(model=ck["model"], shapes=ck["shapes"], fine_head=ck["fine_head"], sha256=digest,
                 summary=ck.get("summary"))
 

@@ -209,7 +209,6 @@ class FlightSummary(unittest.TestCase):
             self.assertEqual(flight.mined_lines(d)[2:], ["sim/scenarios/a.yaml 1 2070000 0 0"])
             self.assertEqual(flight.mined_lines(os.path.join(d, "no-such-run")), [])
 
-
     def test_one_scenario_flag_takes_several_files_and_each_is_checked(self):
         import flight
         with tempfile.TemporaryDirectory() as d:
@@ -219,6 +218,7 @@ class FlightSummary(unittest.TestCase):
             with self.assertRaises(SystemExit) as e:
                 flight.main(["--sim", sys.executable, "--scenario", first, missing])
             self.assertEqual(str(e.exception), "flight: no such file: %s" % missing)
+
 
 class MinedFrames(unittest.TestCase):
     def test_the_synthetic_share_runs_over_the_dump_then_the_mined_frames(self):
