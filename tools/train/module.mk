@@ -18,6 +18,7 @@ MINED_DATA ?= build/data/mined
 MODEL_INIT ?=
 MODEL_REAL_FRACTION ?= 0.25
 MODEL_LR ?= 3e-3
+MODEL_FINE_BLOCKS ?= 2
 EVAL_MODEL ?= models/$(MODEL_NAME).kmodel
 EVAL_OUT ?= build/eval
 EVAL_SWEEP ?= build/data/sweep
@@ -45,7 +46,7 @@ $(MINED_DATA)/train.txt: $(MODEL_MINED)
 model: deps $(MODEL_DATA)/test.txt $(if $(MODEL_MINED),$(MINED_DATA)/train.txt)
 	$(TRAIN_ENV) /usr/bin/python3 tools/train/train.py --synthetic $(MODEL_DATA) --real $(REAL_DATA) \
 	  $(if $(MODEL_MINED),--mined $(MINED_DATA)) $(if $(MODEL_INIT),--init $(MODEL_INIT)) \
-	  --real-fraction $(MODEL_REAL_FRACTION) --lr $(MODEL_LR) \
+	  --real-fraction $(MODEL_REAL_FRACTION) --lr $(MODEL_LR) --fine-blocks $(MODEL_FINE_BLOCKS) \
 	  --out $(MODEL_OUT) --steps $(MODEL_STEPS) --seed $(MODEL_SEED) --resume
 
 model-install:

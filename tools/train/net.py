@@ -129,17 +129,22 @@ class Detector(nn.Module):
     stride-4 map too when fine_head (60x80; six maps), else on stride 8 (30x40, 15x20, 8x10,
     4x5, 2x3)."""
 
-    # (expansion, out channels, repeats, stride)
+    # (expansion, out channels, repeats, stride); the second stage is the stride-4 one, and its
+    # repeats are fine_blocks: the depth (and context) the stride-4 head's features get.
     STAGES = [(1, 8, 1, 1), (4, 16, 2, 2), (4, 24, 3, 2), (4, 48, 3, 2), (4, 64, 2, 2)]
+    FINE_BLOCKS = 2
 
-    def __init__(self, classes=len(CLASSES), fine_head=False):
+    def __init__(self, classes=len(CLASSES), fine_head=False, fine_blocks=FINE_BLOCKS):
         super().__init__()
         self.num_classes = classes
         self.fine_head = fine_head
+        self.fine_blocks = fine_blocks
+        stages = list(self.STAGES)
+        stages[1] = stages[1][:2] + (fine_blocks,) + stages[1][3:]
         self.tap_rows = (60, 30, 15) if fine_head else (30, 15)
         self.stem = Conv(3, 16, 3, 2)
         blocks, cin = [], 16
-        for t, c, n, s in self.STAGES:
+        for t, c, n, s in stages:
             for i in range(n):
                 blocks.append(InvertedResidual(cin, c, t, s if i == 0 else 1))
                 cin = c

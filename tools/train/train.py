@@ -97,7 +97,8 @@ def load_init(path):
         raw = f.read()  # read once: hashed, then loaded from the same bytes
     ck = torch.load(io.BytesIO(raw))
     digest = hashlib.sha256(raw).hexdigest()
-    return dict(model=ck["model"], shapes=ck["shapes"], fine_head=ck["fine_head"], sha256=digest,
+    return dict(model=ck["model"], shapes=ck["shapes"], fine_head=ck["fine_head"],
+                fine_blocks=ck.get("fine_blocks", netmod.Detector.FINE_BLOCKS), sha256=digest,
                 summary=ck.get("summary"))
 
 
@@ -143,6 +144,8 @@ def main(argv):
     p.add_argument("--resume", action="store_true")
     p.add_argument("--no-export", action="store_true")
     p.add_argument("--fine-head", type=int, default=1, help="1: a head on the stride-4 map too")
+    p.add_argument("--fine-blocks", type=int, default=netmod.Detector.FINE_BLOCKS,
+                   help="inverted-residual blocks at stride 4, ahead of the stride-4 head")
     p.add_argument("--init", default="", help="a final.pt to fine-tune instead of starting from scratch")
     p.add_argument("--real-fraction", type=float, default=data.REAL_FRACTION)
     a = p.parse_args(argv)
@@ -155,7 +158,10 @@ def main(argv):
 
     syn, real, mined = load_sources(a, tqdm)
     init = load_init(a.init) if a.init else None
-    model = netmod.Detector(fine_head=bool(init["fine_head"] if init else a.fine_head))
+    if a.fine_blocks < 1:
+        p.error("--fine-blocks must be at least 1")
+    model = netmod.Detector(fine_head=bool(init["fine_head"] if init else a.fine_head),
+                            fine_blocks=init["fine_blocks"] if init else a.fine_blocks)
     if init:  # its head was trained on its anchors: they stay
         shapes = init["shapes"]
         model.load_state_dict(init["model"])
@@ -211,7 +217,8 @@ def main(argv):
         if step % a.checkpoint_every == 0 or step == a.steps:
             torch.save(dict(model=model.state_dict(), opt=opt.state_dict(), step=step, history=history,
                             rng=rng.bit_generator.state, torch_rng=torch.get_rng_state(),
-                            shapes=shapes, seed=a.seed, fine_head=model.fine_head), ckpt_path + ".tmp")
+                            shapes=shapes, seed=a.seed, fine_head=model.fine_head,
+                            fine_blocks=model.fine_blocks), ckpt_path + ".tmp")
             os.replace(ckpt_path + ".tmp", ckpt_path)
     bar.close()
     elapsed = time.time() - t0
@@ -219,6 +226,7 @@ def main(argv):
     if real is not None:
         val["real"] = evaluate_split(model, real["valid"], anchors_t)
     summary = dict(steps=a.steps, batch=a.batch, seed=a.seed, fine_head=model.fine_head,
+                   fine_blocks=model.fine_blocks,
                    lr=a.lr, real_fraction=a.real_fraction if real else 0.0,
                    train_seconds=round(elapsed, 1),
                    anchor_shapes_px=shapes, val_float=val,
@@ -230,7 +238,7 @@ def main(argv):
     if init:  # what it was fine-tuned from, and how that one was made
         summary["init"] = dict(sha256=init["sha256"], summary=init["summary"])
     torch.save(dict(model=model.state_dict(), shapes=shapes, anchors=anchors_np, summary=summary,
-                    fine_head=model.fine_head),
+                    fine_head=model.fine_head, fine_blocks=model.fine_blocks),
                os.path.join(a.out, "final.pt"))
     with open(os.path.join(a.out, "train_summary.json"), "w") as f:
         json.dump(summary, f, indent=2)

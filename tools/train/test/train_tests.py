@@ -249,23 +249,48 @@ class FineTune(unittest.TestCase):
         import net
         import train
         torch.manual_seed(3)
-        model = net.Detector(fine_head=False)
+        model = net.Detector(fine_head=False, fine_blocks=3)
         shapes = [[[3.0, 2.0]]] * len(model.box_heads)
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "final.pt")
-            torch.save(dict(model=model.state_dict(), shapes=shapes, fine_head=False,
+            torch.save(dict(model=model.state_dict(), shapes=shapes, fine_head=False, fine_blocks=3,
                             summary={"steps": 7}), path)
             init = train.load_init(path)
             with open(path, "rb") as f:
                 self.assertEqual(init["sha256"], hashlib.sha256(f.read()).hexdigest())
-        self.assertEqual((init["shapes"], init["fine_head"], init["summary"]), (shapes, False, {"steps": 7}))
-        again = net.Detector(fine_head=init["fine_head"])
+            # a model saved before the stride-4 depth was recorded has the depth it had then
+            torch.save(dict(model={}, shapes=shapes, fine_head=True), path)
+            self.assertEqual(train.load_init(path)["fine_blocks"], 2)
+        self.assertEqual((init["shapes"], init["fine_head"], init["fine_blocks"], init["summary"]),
+                         (shapes, False, 3, {"steps": 7}))
+        again = net.Detector(fine_head=init["fine_head"], fine_blocks=init["fine_blocks"])
         again.load_state_dict(init["model"])
         for k, v in model.state_dict().items():
             self.assertTrue(torch.equal(v, again.state_dict()[k]), k)
 
 
 class Network(unittest.TestCase):
+    def test_fine_blocks_deepen_the_stride_4_stage_and_nothing_else(self):
+        import torch
+        import net
+
+        def blocks_at(model, rows):
+            shapes = []
+            x = model.stem((torch.zeros(1, 3, net.INPUT_H, net.INPUT_W), None))
+            for b in model.blocks:
+                x = b(x)
+                shapes.append(x[0].shape[-2])
+            return shapes.count(rows)
+
+        base, deep = net.Detector(fine_head=True), net.Detector(fine_head=True, fine_blocks=4)
+        self.assertEqual((blocks_at(base, 60), blocks_at(deep, 60)), (2, 4))
+        for rows in (120, 30, 15, 8):
+            self.assertEqual(blocks_at(base, rows), blocks_at(deep, rows), rows)
+        with torch.no_grad():
+            nb, _ = base.eval()(torch.zeros(1, 3, net.INPUT_H, net.INPUT_W))
+            nd, _ = deep.eval()(torch.zeros(1, 3, net.INPUT_H, net.INPUT_W))
+        self.assertEqual(nb.shape, nd.shape)  # the same maps, so the same anchors
+
     def test_every_convolution_pads_the_tensorflow_same_way(self):
         """The float net must see the pixels the int8 engine sees; the stride-1 layers pad inside
         the convolution (for speed), which must equal the explicit SAME pad of the others."""
