@@ -38,6 +38,18 @@ world::CameraPose randomCameraPose(std::mt19937& rng) {
     return world::cameraPoseFromVehicle(p, q, d.uniform(-10, 15) * kDeg, w_radps);
 }
 
+Eigen::Vector3f encounterLook(std::mt19937& rng, float range_m, world::CameraPose& pose) {
+    world::Draws d(rng);
+    const float yaw_deg = d.uniform(-180, 180);
+    const Eigen::Vector3f p_ned(d.uniform(-200, 200), d.uniform(-200, 200), -d.uniform(10, 40));
+    const Eigen::Quaternionf q = d.attitudeDeg(-6, 6, -8, 2, yaw_deg, yaw_deg);  // cruise: nose down a little
+    pose = world::cameraPoseFromVehicle(p_ned, q, 0.0f, d.centred(Eigen::Vector3f(0.1f, 0.1f, 0.1f)));
+    const float bearing = (yaw_deg + d.uniform(-25, 25)) * kDeg;
+    const float elevation = d.uniform(-5, 5) * kDeg;
+    return p_ned + range_m * Eigen::Vector3f(std::cos(bearing) * std::cos(elevation),
+                                             std::sin(bearing) * std::cos(elevation), -std::sin(elevation));
+}
+
 namespace {
 
 // One random scene: the camera's pose and what is in front of it.

@@ -44,4 +44,11 @@ DatasetSummary dumpDataset(const DatasetOptions& options);
 // pitch within 12 deg, any heading, mount pitch -10..15 deg, the mount offset within +-0.6 m.
 world::CameraPose randomCameraPose(std::mt19937& rng);
 
+// The encounter look (kestrel-range-sweep --look encounter): where a collision course first
+// shows the drone, which randomCameraPose rarely draws. The camera level (mount pitch 0) on a
+// vehicle in cruise 10-40 m up anywhere over the field (roll within 6 deg, pitch -8..2 deg, any
+// heading); returns the point range_m from the camera within 25 deg of the heading and 5 deg of
+// the camera's height.
+Eigen::Vector3f encounterLook(std::mt19937& rng, float range_m, world::CameraPose& pose);
+
 }  // namespace sim::scenario

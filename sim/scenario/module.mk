@@ -16,7 +16,7 @@ ifeq ($(TARGET),host)
 TEST_SUITES += sim_scenario_tests
 sim_scenario_tests_SIM := 1
 sim_scenario_tests_SRCS := test/SimTestMain.cpp sim/scenario/test/ScenarioTest.cpp sim/scenario/test/FoldersTest.cpp \
-  sim/scenario/test/FrameRecipeTest.cpp
+  sim/scenario/test/FrameRecipeTest.cpp sim/scenario/test/EncounterLookTest.cpp
 endif
 
 # --detector vision: rendered frames through the sim camera into the App's own detector.

@@ -23,9 +23,13 @@ namespace {
 
 const char* kUsage =
     "usage: kestrel-range-sweep --out DIR [--count N] [--min-m 1] [--max-m 40] [--seed S]\n"
+    "                           [--look any|encounter]\n"
     "Renders N frames (640x480, Pi Camera V2), each with one medium (0.35 m) quadcopter fully in\n"
-    "view at a range stepped evenly from --min-m to --max-m, any attitude, the dataset's random\n"
-    "camera poses and looks. Writes DIR/images/NNNNNN.jpg, DIR/labels/NNNNNN.txt (YOLO) and\n"
+    "view at a range stepped evenly from --min-m to --max-m. --look any (default): any attitude,\n"
+    "grey, the dataset's random camera poses and looks. --look encounter: as a flown encounter\n"
+    "first sees it: the camera level on a vehicle in cruise 10-40 m up, the drone within 5 deg of\n"
+    "the camera's height and 25 deg of its heading, near level, in the scenarios' dark grey.\n"
+    "Writes DIR/images/NNNNNN.jpg, DIR/labels/NNNNNN.txt (YOLO) and\n"
     "DIR/sweep.csv (file,range_m,x0_px,y0_px,x1_px,y1_px).\n";
 
 struct Options {
@@ -33,6 +37,7 @@ struct Options {
     int count = 1600;
     float min_m = 1.0f, max_m = 40.0f;
     unsigned seed = 7;
+    bool encounter = false;
 };
 
 bool parse(int argc, char** argv, Options& o) {
@@ -44,27 +49,39 @@ bool parse(int argc, char** argv, Options& o) {
         else if (a == "--min-m") o.min_m = std::strtof(v, nullptr);
         else if (a == "--max-m") o.max_m = std::strtof(v, nullptr);
         else if (a == "--seed") o.seed = static_cast<unsigned>(std::strtoul(v, nullptr, 10));
+        else if (a == "--look" && (std::strcmp(v, "any") == 0 || std::strcmp(v, "encounter") == 0))
+            o.encounter = std::strcmp(v, "encounter") == 0;
         else return false;
     }
     return !o.out.empty() && o.count > 0 && o.min_m > 0.3f && o.max_m > o.min_m && argc % 2 == 1;
 }
 
-// One try at a frame: false when the drone came out clipped or hidden.
-bool renderOne(std::mt19937& rng, sim::render::Renderer& r, float range_m, cv::Mat& bgr,
-               sim::render::GroundTruth& truth) {
-    sim::world::Draws d(rng);
-    const auto& cam = r.camera();
-    const sim::world::CameraPose pose = sim::scenario::randomCameraPose(rng);
-    sim::world::World w;
+// The default look: the dataset's random pose, the drone anywhere in the frame's middle 80 %.
+Eigen::Vector3f anyPlace(sim::world::Draws& d, std::mt19937& rng, const sim::render::CameraModel& cam, float range_m,
+                         sim::world::CameraPose& pose) {
+    pose = sim::scenario::randomCameraPose(rng);
     const float u = d.uniform(0.1f, 0.9f) * static_cast<float>(cam.width_px);
     const float v = d.uniform(0.1f, 0.9f) * static_cast<float>(cam.height_px);
-    Eigen::Vector3f at = cam.pointAt(pose, u, v, range_m);
+    return cam.pointAt(pose, u, v, range_m);
+}
+
+// One try at a frame: false when the drone came out clipped, hidden or below the ground.
+bool renderOne(std::mt19937& rng, sim::render::Renderer& r, float range_m, bool encounter, cv::Mat& bgr,
+               sim::render::GroundTruth& truth) {
+    sim::world::Draws d(rng);
+    sim::world::CameraPose pose;
+    const Eigen::Vector3f at = encounter ? sim::scenario::encounterLook(rng, range_m, pose) : anyPlace(d, rng, r.camera(), range_m, pose);
     if (at.z() > -0.3f) return false;
     sim::world::EnemyUav e(sim::world::SizeClass::kMedium, sim::world::Trajectory::hover(at));
     e.has_fixed_attitude = true;
-    e.fixed_q_body_to_ned = d.attitudeDeg(-30, 30, -30, 30, -180, 180);
-    const float grey = d.uniform(0.05f, 0.6f);
-    e.body_rgb = Eigen::Vector3f(grey, grey, grey);
+    if (encounter) {
+        e.fixed_q_body_to_ned = d.attitudeDeg(-15, 15, -15, 15, -180, 180);  // the scenarios' body colour
+    } else {
+        e.fixed_q_body_to_ned = d.attitudeDeg(-30, 30, -30, 30, -180, 180);
+        const float grey = d.uniform(0.05f, 0.6f);
+        e.body_rgb = Eigen::Vector3f(grey, grey, grey);
+    }
+    sim::world::World w;
     w.enemies.push_back(e);
     std::vector<sim::render::GroundTruth> gts;
     r.render(pose, w, 1.0, bgr, gts);
@@ -101,7 +118,7 @@ int main(int argc, char** argv) {
         const float range_m = o.min_m + (o.max_m - o.min_m) * (static_cast<float>(i) + 0.5f) / static_cast<float>(o.count);
         sim::render::GroundTruth g;
         bool ok = false;
-        for (int tries = 0; tries < 20 && !ok; ++tries) ok = renderOne(rng, *r, range_m, bgr, g);
+        for (int tries = 0; tries < 20 && !ok; ++tries) ok = renderOne(rng, *r, range_m, o.encounter, bgr, g);
         if (!ok) continue;
         char name[16];
         std::snprintf(name, sizeof name, "%06d", i);

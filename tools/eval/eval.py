@@ -5,11 +5,14 @@
 (kestrel-detect --engine opencv), never from PyTorch.
 
   eval.py --model M.kmodel --detect build/host/kestrel-detect --out DIR
-          [--synthetic DUMP] [--real drone-real-a] [--sweep SWEEP] [--limit N] [--threshold 0.5]
+          [--synthetic DUMP] [--real drone-real-a] [--sweep SWEEP] [--encounter-sweep SWEEP]
+          [--limit N] [--threshold 0.5]
 
 Writes DIR/metrics.json, DIR/pr.png (precision-recall), DIR/recall_vs_range.png (the whole-frame
-view, and the full-resolution window the firmware puts on a tracked target), and copies the
-metrics into the model's manifest (M's name with .manifest.json) when --update-manifest."""
+view, and the full-resolution window the firmware puts on a tracked target) and, for the
+encounter sweep (kestrel-range-sweep --look encounter: the drone level with a cruising camera,
+where a collision course first shows it), DIR/recall_vs_range_encounter.png; copies the metrics
+into the model's manifest (M's name with .manifest.json) when --update-manifest."""
 import argparse
 import csv
 import json
@@ -100,6 +103,9 @@ def sweep_bins(hit, ranges, sweep, key):
     sweep[key] = per
     far = hit[ranges <= 20.0]
     sweep[f"{key}_recall_to_20m"] = float(far.mean()) if len(far) else None
+    # where a collision course is first seen: what the encounter sweep is for
+    first = hit[(ranges >= 20.0) & (ranges <= 40.0)]
+    sweep[f"{key}_recall_20_to_40m"] = float(first.mean()) if len(first) else None
     reach = 0.0
     for lo, hi, n, r in per:
         if r < 0.9:
@@ -139,12 +145,12 @@ def recall_by_contrast(hit, ranges, contrast):
     return out
 
 
-def window_sweep(a, images, ranges, gts, sweep):
+def window_sweep(a, images, ranges, gts, sweep, prefix):
     """The sweep as the firmware sees a tracked target: a model-sized window (320x240) cut from
     the full-resolution frame around where guidance predicts it, off by up to 48 x 36 px (the
     prediction's error), so the drone shows at twice the pixels of the whole-frame view."""
     rng = np.random.default_rng(7)
-    out_dir = os.path.join(a.out, "sweep-window")
+    out_dir = os.path.join(a.out, f"{prefix}-window")
     os.makedirs(out_dir, exist_ok=True)
     crops, crop_gts = [], []
     for i, (f, g) in enumerate(zip(images, gts)):
@@ -164,10 +170,36 @@ def window_sweep(a, images, ranges, gts, sweep):
         crop_gts.append(np.clip(box, 0.0, 1.0).reshape(1, 4))
     if not crops:
         return
-    preds = run_detect(a.detect, a.model, "int8", [p for _, p in crops], os.path.join(a.out, "sweep-window-int8.jsonl"), 0.05)
+    preds = run_detect(a.detect, a.model, "int8", [p for _, p in crops], os.path.join(a.out, f"{prefix}-window-int8.jsonl"), 0.05)
     idx = np.array([i for i, _ in crops])
     for iou_thr in (0.5, 0.3):
         sweep_bins(recall_at(preds, crop_gts, a.threshold, iou_thr), ranges[idx], sweep, f"int8_window_iou{iou_thr}")
+
+
+SWEEP_KEY, ENCOUNTER_KEY = "range_sweep_0.35m", "encounter_sweep_0.35m"
+
+
+def score_sweep(a, engines, folder, prefix, truth):
+    """Recall against range over one kestrel-range-sweep folder, whole frame per engine (and by
+    contrast), and through the target window (int8)."""
+    rows = list(csv.DictReader(open(os.path.join(folder, "sweep.csv"))))
+    images = [os.path.join(folder, r["file"]) for r in rows]
+    ranges = np.array([float(r["range_m"]) for r in rows])
+    gts, _ = truth(images)
+    sweep = {"frames": len(rows), "bins_m": []}
+    boxes_px = [[float(r[k]) for k in ("x0_px", "y0_px", "x1_px", "y1_px")] for r in rows]
+    contrast = np.array([drone_contrast(np.asarray(Image.open(p).convert("L"), np.float32), b)
+                         for p, b in zip(images, boxes_px)])
+    for eng in engines:
+        preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"{prefix}-{eng}.jsonl"), 0.05)
+        for iou_thr in (0.5, 0.3):
+            hit = recall_at(preds, gts, a.threshold, iou_thr)
+            sweep_bins(hit, ranges, sweep, f"{eng}_iou{iou_thr}")
+            if iou_thr == 0.5:
+                sweep[f"{eng}_iou0.5_by_contrast"] = recall_by_contrast(hit, ranges, contrast)
+    if "int8" in engines:
+        window_sweep(a, images, ranges, gts, sweep, prefix)
+    return sweep
 
 
 def main(argv):
@@ -178,6 +210,7 @@ def main(argv):
     p.add_argument("--synthetic", default="")
     p.add_argument("--real", default="")
     p.add_argument("--sweep", default="")
+    p.add_argument("--encounter-sweep", default="")
     p.add_argument("--limit", type=int, default=0)
     p.add_argument("--threshold", type=float, default=0.5)
     p.add_argument("--engines", default="int8,opencv")
@@ -207,25 +240,9 @@ def main(argv):
             sc, tp, total = metrics.match_scores(preds, gts, 0.5)
             curves[(name, eng)] = metrics.pr_curve(sc, tp, total)
             results[name][eng]["false_alarms"] = false_alarms(preds, gts, birds, a.threshold)
-    if a.sweep:
-        rows = list(csv.DictReader(open(os.path.join(a.sweep, "sweep.csv"))))
-        images = [os.path.join(a.sweep, r["file"]) for r in rows]
-        ranges = np.array([float(r["range_m"]) for r in rows])
-        gts, _ = truth(images)
-        sweep = {"frames": len(rows), "bins_m": []}
-        boxes_px = [[float(r[k]) for k in ("x0_px", "y0_px", "x1_px", "y1_px")] for r in rows]
-        contrast = np.array([drone_contrast(np.asarray(Image.open(p).convert("L"), np.float32), b)
-                             for p, b in zip(images, boxes_px)])
-        for eng in engines:
-            preds = run_detect(a.detect, a.model, eng, images, os.path.join(a.out, f"sweep-{eng}.jsonl"), 0.05)
-            for iou_thr in (0.5, 0.3):
-                hit = recall_at(preds, gts, a.threshold, iou_thr)
-                sweep_bins(hit, ranges, sweep, f"{eng}_iou{iou_thr}")
-                if iou_thr == 0.5:
-                    sweep[f"{eng}_iou0.5_by_contrast"] = recall_by_contrast(hit, ranges, contrast)
-        if "int8" in engines:
-            window_sweep(a, images, ranges, gts, sweep)
-        results["range_sweep_0.35m"] = sweep
+    for folder, key, prefix in ((a.sweep, SWEEP_KEY, "sweep"), (a.encounter_sweep, ENCOUNTER_KEY, "encounter")):
+        if folder:
+            results[key] = score_sweep(a, engines, folder, prefix, truth)
     with open(os.path.join(a.out, "metrics.json"), "w") as f:
         json.dump(results, f, indent=2)
     plots(a.out, curves, results)
@@ -257,23 +274,27 @@ def plots(out, curves, results):
         fig.tight_layout()
         fig.savefig(os.path.join(out, "pr.png"), dpi=110)
         plt.close(fig)
-    sw = results.get("range_sweep_0.35m")
-    if sw:
-        fig, ax = plt.subplots(figsize=(6, 4))
-        for key, style in (("int8_iou0.5", "-o"), ("int8_iou0.3", "--o"), ("opencv_iou0.5", "-s"),
-                           ("int8_window_iou0.5", "-^")):
-            if key in sw:
-                per = sw[key]
-                ax.plot([(lo + hi) / 2 for lo, hi, _, _ in per], [r for *_, r in per], style, ms=3, label=key.replace("_", " "))
-        ax.axhline(0.9, color="grey", lw=0.8, ls=":")
-        ax.set_xlabel("range to a 0.35 m quadcopter (m)")
-        ax.set_ylabel(f"detection probability (score >= {results['threshold']})")
-        ax.set_ylim(0, 1.02)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "recall_vs_range.png"), dpi=110)
-        plt.close(fig)
+    for key, name in ((SWEEP_KEY, "recall_vs_range.png"), (ENCOUNTER_KEY, "recall_vs_range_encounter.png")):
+        if results.get(key):
+            plot_sweep(plt, results[key], results["threshold"], os.path.join(out, name))
+
+
+def plot_sweep(plt, sw, threshold, path):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for key, style in (("int8_iou0.5", "-o"), ("int8_iou0.3", "--o"), ("opencv_iou0.5", "-s"),
+                       ("int8_window_iou0.5", "-^")):
+        if key in sw:
+            per = sw[key]
+            ax.plot([(lo + hi) / 2 for lo, hi, _, _ in per], [r for *_, r in per], style, ms=3, label=key.replace("_", " "))
+    ax.axhline(0.9, color="grey", lw=0.8, ls=":")
+    ax.set_xlabel("range to a 0.35 m quadcopter (m)")
+    ax.set_ylabel(f"detection probability (score >= {threshold})")
+    ax.set_ylim(0, 1.02)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def print_summary(r):
@@ -288,7 +309,7 @@ def print_summary(r):
                 print(f"eval: {name} {eng}: drone boxes >= {fa['threshold']} on no drone per 100 frames: "
                       f"{fa['on_bird_per_100_frames']:.2f} on a bird, {fa['on_nothing_per_100_frames']:.2f} on nothing; "
                       f"birds taken for drones {taken} of {fa['birds']}")
-    sw = r.get("range_sweep_0.35m")
+    sw = r.get(SWEEP_KEY)
     if sw:
         for eng in ("int8", "opencv", "int8_window"):
             if f"{eng}_iou0.5_recall_to_20m" in sw:
@@ -300,6 +321,13 @@ def print_summary(r):
                 print(f"eval: sweep {eng}: recall at {CONTRAST_RANGE_M[0]:.0f}-{CONTRAST_RANGE_M[1]:.0f} m by the drone's "
                       "contrast with its surround (luma levels): " + ", ".join(
                           f"{lo:.0f}-{hi:.0f}: " + ("-" if r is None else f"{r:.3f}") + f" ({n})" for lo, hi, n, r in bins))
+    enc = r.get(ENCOUNTER_KEY)
+    if enc:
+        for eng in ("int8", "opencv", "int8_window"):
+            if f"{eng}_iou0.5_recall_20_to_40m" in enc:
+                print(f"eval: encounter sweep {eng}: recall (score >= {r['threshold']}) at 20-40 m, IoU >= 0.5 "
+                      f"{enc[f'{eng}_iou0.5_recall_20_to_40m']:.3f}, IoU >= 0.3 {enc[f'{eng}_iou0.3_recall_20_to_40m']:.3f}; "
+                      f"nearer, to 20 m {enc[f'{eng}_iou0.5_recall_to_20m']:.3f} / {enc[f'{eng}_iou0.3_recall_to_20m']:.3f}")
 
 
 if __name__ == "__main__":

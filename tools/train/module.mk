@@ -22,6 +22,9 @@ MODEL_FINE_BLOCKS ?= 2
 EVAL_MODEL ?= models/$(MODEL_NAME).kmodel
 EVAL_OUT ?= build/eval
 EVAL_SWEEP ?= build/data/sweep
+# The drone as a collision course first shows it (level with a cruising camera, 10-40 m): the
+# first detection, which EVAL_SWEEP's random looks do not measure (docs/detector.md).
+EVAL_ENCOUNTER ?= build/data/sweep-encounter
 TRAIN_ENV := OMP_WAIT_POLICY=PASSIVE
 # The pipeline's own logic (labels, matching, augmentation, false-alarm counts), run by make test.
 PY_TEST_SCRIPTS += tools/train/test/train_tests.py
@@ -35,6 +38,10 @@ $(MODEL_DATA)/test.txt:
 $(EVAL_SWEEP)/sweep.csv:
 	@$(MAKE) --no-print-directory build/host/kestrel-range-sweep
 	build/host/kestrel-range-sweep --out $(EVAL_SWEEP) --count 1600
+
+$(EVAL_ENCOUNTER)/sweep.csv:
+	@$(MAKE) --no-print-directory build/host/kestrel-range-sweep
+	build/host/kestrel-range-sweep --out $(EVAL_ENCOUNTER) --count 1000 --min-m 10 --max-m 40 --look encounter
 
 $(MINED_DATA)/train.txt: $(MODEL_MINED)
 	@$(MAKE) --no-print-directory build/host/kestrel-sim
@@ -55,8 +62,9 @@ model-install:
 	@echo "model-install: now run make eval EVAL_UPDATE=1 and make golden, then commit models/"
 
 EVAL_UPDATE ?=
-eval: deps $(MODEL_DATA)/test.txt $(EVAL_SWEEP)/sweep.csv
+eval: deps $(MODEL_DATA)/test.txt $(EVAL_SWEEP)/sweep.csv $(EVAL_ENCOUNTER)/sweep.csv
 	@$(MAKE) --no-print-directory build/host/kestrel-detect
 	/usr/bin/python3 tools/eval/eval.py --model $(EVAL_MODEL) --detect build/host/kestrel-detect \
 	  --out $(EVAL_OUT) --synthetic $(MODEL_DATA) --real $(REAL_DATA) --sweep $(EVAL_SWEEP) \
+	  --encounter-sweep $(EVAL_ENCOUNTER) \
 	  $(if $(EVAL_UPDATE),--update-manifest)

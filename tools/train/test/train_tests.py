@@ -149,6 +149,21 @@ class Contrast(unittest.TestCase):
         self.assertEqual([b[3] for b in bins], [1.0, 0.0, None, 1.0])
 
 
+class SweepBins(unittest.TestCase):
+    def test_recall_to_20m_and_at_20_to_40m_count_their_own_frames_only(self):
+        import eval as ev
+        ranges = np.array([3.0, 11.0, 19.0, 21.0, 25.0, 33.0, 39.0])
+        hit = np.array([True, True, False, True, False, False, False])
+        sweep = {}
+        ev.sweep_bins(hit, ranges, sweep, "k")
+        self.assertAlmostEqual(sweep["k_recall_to_20m"], 2 / 3)
+        self.assertAlmostEqual(sweep["k_recall_20_to_40m"], 1 / 4)
+        self.assertEqual(sweep["k_reach_0.9_m"], 12.0)  # 18-20 m fails; the bins between are empty
+        none = {}
+        ev.sweep_bins(np.array([True]), np.array([5.0]), none, "k")
+        self.assertIsNone(none["k_recall_20_to_40m"])
+
+
 class FlightSummary(unittest.TestCase):
     @staticmethod
     def run_metrics(has_net, sep=None, entries=1, captured=False, ttc=None, false_frames=0):
