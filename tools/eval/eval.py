@@ -309,26 +309,25 @@ def print_summary(r):
                 print(f"eval: {name} {eng}: drone boxes >= {fa['threshold']} on no drone per 100 frames: "
                       f"{fa['on_bird_per_100_frames']:.2f} on a bird, {fa['on_nothing_per_100_frames']:.2f} on nothing; "
                       f"birds taken for drones {taken} of {fa['birds']}")
-    sw = r.get(SWEEP_KEY)
-    if sw:
+    for key in (SWEEP_KEY, ENCOUNTER_KEY):
+        sw = r.get(key) or {}
         for eng in ("int8", "opencv", "int8_window"):
-            if f"{eng}_iou0.5_recall_to_20m" in sw:
-                print(f"eval: sweep {eng}: recall (score >= {r['threshold']}, IoU >= 0.5) 1-20 m "
-                      f"{sw[f'{eng}_iou0.5_recall_to_20m']:.3f}, >= 0.9 out to {sw[f'{eng}_iou0.5_reach_0.9_m']:.0f} m; "
-                      f"IoU >= 0.3: {sw[f'{eng}_iou0.3_recall_to_20m']:.3f}, out to {sw[f'{eng}_iou0.3_reach_0.9_m']:.0f} m")
+            if f"{eng}_iou0.5_recall_to_20m" not in sw:
+                continue
+            near = (sw[f"{eng}_iou0.5_recall_to_20m"], sw[f"{eng}_iou0.3_recall_to_20m"])
+            if key == ENCOUNTER_KEY:  # where a collision course is first seen
+                far = (sw[f"{eng}_iou0.5_recall_20_to_40m"], sw[f"{eng}_iou0.3_recall_20_to_40m"])
+                print(f"eval: encounter sweep {eng}: recall (score >= {r['threshold']}) at 20-40 m, IoU >= 0.5 "
+                      f"{far[0]:.3f}, IoU >= 0.3 {far[1]:.3f}; nearer, to 20 m {near[0]:.3f} / {near[1]:.3f}")
+                continue
+            print(f"eval: sweep {eng}: recall (score >= {r['threshold']}, IoU >= 0.5) 1-20 m {near[0]:.3f}, "
+                  f">= 0.9 out to {sw[f'{eng}_iou0.5_reach_0.9_m']:.0f} m; "
+                  f"IoU >= 0.3: {near[1]:.3f}, out to {sw[f'{eng}_iou0.3_reach_0.9_m']:.0f} m")
             bins = sw.get(f"{eng}_iou0.5_by_contrast")
             if bins:
                 print(f"eval: sweep {eng}: recall at {CONTRAST_RANGE_M[0]:.0f}-{CONTRAST_RANGE_M[1]:.0f} m by the drone's "
                       "contrast with its surround (luma levels): " + ", ".join(
-                          f"{lo:.0f}-{hi:.0f}: " + ("-" if r is None else f"{r:.3f}") + f" ({n})" for lo, hi, n, r in bins))
-    enc = r.get(ENCOUNTER_KEY)
-    if enc:
-        for eng in ("int8", "opencv", "int8_window"):
-            if f"{eng}_iou0.5_recall_20_to_40m" in enc:
-                print(f"eval: encounter sweep {eng}: recall (score >= {r['threshold']}) at 20-40 m, IoU >= 0.5 "
-                      f"{enc[f'{eng}_iou0.5_recall_20_to_40m']:.3f}, IoU >= 0.3 {enc[f'{eng}_iou0.3_recall_20_to_40m']:.3f}; "
-                      f"nearer, to 20 m {enc[f'{eng}_iou0.5_recall_to_20m']:.3f} / {enc[f'{eng}_iou0.3_recall_to_20m']:.3f}")
-
+                          f"{lo:.0f}-{hi:.0f}: " + ("-" if v is None else f"{v:.3f}") + f" ({n})" for lo, hi, n, v in bins))
 
 if __name__ == "__main__":
     sys.exit(main(sys.argv[1:]))
