@@ -180,8 +180,7 @@ def calibration_pixels(synthetic_cached, real_cached=None):
 
 def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone", real_cached=None):
     ck = torch.load(checkpoint)
-    model = netmod.Detector(fine_head=bool(ck.get("fine_head", False)),
-                            fine_blocks=ck.get("fine_blocks", netmod.Detector.FINE_BLOCKS))
+    model = netmod.Detector(**netmod.layout_of(ck))
     model.load_state_dict(ck["model"])
     model.eval()
     pixels, n_real = calibration_pixels(calibration_cached, real_cached)

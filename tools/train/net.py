@@ -161,6 +161,10 @@ class Detector(nn.Module):
         self.box_heads = nn.ModuleList([Head(c, 4) for c in tap_channels])
         self.score_heads = nn.ModuleList([Head(c, classes) for c in tap_channels])
 
+    def layout(self):
+        """The constructor arguments that rebuild this network: saved beside its weights."""
+        return dict(fine_head=self.fine_head, fine_blocks=self.fine_blocks)
+
     def feature_maps(self, v):
         v = self.stem(v)
         taps = []
@@ -195,3 +199,10 @@ class Detector(nn.Module):
             boxes.append(b[0].permute(0, 2, 3, 1).reshape(n, -1, 4))
             scores.append(s[0].permute(0, 2, 3, 1).reshape(n, -1, self.num_classes))
         return torch.cat(boxes, 1), torch.cat(scores, 1)
+
+
+def layout_of(saved):
+    """Detector arguments from a saved checkpoint, final.pt or load_init dict. A file from before
+    a field was recorded gets what its network had: no stride-4 head, two blocks at stride 4."""
+    return dict(fine_head=bool(saved.get("fine_head", False)),
+                fine_blocks=saved.get("fine_blocks", Detector.FINE_BLOCKS))

@@ -97,9 +97,8 @@ def load_init(path):
         raw = f.read()  # read once: hashed, then loaded from the same bytes
     ck = torch.load(io.BytesIO(raw))
     digest = hashlib.sha256(raw).hexdigest()
-    return dict(model=ck["model"], shapes=ck["shapes"], fine_head=ck["fine_head"],
-                fine_blocks=ck.get("fine_blocks", netmod.Detector.FINE_BLOCKS), sha256=digest,
-                summary=ck.get("summary"))
+    return dict(model=ck["model"], shapes=ck["shapes"], sha256=digest, summary=ck.get("summary"),
+                **netmod.layout_of(ck))
 
 
 def pick_source(syn_train, mined, i):
@@ -160,8 +159,8 @@ def main(argv):
     init = load_init(a.init) if a.init else None
     if a.fine_blocks < 1:
         p.error("--fine-blocks must be at least 1")
-    model = netmod.Detector(fine_head=bool(init["fine_head"] if init else a.fine_head),
-                            fine_blocks=init["fine_blocks"] if init else a.fine_blocks)
+    model = netmod.Detector(**(netmod.layout_of(init) if init else
+                               dict(fine_head=bool(a.fine_head), fine_blocks=a.fine_blocks)))
     if init:  # its head was trained on its anchors: they stay
         shapes = init["shapes"]
         model.load_state_dict(init["model"])
@@ -217,16 +216,14 @@ def main(argv):
         if step % a.checkpoint_every == 0 or step == a.steps:
             torch.save(dict(model=model.state_dict(), opt=opt.state_dict(), step=step, history=history,
                             rng=rng.bit_generator.state, torch_rng=torch.get_rng_state(),
-                            shapes=shapes, seed=a.seed, fine_head=model.fine_head,
-                            fine_blocks=model.fine_blocks), ckpt_path + ".tmp")
+                            shapes=shapes, seed=a.seed, **model.layout()), ckpt_path + ".tmp")
             os.replace(ckpt_path + ".tmp", ckpt_path)
     bar.close()
     elapsed = time.time() - t0
     val = {"synthetic": evaluate_split(model, syn["val"], anchors_t, limit=800)}
     if real is not None:
         val["real"] = evaluate_split(model, real["valid"], anchors_t)
-    summary = dict(steps=a.steps, batch=a.batch, seed=a.seed, fine_head=model.fine_head,
-                   fine_blocks=model.fine_blocks,
+    summary = dict(steps=a.steps, batch=a.batch, seed=a.seed, **model.layout(),
                    lr=a.lr, real_fraction=a.real_fraction if real else 0.0,
                    train_seconds=round(elapsed, 1),
                    anchor_shapes_px=shapes, val_float=val,
@@ -238,7 +235,7 @@ def main(argv):
     if init:  # what it was fine-tuned from, and how that one was made
         summary["init"] = dict(sha256=init["sha256"], summary=init["summary"])
     torch.save(dict(model=model.state_dict(), shapes=shapes, anchors=anchors_np, summary=summary,
-                    fine_head=model.fine_head, fine_blocks=model.fine_blocks),
+                    **model.layout()),
                os.path.join(a.out, "final.pt"))
     with open(os.path.join(a.out, "train_summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
