@@ -44,6 +44,8 @@ const ParamInfo kParams[] = {
      [](Params& p, float v) { p.camera.mount_z_m = v; }},
     {"conf_min", 0.0f, 1.0f, false, [](const Params& p) { return p.positioning.confidence_min; },
      [](Params& p, float v) { p.positioning.confidence_min = v; }},
+    {"conf_look", 0.0f, 1.0f, false, [](const Params& p) { return p.positioning.confidence_look; },
+     [](Params& p, float v) { p.positioning.confidence_look = v; }},
     {"cls0_w_m", 0.05f, 5.0f, false,
      [](const Params& p) { return p.positioning.class_size[0].width_m; },
      [](Params& p, float v) { p.positioning.class_size[0].width_m = v; }},

@@ -47,6 +47,11 @@ struct PaperDepthLaw {
 
 struct PositioningParams {
     float confidence_min = 0.7f;  // the paper's 70 % boundary
+    // A box scored above this but not above confidence_min starts no track, but with nothing
+    // tracked and below the horizon it points the detector's next full-resolution window at
+    // itself (Pipeline::lookPoint): a drone against the ground scores low at half resolution
+    // and high at full. 1 turns it off.
+    float confidence_look = 0.5f;
     // Rotor-tip span and side-on height of small, medium and large multirotors (height 0.28
     // span: a flat airframe; a square box per class read such targets 40 % short).
     ClassSize class_size[kClassCount] = {{0.25f, 0.07f}, {0.35f, 0.098f}, {0.6f, 0.168f}};

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "guidance/Pipeline.hpp"
 
+#include <cmath>
+
 namespace guidance {
 
 Pipeline::Pipeline(const Params& p) noexcept
@@ -73,6 +75,36 @@ uint64_t Pipeline::frameTime(const FrameInfo& info, uint64_t now_us) noexcept {
     return capture_us;
 }
 
+bool Pipeline::belowHorizon(const BoxDetection& b, const VehicleState& veh) const noexcept {
+    const Vec2f c = m_camera.normalise(0.5f * (b.x_min + b.x_max) * m_camera.width(),
+                                       0.5f * (b.y_min + b.y_max) * m_camera.height());
+    const Vec3f ray_ned = veh.q_body_to_ned.toRotationMatrix() *
+                          (rotationCameraToBody(degToRad(m_cameraParams.mount_pitch_deg)) * Vec3f(c.x(), c.y(), 1.0f));
+    return ray_ned.z() > 0.0f;
+}
+
+void Pipeline::considerLead(const BoxDetection& b, const VehicleState& veh, uint64_t now_us) noexcept {
+    // Below the horizon only. There a drone stands against the ground, where at half
+    // resolution it scores low (docs/detector.md: at 8-20 m, one within 15 luma levels of its
+    // surround is found in 39 % of frames) and a full-resolution look scores it high. Above
+    // it, the weak boxes are mostly distant birds, specks on the sky that a full-resolution look
+    // scores as drones: leads there took the vehicle over for birds in 16 of 20 birds_only runs.
+    if (m_windows < 1 || !(b.confidence > m_positioning.confidence_look) ||
+        !(b.confidence <= m_positioning.confidence_min) || b.class_id >= kClassCount ||
+        !std::isfinite(b.x_min) || !std::isfinite(b.y_min) || !std::isfinite(b.x_max) ||
+        !std::isfinite(b.y_max) || !(b.x_max > b.x_min) || !(b.y_max > b.y_min)) {
+        return;
+    }
+    const bool fresh = m_lead.seen_us != 0 && now_us <= m_lead.seen_us + kLookSeenUs;
+    if ((fresh && !(b.confidence > m_lead.score)) || !belowHorizon(b, veh)) return;
+    m_lead.seen_us = now_us;
+    m_lead.score = b.confidence;
+    m_lead.u = 0.5f * (b.x_min + b.x_max);
+    m_lead.v = 0.5f * (b.y_min + b.y_max);
+    m_lead.side = b.x_max - b.x_min;
+    ++m_leads;
+}
+
 void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetection> boxes,
                        const FrameInfo& info) noexcept {
     // The boxes show the world as it was when the image was taken: place them from where the
@@ -87,7 +119,11 @@ void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetect
         const CameraMeasurement m = m_profile == Profile::kPaper
                                         ? positionPaper(b, m_cameraParams, m_positioning)
                                         : positionCorrected(b, m_camera, m_positioning);
-        if (m.valid) meas[n++] = m;
+        if (m.valid) {
+            meas[n++] = m;
+        } else {
+            considerLead(b, veh, veh_now.time_us);
+        }
     }
     // A box placed with the attitude of a slightly wrong instant is off in bearing by the turn
     // in between: 1-2 degrees while the vehicle pitches into an escape, ten times the pixel
@@ -115,7 +151,6 @@ void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetect
 }
 
 Pipeline::LookPoint Pipeline::lookPoint(const VehicleState& veh) const noexcept {
-    constexpr uint64_t kSeenUs = 300000;
     const Track* pick = nullptr;
     const TargetState primary = m_tracker.primary(veh);
     for (size_t i = 0; i < kTrackCapacity; ++i) {
@@ -123,12 +158,21 @@ Pipeline::LookPoint Pipeline::lookPoint(const VehicleState& veh) const noexcept 
         if (t.status == TrackStatus::kFree) continue;
         if (primary.valid) {
             if (t.id == primary.id) pick = &t;  // coasting too: look where it should be
-        } else if (veh.time_us <= t.last_update_us + kSeenUs &&
+        } else if (veh.time_us <= t.last_update_us + kLookSeenUs &&
                    (pick == nullptr || t.last_update_us > pick->last_update_us)) {
             pick = &t;
         }
     }
     LookPoint p;
+    if (pick == nullptr && m_lead.seen_us != 0 && veh.time_us <= m_lead.seen_us + kLookSeenUs) {
+        // Where the box was, not predicted: a lead has no velocity. A 320 x 240 px window keeps
+        // it in view over the 0.3 s a lead lasts unless the vehicle turns hard.
+        p.u = m_lead.u;
+        p.v = m_lead.v;
+        p.side = m_lead.side;
+        p.valid = true;
+        return p;
+    }
     if (pick == nullptr || !m_tracker.imagePosition(*pick, veh, p.u, p.v)) return p;
     if (p.u < 0.0f || p.u > 1.0f || p.v < 0.0f || p.v > 1.0f) return p;
     const float range_m = (pick->x.head<3>() - veh.p_ned_m).norm();

@@ -35,7 +35,9 @@ public:
 
     // Where the detector should look next (its full-resolution window): the primary target, or
     // before one is confirmed the newest tentative track the detector saw in the last 0.3 s,
-    // predicted into the image at veh's time; invalid when there is none in view.
+    // predicted into the image at veh's time; with no such track, the best lead of the last
+    // 0.3 s (a box below the horizon scored over conf_look but not over conf_min), where it was
+    // in the image; invalid when there is none in view.
     struct LookPoint {
         bool valid = false;
         float u = 0.0f;     // frame fractions, x right, y down
@@ -58,6 +60,7 @@ public:
     const LawOutput& lastLaw() const noexcept { return m_law; }
     const TargetState& lastTarget() const noexcept { return m_target; }
     uint32_t framesSeen() const noexcept { return m_frames; }
+    uint32_t leads() const noexcept { return m_leads; }
     // The confidence threshold positioning applies (a stable address: the detector follows it).
     const float& confidenceMin() const noexcept { return m_positioning.confidence_min; }
     // Frames taken before the oldest remembered state (placed with that one), or stamped
@@ -69,10 +72,15 @@ private:
     // Vehicle states kept for latency compensation: one per tick and frame, so at 20 Hz
     // guidance and up to 30 Hz frames at least 0.3 s, past the Pi's inference latency.
     static constexpr size_t kHistory = 16;
+    // A tentative track, or a lead, steers the window this long after it was last seen.
+    static constexpr uint64_t kLookSeenUs = 300000;
     uint64_t frameTime(const FrameInfo& info, uint64_t now_us) noexcept;
     void remember(const VehicleState& veh) noexcept;
     VehicleState stateAt(uint64_t time_us, const VehicleState& now) const noexcept;
     float turnRateAt(uint64_t time_us, const VehicleState& now) const noexcept;
+    // A box positioning refused for its score alone may still lead the next window.
+    void considerLead(const BoxDetection& b, const VehicleState& veh, uint64_t now_us) noexcept;
+    bool belowHorizon(const BoxDetection& b, const VehicleState& veh) const noexcept;
 
     Profile m_profile;
     uint8_t m_windows;  // DET_WINDOWS
@@ -97,6 +105,14 @@ private:
     uint64_t m_lastBoxUs = 0;  // when a frame last held a box positioning accepted
     bool m_anyBox = false;
     uint32_t m_frames = 0;
+    // The lead: a weak box's centre and width (frame fractions), its score, when it was seen.
+    struct Lead {
+        uint64_t seen_us = 0;
+        float score = 0.0f;
+        float u = 0.0f, v = 0.0f, side = 0.0f;
+    };
+    Lead m_lead;
+    uint32_t m_leads = 0;  // boxes taken as the lead
     uint32_t m_framesTooOld = 0;
     uint32_t m_framesFuture = 0;
 };

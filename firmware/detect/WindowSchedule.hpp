@@ -11,7 +11,7 @@ namespace fw {
 struct WindowHint {
     bool enabled = true;      // DET_WINDOWS >= 1; off: every frame is the whole frame
     bool search = false;      // DET_WINDOWS 2: search windows while nothing is tracked
-    bool valid = false;       // a target to look at
+    bool valid = false;       // something to look at: the target, a candidate, or a weak box's lead
     float u = 0.0f;           // its predicted centre, frame fractions (x right, y down)
     float v = 0.0f;
     float side = 0.0f;        // its expected box width, a fraction of the frame width
@@ -25,7 +25,7 @@ struct WindowHint {
 //     on the whole frame, so the rest of the scene is still watched (three of five scans still
 //     see the target: the tracker's confirmation holds);
 //   - a large (near) target: every frame whole, at the full rate the close-in laws need;
-//   - nothing tracked: every frame whole, or (hint->search) every other frame whole and the
+//   - nothing to look at: every frame whole, or (hint->search) every other frame whole and the
 //     rest stepping through overlapping search windows, centre first, so a distant threat
 //     anywhere in view is found at double size. Off by default: at full resolution distant
 //     birds score as drones often enough to start tracks, and a bird class cost the model its

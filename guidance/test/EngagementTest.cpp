@@ -583,3 +583,98 @@ TEST(Engagement, TheDetectorIsToldWhereTheTargetWillBeInTheImage) {
     Pipeline empty(p);
     CHECK_FALSE(empty.lookPoint(veh).valid);
 }
+
+namespace {
+
+// A box of a quad at target_ned seen from veh, with the given score.
+BoxDetection scoredBox(const Params& p, const Vec3f& target_ned, const VehicleState& veh, float score) {
+    const CameraModel cam(p.camera);
+    BoxDetection b = test::renderBox(cam, test::nedToCamera(target_ned, veh, p.camera), 0.35f, 0.098f);
+    b.confidence = score;
+    return b;
+}
+
+}  // namespace
+
+TEST(Engagement, AWeakBoxBelowTheHorizonLeadsTheWindowButStartsNoTrack) {
+    // GIVEN nothing tracked, and a box scored between CONF_LOOK (0.5) and CONF_MIN (0.7) on a
+    // quad 15 m ahead and 4 m below the vehicle: against the ground
+    Params p;
+    Pipeline pipe(p);
+    const Vec3f target(15.0f, 2.0f, -16.0f);
+    const VehicleState seen = vehicleAt(20 * kScanUs);
+    const BoxDetection b = scoredBox(p, target, seen, 0.6f);
+    pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+    // THEN the next window is pointed where the box was, as wide as it
+    const VehicleState now = vehicleAt(21 * kScanUs);
+    const Pipeline::LookPoint look = pipe.lookPoint(now);
+    CHECK(look.valid);
+    DOUBLES_EQUAL(0.5f * (b.x_min + b.x_max), look.u, 1e-6);
+    DOUBLES_EQUAL(0.5f * (b.y_min + b.y_max), look.v, 1e-6);
+    DOUBLES_EQUAL(b.x_max - b.x_min, look.side, 1e-6);
+    CHECK_EQUAL(1u, pipe.leads());
+    // AND the box is no measurement: no track, no proof of life for the mode manager
+    for (size_t i = 0; i < kTrackCapacity; ++i) CHECK(pipe.tracker().track(i).status == TrackStatus::kFree);
+    // AND 0.3 s later the lead is stale
+    CHECK_FALSE(pipe.lookPoint(vehicleAt(20 * kScanUs + 350000)).valid);
+}
+
+TEST(Engagement, AWeakBoxOnTheSkyOrUnderTheLookThresholdLeadsNothing) {
+    // GIVEN nothing tracked
+    Params p;
+    const VehicleState seen = vehicleAt(20 * kScanUs);
+    const VehicleState now = vehicleAt(21 * kScanUs);
+    // WHEN a 0.6 box is on a quad 15 m ahead and 4 m above the vehicle (against the sky, where
+    // such boxes are mostly distant birds) THEN it leads nothing
+    {
+        Pipeline pipe(p);
+        const BoxDetection b = scoredBox(p, Vec3f(15.0f, 2.0f, -24.0f), seen, 0.6f);
+        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+        CHECK_FALSE(pipe.lookPoint(now).valid);
+        CHECK_EQUAL(0u, pipe.leads());
+    }
+    // WHEN the box below the horizon scores no more than CONF_LOOK THEN it leads nothing either
+    {
+        Pipeline pipe(p);
+        const BoxDetection b = scoredBox(p, Vec3f(15.0f, 2.0f, -16.0f), seen, 0.5f);
+        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+        CHECK_FALSE(pipe.lookPoint(now).valid);
+    }
+    // WHEN CONF_LOOK is 1 (off) or the windows are off THEN a 0.6 box below it leads nothing
+    Params off = p;
+    off.positioning.confidence_look = 1.0f;
+    Params no_windows = p;
+    no_windows.detect_windows = 0;
+    for (const Params* q : {&off, &no_windows}) {
+        Pipeline pipe(*q);
+        const BoxDetection b = scoredBox(*q, Vec3f(15.0f, 2.0f, -16.0f), seen, 0.6f);
+        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+        CHECK_FALSE(pipe.lookPoint(now).valid);
+    }
+}
+
+TEST(Engagement, TheHorizonIsTheCameraRayInTheWorldNotTheImageCentre) {
+    // GIVEN a camera pitched 10 degrees down on a level vehicle, and a 0.6 box 3 degrees above
+    // the image centre: 7 degrees below the horizon
+    Params p;
+    p.camera.mount_pitch_deg = -10.0f;
+    Pipeline pipe(p);
+    const VehicleState seen = vehicleAt(20 * kScanUs);
+    const float el = degToRad(-7.0f);
+    const Vec3f below = seen.p_ned_m + Vec3f(std::cos(el), 0.0f, -std::sin(el)) * 20.0f;
+    const BoxDetection b = scoredBox(p, below, seen, 0.6f);
+    CHECK(0.5f * (b.y_min + b.y_max) < 0.5f);  // above the image centre
+    pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+    // THEN it leads the window
+    CHECK(pipe.lookPoint(vehicleAt(21 * kScanUs)).valid);
+    // AND a tentative track, when there is one, takes the window from any lead
+    Pipeline tracked(p);
+    const Vec3f other = seen.p_ned_m + Vec3f(20.0f, -5.0f, 2.0f);
+    const BoxDetection strong = scoredBox(p, other, seen, 0.9f);
+    const BoxDetection weak = scoredBox(p, below, seen, 0.6f);
+    const BoxDetection both[2] = {strong, weak};
+    tracked.onFrame(seen, common::Span<const BoxDetection>(both, 2));
+    const Pipeline::LookPoint look = tracked.lookPoint(vehicleAt(21 * kScanUs));
+    CHECK(look.valid);
+    DOUBLES_EQUAL(0.5f * (strong.x_min + strong.x_max), look.u, 0.01);
+}
