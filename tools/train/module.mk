@@ -25,6 +25,8 @@ EVAL_SWEEP ?= build/data/sweep
 # The drone as a collision course first shows it (level with a cruising camera, 10-40 m): the
 # first detection, which EVAL_SWEEP's random looks do not measure (docs/detector.md).
 EVAL_ENCOUNTER ?= build/data/sweep-encounter
+# The score a box needs to count; guidance tracks boxes over CONF_MIN (0.7), leads from 0.5.
+EVAL_THRESHOLD ?= 0.5
 TRAIN_ENV := OMP_WAIT_POLICY=PASSIVE
 # The pipeline's own logic (labels, matching, augmentation, false-alarm counts), run by make test.
 PY_TEST_SCRIPTS += tools/train/test/train_tests.py
@@ -66,5 +68,5 @@ eval: deps $(MODEL_DATA)/test.txt $(EVAL_SWEEP)/sweep.csv $(EVAL_ENCOUNTER)/swee
 	@$(MAKE) --no-print-directory build/host/kestrel-detect
 	/usr/bin/python3 tools/eval/eval.py --model $(EVAL_MODEL) --detect build/host/kestrel-detect \
 	  --out $(EVAL_OUT) --synthetic $(MODEL_DATA) --real $(REAL_DATA) --sweep $(EVAL_SWEEP) \
-	  --encounter-sweep $(EVAL_ENCOUNTER) \
+	  --encounter-sweep $(EVAL_ENCOUNTER) --threshold $(EVAL_THRESHOLD) \
 	  $(if $(EVAL_UPDATE),--update-manifest)
