@@ -72,8 +72,9 @@ common::Status App::init() noexcept {
         return common::Status::kInvalid;
     }
     m_detect.setAccelerator(m_hal.accelerator);
-    // The decoder follows CONF_MIN as guidance applies it, after an encounter like the rest.
-    m_detect.followConfidenceMin(&m_gnc.pipeline().confidenceMin());
+    // The decoder follows CONF_MIN and CONF_LOOK as guidance applies them, after an encounter
+    // like the rest.
+    m_detect.followConfidence(&m_gnc.pipeline().confidenceMin(), &m_gnc.pipeline().confidenceLook());
     m_detect.setWindowHint(&m_window);
     m_runnables[kSlotMavRx] = &m_mavRx;
     m_runnables[kSlotCamera] = &m_camera;

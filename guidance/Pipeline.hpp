@@ -61,8 +61,10 @@ public:
     const TargetState& lastTarget() const noexcept { return m_target; }
     uint32_t framesSeen() const noexcept { return m_frames; }
     uint32_t leads() const noexcept { return m_leads; }
-    // The confidence threshold positioning applies (a stable address: the detector follows it).
+    // The confidence thresholds of positioning and of the leads (stable addresses: the detector
+    // follows them).
     const float& confidenceMin() const noexcept { return m_positioning.confidence_min; }
+    const float& confidenceLook() const noexcept { return m_positioning.confidence_look; }
     // Frames taken before the oldest remembered state (placed with that one), or stamped
     // after now (a clock fault: placed with the state now).
     uint32_t framesOlderThanHistory() const noexcept { return m_framesTooOld; }

@@ -124,8 +124,10 @@ common::Status Int8DetectTask::setScoreThreshold(float threshold) noexcept {
 }
 
 void Int8DetectTask::followGuidanceThreshold() noexcept {
-    if (m_confidenceMin == nullptr) return;
-    const float want = *m_confidenceMin;  // validated by the parameter table: 0..1
+    if (m_confidenceMin == nullptr && m_confidenceLook == nullptr) return;
+    // Both validated by the parameter table: 0..1.
+    float want = m_confidenceMin != nullptr ? *m_confidenceMin : 1.0f;
+    if (m_confidenceLook != nullptr && *m_confidenceLook < want) want = *m_confidenceLook;
     float floor = want < kDefaultScoreFloor ? want : kDefaultScoreFloor;
     floor = floor < kMinScoreFloor ? kMinScoreFloor : floor;
     if (floor != m_scoreThreshold) (void)setScoreThreshold(floor);

@@ -149,3 +149,18 @@ TEST(AppParams, ConfidenceThresholdBelowTheDecoderFloorLowersIt) {
     g_rig->run(40);
     DOUBLES_EQUAL(fw::Int8DetectTask::kMinScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
 }
+
+TEST(AppParams, LookThresholdBelowTheDecoderFloorLowersItToo) {
+    // GIVEN CONF_MIN at 0.7 and CONF_LOOK at its 0.5, the detector at its default floor
+    DOUBLES_EQUAL(0.5, g_rig->app.gnc().pipeline().confidenceLook(), 1e-6);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+    // WHEN the operator lowers CONF_LOOK to 0.35 THEN the boxes it asks for reach guidance
+    g_rig->set("CONF_LOOK", 0.35f);
+    g_rig->run(40);
+    DOUBLES_EQUAL(0.35, g_rig->app.gnc().pipeline().confidenceLook(), 1e-6);
+    DOUBLES_EQUAL(0.35, g_rig->app.detect().scoreThreshold(), 1e-6);
+    // AND CONF_LOOK 1 (leads off) leaves the floor to CONF_MIN and the default
+    g_rig->set("CONF_LOOK", 1.0f);
+    g_rig->run(40);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+}
