@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "guidance/Pipeline.hpp"
 
-#include <cmath>
-
 namespace guidance {
 
 Pipeline::Pipeline(const Params& p) noexcept
@@ -78,9 +76,7 @@ uint64_t Pipeline::frameTime(const FrameInfo& info, uint64_t now_us) noexcept {
 bool Pipeline::belowHorizon(const BoxDetection& b, const VehicleState& veh) const noexcept {
     const Vec2f c = m_camera.normalise(0.5f * (b.x_min + b.x_max) * m_camera.width(),
                                        0.5f * (b.y_min + b.y_max) * m_camera.height());
-    const Vec3f ray_ned = veh.q_body_to_ned.toRotationMatrix() *
-                          (rotationCameraToBody(degToRad(m_cameraParams.mount_pitch_deg)) * Vec3f(c.x(), c.y(), 1.0f));
-    return ray_ned.z() > 0.0f;
+    return (m_tracker.cameraToNed(veh) * Vec3f(c.x(), c.y(), 1.0f)).z() > 0.0f;
 }
 
 void Pipeline::considerLead(const BoxDetection& b, const VehicleState& veh, uint64_t now_us) noexcept {
@@ -90,9 +86,7 @@ void Pipeline::considerLead(const BoxDetection& b, const VehicleState& veh, uint
     // it, the weak boxes are mostly distant birds, specks on the sky that a full-resolution look
     // scores as drones: leads there took the vehicle over for birds in 16 of 20 birds_only runs.
     if (m_windows < 1 || !(b.confidence > m_positioning.confidence_look) ||
-        !(b.confidence <= m_positioning.confidence_min) || b.class_id >= kClassCount ||
-        !std::isfinite(b.x_min) || !std::isfinite(b.y_min) || !std::isfinite(b.x_max) ||
-        !std::isfinite(b.y_max) || !(b.x_max > b.x_min) || !(b.y_max > b.y_min)) {
+        !(b.confidence <= m_positioning.confidence_min) || b.class_id >= kClassCount || !boxWellFormed(b)) {
         return;
     }
     const bool fresh = m_lead.seen_us != 0 && now_us <= m_lead.seen_us + kLookSeenUs;

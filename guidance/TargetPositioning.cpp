@@ -46,12 +46,15 @@ void fillNoise(const Vec3f& ray, float z, float rel_white, const CameraModel& ca
 }
 
 bool boxUsable(const BoxDetection& box, float confidence_min) noexcept {
-    return std::isfinite(box.x_min) && std::isfinite(box.x_max) && std::isfinite(box.y_min) &&
-           std::isfinite(box.y_max) && box.x_max > box.x_min && box.y_max > box.y_min &&
-           box.confidence > confidence_min;
+    return boxWellFormed(box) && box.confidence > confidence_min;
 }
 
 }  // namespace
+
+bool boxWellFormed(const BoxDetection& box) noexcept {
+    return std::isfinite(box.x_min) && std::isfinite(box.x_max) && std::isfinite(box.y_min) &&
+           std::isfinite(box.y_max) && box.x_max > box.x_min && box.y_max > box.y_min;
+}
 
 float paperDepthLaw(float size, const PaperDepthLaw& law) noexcept {
     // Lines 10-18 as printed, including the overlap of the last piece with "size < 0.5".

@@ -56,6 +56,10 @@ inline PaperXyz paperXyzOf(const CameraMeasurement& m) noexcept {
     return {m.p_cam_m.x(), -m.p_cam_m.y(), m.p_cam_m.z()};
 }
 
+// A box with finite edges, each pair in order: the shape every use of a box needs, whatever
+// its score.
+bool boxWellFormed(const BoxDetection& box) noexcept;
+
 // Algorithm 1 exactly as printed: three-piece depth law, applied only for size < 0.5, and
 // x_D = tan(cm_x * 31.1 deg) z_D, y_D = tan(cm_y * 24.4 deg) z_D. The law's coefficients are
 // the printed ones unless calibrated (PositioningParams::paper_law).

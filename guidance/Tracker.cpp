@@ -54,7 +54,7 @@ void Tracker::reset() noexcept {
 void Tracker::measurementToNed(const CameraMeasurement& m, const VehicleState& veh, Vec3f& z_ned,
                                Mat3f& r_ned) const noexcept {
     const Mat3f r_nb = veh.q_body_to_ned.toRotationMatrix();
-    const Mat3f r_nc = r_nb * m_rCamToBody;
+    const Mat3f r_nc = cameraToNed(veh);
     z_ned = veh.p_ned_m + r_nb * (m_rCamToBody * m.p_cam_m + m_camOffsetBody);
     r_ned = r_nc * m.cov_cam_m2 * r_nc.transpose();
 }
@@ -85,9 +85,8 @@ bool Tracker::bearingOnlyToNed(const Track& t, const CameraMeasurement& m, const
                                Vec3f& z_ned, Mat3f& r_ned) const noexcept {
     // A clipped box keeps its bearing: place it at the track's predicted range along the ray,
     // with a wide spread along the ray so only the bearing really informs the filter.
-    const Mat3f r_nb = veh.q_body_to_ned.toRotationMatrix();
-    const Mat3f r_nc = r_nb * m_rCamToBody;
-    const Vec3f cam_ned = veh.p_ned_m + r_nb * m_camOffsetBody;
+    const Mat3f r_nc = cameraToNed(veh);
+    const Vec3f cam_ned = veh.p_ned_m + veh.q_body_to_ned.toRotationMatrix() * m_camOffsetBody;
     const float range = (t.x.head<3>() - cam_ned).norm();
     if (!(range > 0.1f)) return false;
     const Vec3f u = (r_nc * m.p_cam_m).normalized();

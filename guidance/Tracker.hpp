@@ -84,6 +84,10 @@ public:
     uint32_t rejectedFull() const noexcept { return m_rejectedFull; }
     uint32_t deleted() const noexcept { return m_deleted; }
 
+    // Camera frame -> NED rotation at veh's attitude, through the mount.
+    Mat3f cameraToNed(const VehicleState& veh) const noexcept {
+        return veh.q_body_to_ned.toRotationMatrix() * m_rCamToBody;
+    }
     // Camera measurement -> NED position and covariance through attitude, mount and offset.
     void measurementToNed(const CameraMeasurement& m, const VehicleState& veh, Vec3f& z_ned,
                           Mat3f& r_ned) const noexcept;

@@ -329,5 +329,6 @@ def print_summary(r):
                       "contrast with its surround (luma levels): " + ", ".join(
                           f"{lo:.0f}-{hi:.0f}: " + ("-" if v is None else f"{v:.3f}") + f" ({n})" for lo, hi, n, v in bins))
 
+
 if __name__ == "__main__":
     sys.exit(main(sys.argv[1:]))
