@@ -57,6 +57,14 @@ def split_metrics(preds, gts):
         n = int(sum(m.sum() for m in masks))
         if n:
             res["by_size"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks)}
+    # The same AP with the drones the frame edge cuts left out (a box on one is neither true
+    # nor false), and of those alone: how much of the split's score is the clipped ones.
+    cut = metrics.edge_masks(gts, MODEL_W, MODEL_H)
+    res["by_frame_edge"] = {}
+    for name, masks in (("clear of the edge", [~m for m in cut]), ("cut by the edge", cut)):
+        n = int(sum(m.sum() for m in masks))
+        if n:
+            res["by_frame_edge"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks)}
     return res
 
 
@@ -303,6 +311,9 @@ def print_summary(r):
             sizes = ", ".join(f"{k}: {v['map50']:.3f} ({v['boxes']})" for k, v in m["by_size"].items())
             print(f"eval: {name} {eng}: mAP@0.5 {m['map50']:.3f}, mAP@0.5:0.95 {m['map50_95']:.3f} "
                   f"on {m['images']} images / {m['boxes']} boxes; by size {sizes}")
+            edge = ", ".join(f"{k}: {v['map50']:.3f} ({v['boxes']})" for k, v in m.get("by_frame_edge", {}).items())
+            if edge:
+                print(f"eval: {name} {eng}: mAP@0.5 {edge}")
             fa = m.get("false_alarms")
             if fa:
                 taken = "-" if fa["birds_taken_for_drones"] is None else f"{fa['birds_taken_for_drones']:.3f}"

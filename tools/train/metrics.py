@@ -91,3 +91,12 @@ def size_masks(gts, width_px, height_px):
             masks.append((side >= lo) & (side < hi))
         out[name] = masks
     return out
+
+
+def edge_masks(gts, width_px, height_px, margin_px=0.5):
+    """Per image, a mask of its ground truth cut by the frame: within margin_px (model-input
+    pixels) of an edge. The synthetic dump puts a drone's centre anywhere in view, so a near
+    drone is often mostly outside the frame; its label is what is left in view, down to a
+    sliver one pixel high."""
+    mx, my = margin_px / width_px, margin_px / height_px
+    return [(g[:, 0] < mx) | (g[:, 1] < my) | (g[:, 2] > 1.0 - mx) | (g[:, 3] > 1.0 - my) for g in gts]

@@ -128,6 +128,30 @@ class FalseAlarms(unittest.TestCase):
         self.assertAlmostEqual(fa["birds_taken_for_drones"], 0.5)
 
 
+class FrameEdge(unittest.TestCase):
+    def test_drones_cut_by_the_frame_are_scored_apart_and_a_box_on_one_is_not_false_for_the_rest(self):
+        import eval as ev
+        clear = [0.4, 0.4, 0.5, 0.5]
+        sliver = [0.2, 0.995, 0.4, 1.0]  # a near drone below the frame: 2 input pixels of it in view
+        side = [0.0, 0.3, 0.05, 0.4]     # cut by the left edge
+        gts = [np.array([clear, sliver]), np.array([side])]
+        # the clear drone found; a low-IoU box near the sliver (a miss); the side one found at a
+        # score above the clear one's, so counted among the clear ones it would be true
+        preds = [(np.array([clear, [0.2, 0.9, 0.4, 0.95]]), np.array([0.6, 0.7])),
+                 (np.array([side]), np.array([0.9]))]
+        res = ev.split_metrics(preds, gts)
+        edge = res["by_frame_edge"]
+        self.assertEqual(edge["clear of the edge"]["boxes"], 1)
+        self.assertEqual(edge["cut by the edge"]["boxes"], 2)
+        # clear: the 0.9 box on the side drone is ignored, the 0.7 one on nothing is false and
+        # ranks first, so the clear drone is found at precision 1/2
+        self.assertAlmostEqual(edge["clear of the edge"]["map50"], 0.5, places=3)
+        # cut: the side drone first (precision 1 to recall 1/2), the sliver never
+        self.assertAlmostEqual(edge["cut by the edge"]["map50"], 51 / 101, places=3)
+        import metrics
+        self.assertEqual([m.tolist() for m in metrics.edge_masks(gts, 320, 240)], [[False, True], [True]])
+
+
 class Contrast(unittest.TestCase):
     def test_a_dark_drone_on_dark_grass_has_little_contrast_and_on_bright_sky_much(self):
         import eval as ev
