@@ -49,14 +49,22 @@ def run_detect(detect, model, engine, images, out_json, threshold):
     return [preds.get(f, (np.zeros((0, 4)), np.zeros(0))) for f in images]
 
 
+def by_size(preds, gts, within=None):
+    """AP@0.5 per size bucket, of the ground truth in `within` only when given."""
+    out = {}
+    for name, masks in metrics.size_masks(gts, MODEL_W, MODEL_H).items():
+        if within is not None:
+            masks = [m & w for m, w in zip(masks, within)]
+        n = int(sum(m.sum() for m in masks))
+        if n:
+            out[name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks)}
+    return out
+
+
 def split_metrics(preds, gts):
     res = {"images": len(gts), "boxes": int(sum(len(g) for g in gts)),
            "map50": metrics.average_precision(preds, gts, 0.5), "map50_95": metrics.map_coco(preds, gts),
-           "by_size": {}}
-    for name, masks in metrics.size_masks(gts, MODEL_W, MODEL_H).items():
-        n = int(sum(m.sum() for m in masks))
-        if n:
-            res["by_size"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks)}
+           "by_size": by_size(preds, gts)}
     # The same AP with the drones the frame edge cuts left out (a box on one is neither true
     # nor false), and of those alone: how much of the split's score is the clipped ones.
     cut = metrics.edge_masks(gts, MODEL_W, MODEL_H)
@@ -64,7 +72,8 @@ def split_metrics(preds, gts):
     for name, masks in (("clear of the edge", [~m for m in cut]), ("cut by the edge", cut)):
         n = int(sum(m.sum() for m in masks))
         if n:
-            res["by_frame_edge"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks)}
+            res["by_frame_edge"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks),
+                                          "by_size": by_size(preds, gts, masks)}
     return res
 
 
@@ -311,9 +320,9 @@ def print_summary(r):
             sizes = ", ".join(f"{k}: {v['map50']:.3f} ({v['boxes']})" for k, v in m["by_size"].items())
             print(f"eval: {name} {eng}: mAP@0.5 {m['map50']:.3f}, mAP@0.5:0.95 {m['map50_95']:.3f} "
                   f"on {m['images']} images / {m['boxes']} boxes; by size {sizes}")
-            edge = ", ".join(f"{k}: {v['map50']:.3f} ({v['boxes']})" for k, v in m.get("by_frame_edge", {}).items())
-            if edge:
-                print(f"eval: {name} {eng}: mAP@0.5 {edge}")
+            for k, v in m.get("by_frame_edge", {}).items():
+                sizes = ", ".join(f"{s}: {b['map50']:.3f} ({b['boxes']})" for s, b in v["by_size"].items())
+                print(f"eval: {name} {eng}: {k}: mAP@0.5 {v['map50']:.3f} ({v['boxes']}); by size {sizes}")
             fa = m.get("false_alarms")
             if fa:
                 taken = "-" if fa["birds_taken_for_drones"] is None else f"{fa['birds_taken_for_drones']:.3f}"

@@ -148,6 +148,11 @@ class FrameEdge(unittest.TestCase):
         self.assertAlmostEqual(edge["clear of the edge"]["map50"], 0.5, places=3)
         # cut: the side drone first (precision 1 to recall 1/2), the sliver never
         self.assertAlmostEqual(edge["cut by the edge"]["map50"], 51 / 101, places=3)
+        # by size (the side of the box's area, input pixels) within each: the clear drone is
+        # 32 x 24 px (medium), the sliver 64 x 1.2 px (small), the side one 16 x 24 px (medium)
+        self.assertEqual(list(edge["clear of the edge"]["by_size"]), ["medium 16-48"])
+        self.assertEqual({k: v["boxes"] for k, v in edge["cut by the edge"]["by_size"].items()},
+                         {"small 8-16": 1, "medium 16-48": 1})
         import metrics
         self.assertEqual([m.tolist() for m in metrics.edge_masks(gts, 320, 240)], [[False, True], [True]])
 
