@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""Flies scenarios with the real detector over many seeds, for one or more models, as one table.
+"""Flies scenarios with the real detector over many seeds, for one or more models and parameter
+files, as one table.
 
 A model is only worth shipping if the loop flies at least as well on it, and one seed says
 little: this runs `kestrel-sim --detector vision` for every model x scenario x seed (in
@@ -16,6 +17,12 @@ it looked at) into FILE, for `kestrel-sim --render-frames` to render as training
 seeds the tables are not flown on (--first-seed), so that a model trained on them is still
 scored on runs it has not seen.
 
+With --params FILE (a QGroundControl .params file, as `kestrel --params` loads it) the firmware
+flies with those parameters; repeat it to compare several, and name `defaults` for the
+firmware's own. Every model flies with every parameter file.
+
+    tools/eval/flight.py --params defaults --params tuned.params \
+        --scenario sim/scenarios/enemy_below.yaml --seeds 20 --jobs 2
     tools/eval/flight.py --model embedded --model build/model/kestrel-drone.kmodel \
         --scenario sim/scenarios/headon_12mps.yaml --scenario sim/scenarios/track_slow.yaml \
         --seeds 20 --jobs 2
@@ -31,17 +38,31 @@ import subprocess
 import sys
 
 EMBEDDED = "embedded"  # the model compiled into kestrel-sim (models/kestrel-drone.kmodel)
+DEFAULTS = "defaults"  # the firmware's own parameters (no --params)
 MIN_SAFE_SEPARATION_M = 3.0
 MINED_FILES = ("false_alarms.txt", "missed.txt")  # kestrel-sim's frame recipes of a vision run
 
 
-def fly(sim, scenario, model, seed, out):
-    """One run; kestrel-sim exits non-zero when a scenario misses its expectations: a result.
-    It makes out and the folders above it itself."""
+def command(sim, scenario, model, params, seed, out):
+    """The kestrel-sim command line of one run."""
     cmd = [sim, "--scenario", scenario, "--out", out, "--detector", "vision", "--no-video",
            "--seed", str(seed)]
     if model != EMBEDDED:
         cmd += ["--model", model]
+    if params != DEFAULTS:
+        cmd += ["--params", params]
+    return cmd
+
+
+def variant_name(model_name, params):
+    """A table row's name: the model's, and the parameter file's when one is given."""
+    return model_name if params == DEFAULTS else "%s + %s" % (model_name, os.path.basename(params))
+
+
+def fly(sim, scenario, model, params, seed, out):
+    """One run; kestrel-sim exits non-zero when a scenario misses its expectations: a result.
+    It makes out and the folders above it itself."""
+    cmd = command(sim, scenario, model, params, seed, out)
     for stale in ("metrics.json",) + MINED_FILES:  # an earlier run's: not this one's result
         if os.path.isfile(os.path.join(out, stale)):
             os.remove(os.path.join(out, stale))
@@ -117,6 +138,8 @@ def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sim", default="build/host/kestrel-sim")
     ap.add_argument("--model", action="append", help="a .kmodel, or 'embedded' (default)")
+    ap.add_argument("--params", action="append",
+                    help="a QGroundControl .params file the firmware loads, or 'defaults' (default)")
     ap.add_argument("--scenario", action="extend", nargs="+", required=True,
                     help="scenario files; repeat it or name several at once")
     ap.add_argument("--seeds", type=int, default=20, help="how many seeds")
@@ -127,24 +150,28 @@ def main(argv):
     ap.add_argument("--json", help="also write every summary here")
     a = ap.parse_args(argv)
     models = a.model or [EMBEDDED]
+    param_files = a.params or [DEFAULTS]
     if not os.access(a.sim, os.X_OK):
         sys.exit("flight: %s is not built (make build/host/kestrel-sim)" % a.sim)
-    for path in [m for m in models if m != EMBEDDED] + a.scenario:
+    for path in [m for m in models if m != EMBEDDED] + [p for p in param_files if p != DEFAULTS] + a.scenario:
         if not os.path.isfile(path):
             sys.exit("flight: no such file: %s" % path)
     names = {m: (EMBEDDED if m == EMBEDDED else "m%d-%s" % (i, os.path.basename(m)))
              for i, m in enumerate(models)}
     seeds = range(a.first_seed, a.first_seed + a.seeds)
-    runs = {}  # (model, scenario stem) -> [(seed, the run's future)]
+    runs = {}  # (variant, scenario stem) -> [(seed, the run's future)]
     outs = []  # every run's folder, in table order
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         for m in models:
-            for sc in a.scenario:
-                stem = os.path.splitext(os.path.basename(sc))[0]
-                folders = [os.path.join(a.work, names[m], "%s-%d" % (stem, seed)) for seed in seeds]
-                outs += folders
-                runs[(m, stem)] = [(seed, pool.submit(fly, a.sim, sc, m, seed, out))
-                                   for seed, out in zip(seeds, folders)]
+            for k, prm in enumerate(param_files):
+                variant = variant_name(m, prm)
+                folder = names[m] if prm == DEFAULTS else "%s-p%d-%s" % (names[m], k, os.path.basename(prm))
+                for sc in a.scenario:
+                    stem = os.path.splitext(os.path.basename(sc))[0]
+                    folders = [os.path.join(a.work, folder, "%s-%d" % (stem, seed)) for seed in seeds]
+                    outs += folders
+                    runs[(variant, stem)] = [(seed, pool.submit(fly, a.sim, sc, m, prm, seed, out))
+                                             for seed, out in zip(seeds, folders)]
     results = {key: summarise([(seed, job.result()) for seed, job in jobs]) for key, jobs in runs.items()}
     print("\n".join(table(results)))
     if a.mine:
@@ -152,7 +179,8 @@ def main(argv):
         with open(a.mine, "w") as f:
             f.write("# frames with a box on nothing or a drone missed (tools/eval/flight.py --mine): "
                     "kestrel-sim --render-frames\n")
-            f.write("# models: %s; seeds %d-%d\n" % (", ".join(models), seeds[0], seeds[-1]))
+            f.write("# models: %s; parameters: %s; seeds %d-%d\n" % (", ".join(models), ", ".join(param_files),
+                                                                   seeds[0], seeds[-1]))
             f.writelines(line + "\n" for line in lines)
         print("flight: %d frames the detector got wrong in %s" % (len(lines), a.mine))
     if a.json:

@@ -200,6 +200,18 @@ class FlightSummary(unittest.TestCase):
                 "captured": captured, "time_to_capture_s": ttc,
                 "vision": {"frames_false_alarm": false_frames}}
 
+    def test_a_parameter_file_reaches_the_simulator_and_names_its_rows_and_defaults_pass_none(self):
+        import flight
+        cmd = flight.command("sim", "s.yaml", "embedded", "build/tuned.params", 7, "out")
+        self.assertEqual(cmd[cmd.index("--params") + 1], "build/tuned.params")
+        self.assertEqual(cmd[cmd.index("--seed") + 1], "7")
+        self.assertNotIn("--model", cmd)
+        plain = flight.command("sim", "s.yaml", "m.kmodel", flight.DEFAULTS, 7, "out")
+        self.assertNotIn("--params", plain)
+        self.assertEqual(plain[plain.index("--model") + 1], "m.kmodel")
+        self.assertEqual(flight.variant_name("embedded", "build/tuned.params"), "embedded + tuned.params")
+        self.assertEqual(flight.variant_name("embedded", flight.DEFAULTS), "embedded")
+
     def test_avoidance_runs_give_the_worst_and_median_separation_and_the_seeds_under_3m(self):
         import flight
         m = self.run_metrics
