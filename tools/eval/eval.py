@@ -49,10 +49,10 @@ def run_detect(detect, model, engine, images, out_json, threshold):
     return [preds.get(f, (np.zeros((0, 4)), np.zeros(0))) for f in images]
 
 
-def by_size(preds, gts, within=None):
+def by_size(preds, gts, within=None, buckets=metrics.SIZE_BUCKETS_PX):
     """AP@0.5 per size bucket, of the ground truth in `within` only when given."""
     out = {}
-    for name, masks in metrics.size_masks(gts, MODEL_W, MODEL_H).items():
+    for name, masks in metrics.size_masks(gts, MODEL_W, MODEL_H, buckets).items():
         if within is not None:
             masks = [m & w for m, w in zip(masks, within)]
         n = int(sum(m.sum() for m in masks))
@@ -74,6 +74,11 @@ def split_metrics(preds, gts):
         if n:
             res["by_frame_edge"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks),
                                           "by_size": by_size(preds, gts, masks)}
+    # Where the clear drones fade out: finer buckets, every box that matches no drone still
+    # false in each (so a bucket's AP is the stricter, not COCO's, which drops those outside it).
+    clear = [~m for m in cut]
+    if any(m.any() for m in clear):
+        res["by_frame_edge"]["clear of the edge"]["by_fine_size"] = by_size(preds, gts, clear, metrics.FINE_BUCKETS_PX)
     return res
 
 
@@ -323,6 +328,9 @@ def print_summary(r):
             for k, v in m.get("by_frame_edge", {}).items():
                 sizes = ", ".join(f"{s}: {b['map50']:.3f} ({b['boxes']})" for s, b in v["by_size"].items())
                 print(f"eval: {name} {eng}: {k}: mAP@0.5 {v['map50']:.3f} ({v['boxes']}); by size {sizes}")
+                if "by_fine_size" in v:
+                    fine = ", ".join(f"{s} px: {b['map50']:.3f} ({b['boxes']})" for s, b in v["by_fine_size"].items())
+                    print(f"eval: {name} {eng}: {k}, by box side: {fine}")
             fa = m.get("false_alarms")
             if fa:
                 taken = "-" if fa["birds_taken_for_drones"] is None else f"{fa['birds_taken_for_drones']:.3f}"

@@ -81,10 +81,16 @@ def map_coco(preds, gts, gt_mask=None):
     return float(np.mean([average_precision(preds, gts, t, gt_mask) for t in np.arange(0.5, 0.96, 0.05)]))
 
 
-def size_masks(gts, width_px, height_px):
+# Finer buckets under 8 px, where a drone fades out of what the model can resolve; 8 px and up
+# is where the synthetic split's larger drones all are.
+FINE_BUCKETS_PX = [("<2", 0, 2), ("2-3", 2, 3), ("3-4", 3, 4), ("4-5", 4, 5), ("5-6", 5, 6), ("6-8", 6, 8),
+                   (">=8", 8, 1e9)]
+
+
+def size_masks(gts, width_px, height_px, buckets=SIZE_BUCKETS_PX):
     """Per bucket: per image a mask of its ground truth whose side falls in the bucket."""
     out = {}
-    for name, lo, hi in SIZE_BUCKETS_PX:
+    for name, lo, hi in buckets:
         masks = []
         for g in gts:
             side = np.sqrt(np.maximum((g[:, 2] - g[:, 0]) * width_px, 0) * np.maximum((g[:, 3] - g[:, 1]) * height_px, 0))

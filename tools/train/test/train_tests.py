@@ -157,6 +157,17 @@ class FrameEdge(unittest.TestCase):
         self.assertEqual([m.tolist() for m in metrics.edge_masks(gts, 320, 240)], [[False, True], [True]])
 
 
+    def test_clear_drones_are_also_scored_in_fine_buckets_by_their_box_side(self):
+        import eval as ev
+        speck = [0.5, 0.5, 0.5 + 3 / 320, 0.5 + 2 / 240]  # 3 x 2 input px: side 2.4
+        near = [0.1, 0.1, 0.1 + 40 / 320, 0.1 + 10 / 240]  # 40 x 10 px: side 20
+        res = ev.split_metrics([(np.array([speck]), np.array([0.8]))], [np.array([speck, near])])
+        fine = res["by_frame_edge"]["clear of the edge"]["by_fine_size"]
+        self.assertEqual(set(fine), {"2-3", ">=8"})
+        self.assertAlmostEqual(fine["2-3"]["map50"], 1.0)
+        self.assertAlmostEqual(fine[">=8"]["map50"], 0.0)
+
+
 class Contrast(unittest.TestCase):
     def test_a_dark_drone_on_dark_grass_has_little_contrast_and_on_bright_sky_much(self):
         import eval as ev
