@@ -68,15 +68,15 @@ def split_metrics(preds, gts):
     # The same AP with the drones the frame edge cuts left out (a box on one is neither true
     # nor false), and of those alone: how much of the split's score is the clipped ones.
     cut = metrics.edge_masks(gts, MODEL_W, MODEL_H)
+    clear = [~m for m in cut]
     res["by_frame_edge"] = {}
-    for name, masks in (("clear of the edge", [~m for m in cut]), ("cut by the edge", cut)):
+    for name, masks in (("clear of the edge", clear), ("cut by the edge", cut)):
         n = int(sum(m.sum() for m in masks))
         if n:
             res["by_frame_edge"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks),
                                           "by_size": by_size(preds, gts, masks)}
     # Where the clear drones fade out: finer buckets, every box that matches no drone still
     # false in each (so a bucket's AP is the stricter, not COCO's, which drops those outside it).
-    clear = [~m for m in cut]
     if any(m.any() for m in clear):
         res["by_frame_edge"]["clear of the edge"]["by_fine_size"] = by_size(preds, gts, clear, metrics.FINE_BUCKETS_PX)
     return res

@@ -82,7 +82,7 @@ def map_coco(preds, gts, gt_mask=None):
 
 
 # Finer buckets under 8 px, where a drone fades out of what the model can resolve; 8 px and up
-# is where the synthetic split's larger drones all are.
+# in one.
 FINE_BUCKETS_PX = [("<2", 0, 2), ("2-3", 2, 3), ("3-4", 3, 4), ("4-5", 4, 5), ("5-6", 5, 6), ("6-8", 6, 8),
                    (">=8", 8, 1e9)]
 
