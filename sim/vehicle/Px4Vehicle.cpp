@@ -19,7 +19,10 @@ bool finite3(const Eigen::Vector3d& v) { return std::isfinite(v.x()) && std::isf
 }  // namespace
 
 Px4Vehicle::Px4Vehicle(const Px4VehicleConfig& config)
-    : m_cfg(config), m_body(config.airframe, config.seed), m_framer(config.sysid, config.compid) {}
+    : m_cfg(config), m_body(config.airframe, config.seed), m_framer(config.sysid, config.compid) {
+    const uint64_t period_us = static_cast<uint64_t>(m_cfg.health_check_period_s * 1e6);
+    if (period_us > 0) m_nextCheck_us = (config.seed * 2654435761u) % period_us;
+}
 
 int Px4Vehicle::addLink(ByteSink sink) {
     m_links.push_back(std::move(sink));
@@ -85,10 +88,17 @@ Eigen::Vector3d Px4Vehicle::holdVelocity(const Eigen::Vector3d& target, double m
     return v;
 }
 
-void Px4Vehicle::checkOffboardLoss() {
-    if (m_nav != NavState::kOffboard) return;
+void Px4Vehicle::runHealthChecks() {
+    if (m_now_us < m_nextCheck_us) return;
     const double age_s = static_cast<double>(m_now_us - m_lastSetpoint_us) * 1e-6;
-    if (m_haveSetpoint && age_s <= m_cfg.com_of_loss_t_s) return;
+    m_offboardSignal = m_haveSetpoint && age_s <= m_cfg.com_of_loss_t_s;
+    const uint64_t period_us = static_cast<uint64_t>(m_cfg.health_check_period_s * 1e6);
+    m_nextCheck_us = period_us > 0 ? m_nextCheck_us + period_us * ((m_now_us - m_nextCheck_us) / period_us + 1u)
+                                   : m_now_us;
+}
+
+void Px4Vehicle::checkOffboardLoss() {
+    if (m_nav != NavState::kOffboard || m_offboardSignal) return;
     // COM_OBL_RC_ACT = 0: Position mode, which here holds where the vehicle is.
     ++m_offboardFailsafes;
     m_failsafe = true;
@@ -155,6 +165,7 @@ void Px4Vehicle::reachItem() {
 }
 
 void Px4Vehicle::physicsStep(double dt) {
+    runHealthChecks();
     checkOffboardLoss();
     double yaw_cmd = m_nav == NavState::kOffboard ? m_body.yaw() : m_hold_yaw;
     Eigen::Vector3d v_cmd = Eigen::Vector3d::Zero();

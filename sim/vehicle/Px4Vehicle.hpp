@@ -18,6 +18,10 @@ struct Px4VehicleConfig {
     uint8_t sysid = 1;
     uint8_t compid = 1;                 // MAV_COMP_ID_AUTOPILOT1
     double com_of_loss_t_s = 1.0;       // COM_OF_LOSS_T
+    // Commander's health and arming checks run at 10 Hz ("Run arming checks @ 10Hz"), and a
+    // mode request is judged on the last one: the offboard signal counts from the first check
+    // that saw a fresh setpoint, and its loss from the first that did not. 0: every physics step.
+    double health_check_period_s = 0.1;
     double takeoff_alt_m = 2.5;         // MIS_TAKEOFF_ALT
     double takeoff_speed_mps = 1.5;     // MPC_TKO_SPEED
     double land_speed_mps = 0.7;        // MPC_LAND_SPEED
@@ -87,6 +91,7 @@ private:
     Eigen::Vector3d missionCommand(double& yaw_cmd);
     Eigen::Vector3d offboardCommand(double& yaw_cmd) const;
     void setNav(NavState s, const char* why);
+    void runHealthChecks();
     void checkOffboardLoss();
 
     void handleCommandLong(const mavlink_gen::FrameView& f);
@@ -128,6 +133,10 @@ private:
     // Offboard setpoint as PX4 stores it: NaN marks an ignored component.
     bool m_haveSetpoint = false;
     uint64_t m_lastSetpoint_us = 0;
+    // The offboard signal as the last health check saw it, and when the next one runs (its
+    // phase against the simulation clock drawn from the seed: commander starts at boot).
+    bool m_offboardSignal = false;
+    uint64_t m_nextCheck_us = 0;
     Eigen::Vector3d m_sp_p_ned = Eigen::Vector3d::Constant(NAN);
     Eigen::Vector3d m_sp_v_ned = Eigen::Vector3d::Constant(NAN);
     double m_sp_yaw = NAN;

@@ -55,9 +55,9 @@ uint8_t Px4Vehicle::requestMode(uint8_t base_mode, uint8_t main_mode, uint8_t su
         return kTemporarilyRejected;
     }
     if (want == NavState::kOffboard) {
-        // The proof of life must already be flowing: a setpoint younger than COM_OF_LOSS_T.
-        const double age_s = static_cast<double>(m_now_us - m_lastSetpoint_us) * 1e-6;
-        if (!m_haveSetpoint || age_s > m_cfg.com_of_loss_t_s) {
+        // The proof of life must already be flowing: a setpoint younger than COM_OF_LOSS_T, as
+        // the last health check saw it (a stream younger than the check period may be refused).
+        if (!m_offboardSignal) {
             ++m_offboardRejections;
             statusText(kSeverityCritical, "Switching to Offboard is currently not possible");
             return kTemporarilyRejected;

@@ -74,13 +74,35 @@ TEST(Px4Vehicle, OffboardAcceptedWithFreshSetpointRefusedWithStaleOne) {
     CHECK(rig.vehicle.navState() == NavState::kOffboard);
 }
 
+TEST(Px4Vehicle, OffboardIsJudgedOnTheLastHealthCheckNotOnTheNewestSetpoint) {
+    // GIVEN commander's health checks at 10 Hz, at 0, 0.1, 0.2 ... s (phase 0)
+    sim::Px4VehicleConfig cfg;
+    cfg.seed = 0;  // phase 0
+    VehicleRig r(cfg);
+    r.vehicle.setMission(squareMission());
+    r.vehicle.startInMission(Eigen::Vector3d(0, 0, -10), 0.0);
+    r.run(0.425);  // the last check ran at 0.4 s, the next runs at 0.5 s
+    // WHEN the first setpoint comes and Offboard is asked for 40 ms later
+    r.velocitySetpoint(1, 0, 0, 0);
+    r.run(0.04);
+    // THEN it is refused: no check has seen the stream yet
+    LONGS_EQUAL(kTempRejected, r.commandAndAck(kDoSetMode, 129, 6, 0).result);
+    CHECK(r.vehicle.navState() == NavState::kAutoMission);
+    // AND once a check has run with the stream fresh, the same request is taken
+    r.velocitySetpoint(1, 0, 0, 0);
+    r.run(0.05);
+    LONGS_EQUAL(kAccepted, r.commandAndAck(kDoSetMode, 129, 6, 0).result);
+    CHECK(r.vehicle.navState() == NavState::kOffboard);
+    LONGS_EQUAL(1, r.vehicle.offboardRejections());
+}
+
 TEST(Px4Vehicle, FailsafeOneSecondAfterSetpointsStop) {
     airborneInMission();
-    rig.velocitySetpoint(2, 0, 0, 0);
+    rig.stream(2, 0, 0, 0);
     LONGS_EQUAL(kAccepted, rig.commandAndAck(kDoSetMode, 129, 6, 0).result);
     rig.run(0.95);
     CHECK(rig.vehicle.navState() == NavState::kOffboard);
-    rig.run(0.1);
+    rig.run(0.16);  // the first health check after COM_OF_LOSS_T, 10 Hz
     CHECK(rig.vehicle.navState() == NavState::kPosctl);  // COM_OBL_RC_ACT 0: Position mode
     CHECK_TRUE(rig.vehicle.failsafe());
     LONGS_EQUAL(1, rig.vehicle.offboardFailsafes());
@@ -94,7 +116,7 @@ TEST(Px4Vehicle, FailsafeOneSecondAfterSetpointsStop) {
 
 TEST(Px4Vehicle, StreamingAt20HzKeepsOffboardAndIsFollowed) {
     airborneInMission();
-    rig.velocitySetpoint(0, 3, 0, 1.5708f);
+    rig.stream(0, 3, 0, 1.5708f);
     LONGS_EQUAL(kAccepted, rig.commandAndAck(kDoSetMode, 129, 6, 0).result);
     for (int i = 0; i < 60; ++i) {
         rig.velocitySetpoint(0, 3, 0, 1.5708f);
@@ -119,7 +141,7 @@ TEST(Px4Vehicle, AttitudeAnglesRebuildTheBodyAttitudeWhilePitchedAndRolled) {
     rig.vehicle.setMission(squareMission());
     rig.vehicle.startInMission(Eigen::Vector3d(0, 0, -10), 0.5236);
     rig.run(0.5);
-    rig.velocitySetpoint(1.3f, 4.8f, 0, 0.5236f);
+    rig.stream(1.3f, 4.8f, 0, 0.5236f);
     LONGS_EQUAL(kAccepted, rig.commandAndAck(kDoSetMode, 129, 6, 0).result);
     double worst_deg = 0, both_tilt_deg = 0;  // both: the smaller of |roll| and |pitch|
     for (int i = 0; i < 400; ++i) {

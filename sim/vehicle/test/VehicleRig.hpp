@@ -70,6 +70,15 @@ public:
         last(ack);
         return ack;
     }
+    // A proof-of-life stream at 20 Hz for `seconds`, ending with a setpoint: 0.2 s spans at
+    // least one of commander's 10 Hz health checks, which a request for Offboard is judged on.
+    void stream(float vn, float ve, float vd, float yaw, double seconds = 0.2) {
+        for (double t = 0.0; t < seconds; t += 0.05) {
+            velocitySetpoint(vn, ve, vd, yaw);
+            run(0.05);
+        }
+        velocitySetpoint(vn, ve, vd, yaw);
+    }
     void velocitySetpoint(float vn, float ve, float vd, float yaw, uint8_t frame = 1, uint16_t mask = 0x09C7) {
         // kestrel's own setpoint message, then the frame and mask under test.
         mavlink_gen::SetPositionTargetLocalNed s = mavlink_gen::services::velocitySetpoint(0, vn, ve, vd, yaw, 1, 1);
