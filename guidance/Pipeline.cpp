@@ -93,9 +93,10 @@ void Pipeline::considerLead(const BoxDetection& b, const VehicleState& veh, uint
     if ((fresh && !(b.confidence > m_lead.score)) || !belowHorizon(b, veh)) return;
     m_lead.seen_us = now_us;
     m_lead.score = b.confidence;
-    m_lead.u = 0.5f * (b.x_min + b.x_max);
-    m_lead.v = 0.5f * (b.y_min + b.y_max);
-    m_lead.side = b.x_max - b.x_min;
+    m_lead.look.u = 0.5f * (b.x_min + b.x_max);
+    m_lead.look.v = 0.5f * (b.y_min + b.y_max);
+    m_lead.look.side = b.x_max - b.x_min;
+    m_lead.look.valid = true;
     ++m_leads;
 }
 
@@ -157,16 +158,12 @@ Pipeline::LookPoint Pipeline::lookPoint(const VehicleState& veh) const noexcept 
             pick = &t;
         }
     }
-    LookPoint p;
     if (pick == nullptr && m_lead.seen_us != 0 && veh.time_us <= m_lead.seen_us + kLookSeenUs) {
         // Where the box was, not predicted: a lead has no velocity. A 320 x 240 px window keeps
         // it in view over the 0.3 s a lead lasts unless the vehicle turns hard.
-        p.u = m_lead.u;
-        p.v = m_lead.v;
-        p.side = m_lead.side;
-        p.valid = true;
-        return p;
+        return m_lead.look;
     }
+    LookPoint p;
     if (pick == nullptr || !m_tracker.imagePosition(*pick, veh, p.u, p.v)) return p;
     if (p.u < 0.0f || p.u > 1.0f || p.v < 0.0f || p.v > 1.0f) return p;
     const float range_m = (pick->x.head<3>() - veh.p_ned_m).norm();

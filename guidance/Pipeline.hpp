@@ -107,11 +107,12 @@ private:
     uint64_t m_lastBoxUs = 0;  // when a frame last held a box positioning accepted
     bool m_anyBox = false;
     uint32_t m_frames = 0;
-    // The lead: a weak box's centre and width (frame fractions), its score, when it was seen.
+    // The lead: where a weak box was (centre and width, frame fractions), its score, when it
+    // was seen.
     struct Lead {
         uint64_t seen_us = 0;
         float score = 0.0f;
-        float u = 0.0f, v = 0.0f, side = 0.0f;
+        LookPoint look;
     };
     Lead m_lead;
     uint32_t m_leads = 0;  // boxes taken as the lead

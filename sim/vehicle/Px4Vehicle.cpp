@@ -19,9 +19,11 @@ bool finite3(const Eigen::Vector3d& v) { return std::isfinite(v.x()) && std::isf
 }  // namespace
 
 Px4Vehicle::Px4Vehicle(const Px4VehicleConfig& config)
-    : m_cfg(config), m_body(config.airframe, config.seed), m_framer(config.sysid, config.compid) {
-    const uint64_t period_us = static_cast<uint64_t>(m_cfg.health_check_period_s * 1e6);
-    if (period_us > 0) m_nextCheck_us = (config.seed * 2654435761u) % period_us;
+    : m_cfg(config),
+      m_body(config.airframe, config.seed),
+      m_framer(config.sysid, config.compid),
+      m_checkPeriod_us(static_cast<uint64_t>(config.health_check_period_s * 1e6)) {
+    if (m_checkPeriod_us > 0) m_nextCheck_us = (config.seed * 2654435761u) % m_checkPeriod_us;
 }
 
 int Px4Vehicle::addLink(ByteSink sink) {
@@ -92,9 +94,9 @@ void Px4Vehicle::runHealthChecks() {
     if (m_now_us < m_nextCheck_us) return;
     const double age_s = static_cast<double>(m_now_us - m_lastSetpoint_us) * 1e-6;
     m_offboardSignal = m_haveSetpoint && age_s <= m_cfg.com_of_loss_t_s;
-    const uint64_t period_us = static_cast<uint64_t>(m_cfg.health_check_period_s * 1e6);
-    m_nextCheck_us = period_us > 0 ? m_nextCheck_us + period_us * ((m_now_us - m_nextCheck_us) / period_us + 1u)
-                                   : m_now_us;
+    m_nextCheck_us = m_checkPeriod_us > 0
+                         ? m_nextCheck_us + m_checkPeriod_us * ((m_now_us - m_nextCheck_us) / m_checkPeriod_us + 1u)
+                         : m_now_us;
 }
 
 void Px4Vehicle::checkOffboardLoss() {

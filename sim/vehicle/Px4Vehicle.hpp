@@ -136,6 +136,7 @@ private:
     // The offboard signal as the last health check saw it, and when the next one runs (its
     // phase against the simulation clock drawn from the seed: commander starts at boot).
     bool m_offboardSignal = false;
+    uint64_t m_checkPeriod_us = 0;
     uint64_t m_nextCheck_us = 0;
     Eigen::Vector3d m_sp_p_ned = Eigen::Vector3d::Constant(NAN);
     Eigen::Vector3d m_sp_v_ned = Eigen::Vector3d::Constant(NAN);

@@ -49,15 +49,21 @@ def run_detect(detect, model, engine, images, out_json, threshold):
     return [preds.get(f, (np.zeros((0, 4)), np.zeros(0))) for f in images]
 
 
+def masked_ap(preds, gts, masks):
+    """The counted boxes and AP@0.5 of the ground truth in masks; None when it holds none."""
+    n = int(sum(m.sum() for m in masks))
+    return {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks)} if n else None
+
+
 def by_size(preds, gts, within=None, buckets=metrics.SIZE_BUCKETS_PX):
     """AP@0.5 per size bucket, of the ground truth in `within` only when given."""
     out = {}
     for name, masks in metrics.size_masks(gts, MODEL_W, MODEL_H, buckets).items():
         if within is not None:
             masks = [m & w for m, w in zip(masks, within)]
-        n = int(sum(m.sum() for m in masks))
-        if n:
-            out[name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks)}
+        scored = masked_ap(preds, gts, masks)
+        if scored:
+            out[name] = scored
     return out
 
 
@@ -71,10 +77,9 @@ def split_metrics(preds, gts):
     clear = [~m for m in cut]
     res["by_frame_edge"] = {}
     for name, masks in (("clear of the edge", clear), ("cut by the edge", cut)):
-        n = int(sum(m.sum() for m in masks))
-        if n:
-            res["by_frame_edge"][name] = {"boxes": n, "map50": metrics.average_precision(preds, gts, 0.5, masks),
-                                          "by_size": by_size(preds, gts, masks)}
+        scored = masked_ap(preds, gts, masks)
+        if scored:
+            res["by_frame_edge"][name] = dict(scored, by_size=by_size(preds, gts, masks))
     # Where the clear drones fade out: finer buckets, every box that matches no drone still
     # false in each (so a bucket's AP is the stricter, not COCO's, which drops those outside it).
     if any(m.any() for m in clear):
