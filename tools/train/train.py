@@ -20,6 +20,7 @@ import io
 import json
 import math
 import os
+import platform
 import random
 import sys
 import time
@@ -36,6 +37,18 @@ import labels  # noqa: E402
 import loss as lossmod  # noqa: E402
 import metrics  # noqa: E402
 import net as netmod  # noqa: E402
+
+
+def host_facts(threads):
+    """What a bit-for-bit retrain needs besides the seed and the data: the same seed, data and
+    code gave another model on another machine (README.md, "Reproducibility and time")."""
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next((l.split(":", 1)[1].strip() for l in f if l.startswith("model name")), cpu)
+    except OSError:
+        pass
+    return dict(torch=torch.__version__, numpy=np.__version__, cpu=cpu, threads=threads)
 
 
 def seed_all(seed):
@@ -179,11 +192,13 @@ def main(argv):
     ckpt_path = os.path.join(a.out, "checkpoint.pt")
     rng = np.random.default_rng(a.seed)
     step, history = 0, []
+    spent_s, resumed_at = 0.0, []  # training time and resume points of the runs before this one
     if a.resume and os.path.exists(ckpt_path):
         ck = torch.load(ckpt_path)
         model.load_state_dict(ck["model"])
         opt.load_state_dict(ck["opt"])
         step, history = ck["step"], ck["history"]
+        spent_s, resumed_at = ck.get("train_seconds", 0.0), ck.get("resumed_at", []) + [step]
         rng.bit_generator.state = ck["rng"]
         torch.set_rng_state(ck["torch_rng"])
         print(f"resumed at step {step}")
@@ -216,7 +231,9 @@ def main(argv):
         if step % a.checkpoint_every == 0 or step == a.steps:
             torch.save(dict(model=model.state_dict(), opt=opt.state_dict(), step=step, history=history,
                             rng=rng.bit_generator.state, torch_rng=torch.get_rng_state(),
-                            shapes=shapes, seed=a.seed, **model.layout()), ckpt_path + ".tmp")
+                            shapes=shapes, seed=a.seed, **model.layout(),
+                            train_seconds=spent_s + time.time() - t0, resumed_at=resumed_at),
+                       ckpt_path + ".tmp")
             os.replace(ckpt_path + ".tmp", ckpt_path)
     bar.close()
     elapsed = time.time() - t0
@@ -225,7 +242,8 @@ def main(argv):
         val["real"] = evaluate_split(model, real["valid"], anchors_t)
     summary = dict(steps=a.steps, batch=a.batch, seed=a.seed, **model.layout(),
                    lr=a.lr, real_fraction=a.real_fraction if real else 0.0,
-                   train_seconds=round(elapsed, 1),
+                   train_seconds=round(spent_s + elapsed, 1), resumed_at_steps=resumed_at,
+                   host=host_facts(a.threads),
                    anchor_shapes_px=shapes, val_float=val,
                    data={"synthetic_train_sha256": syn["train"].digest(),
                          "real_train_sha256": real["train"].digest() if real else None,

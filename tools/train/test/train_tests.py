@@ -336,6 +336,57 @@ class FineTune(unittest.TestCase):
             self.assertTrue(torch.equal(v, again.state_dict()[k]), k)
 
 
+class Resume(unittest.TestCase):
+    def test_a_resumed_run_records_where_it_resumed_its_whole_training_time_and_the_host(self):
+        """A resumed run draws other batches than an uninterrupted one, and the same seed and data
+        gave another model on another machine: the summary (and so the manifest) must say both."""
+        import json
+        import time
+        from unittest import mock
+        from PIL import Image
+        import train
+        with tempfile.TemporaryDirectory() as d:
+            syn = os.path.join(d, "synth")
+            os.makedirs(os.path.join(syn, "images"))
+            os.makedirs(os.path.join(syn, "labels"))
+            lists = {"train": [], "val": [], "test": []}
+            for i in range(6):
+                name = f"{i:06d}"
+                Image.new("RGB", (640, 480), (90 + 20 * i, 120, 200)).save(os.path.join(syn, "images", name + ".jpg"))
+                with open(os.path.join(syn, "labels", name + ".txt"), "w") as f:
+                    f.write(f"0 0.5 0.5 {0.02 * (i + 1):.2f} {0.015 * (i + 1):.3f}\n")
+                lists["train" if i < 4 else "val" if i == 4 else "test"].append(f"images/{name}.jpg")
+            for split, names in lists.items():
+                with open(os.path.join(syn, f"{split}.txt"), "w") as f:
+                    f.write("\n".join(names) + "\n")
+            out = os.path.join(d, "out")
+            args = ["--synthetic", syn, "--out", out, "--batch", "2", "--threads", "1", "--no-export",
+                    "--checkpoint-every", "1", "--resume"]
+
+            def summary():
+                with open(os.path.join(out, "train_summary.json")) as f:
+                    return json.load(f)
+
+            clock = [1000.0]
+            def tick():  # every call to the clock is 5 s later: the training time is known
+                clock[0] += 5.0
+                return clock[0]
+            with mock.patch.object(train.time, "time", side_effect=tick):
+                self.assertEqual(train.main(args + ["--steps", "2"]), 0)
+                first = summary()
+                self.assertEqual(train.main(args + ["--steps", "3"]), 0)
+                second = summary()
+        self.assertEqual(first["resumed_at_steps"], [])
+        self.assertEqual(second["resumed_at_steps"], [2])
+        self.assertGreater(first["train_seconds"], 0.0)
+        # the second run adds its own step to the first run's time, up to its last checkpoint
+        self.assertGreater(second["train_seconds"], first["train_seconds"])
+        import torch
+        self.assertEqual(second["host"]["torch"], torch.__version__)
+        self.assertEqual(second["host"]["threads"], 1)
+        self.assertTrue(second["host"]["cpu"])
+
+
 class Network(unittest.TestCase):
     def test_fine_blocks_deepen_the_stride_4_stage_and_nothing_else(self):
         import torch
