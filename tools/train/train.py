@@ -198,7 +198,7 @@ def main(argv):
         model.load_state_dict(ck["model"])
         opt.load_state_dict(ck["opt"])
         step, history = ck["step"], ck["history"]
-        spent_s, resumed_at = ck.get("train_seconds", 0.0), ck.get("resumed_at", []) + [step]
+        spent_s, resumed_at = ck.get("train_seconds", 0.0), ck.get("resumed_at_steps", []) + [step]
         rng.bit_generator.state = ck["rng"]
         torch.set_rng_state(ck["torch_rng"])
         print(f"resumed at step {step}")
@@ -232,7 +232,7 @@ def main(argv):
             torch.save(dict(model=model.state_dict(), opt=opt.state_dict(), step=step, history=history,
                             rng=rng.bit_generator.state, torch_rng=torch.get_rng_state(),
                             shapes=shapes, seed=a.seed, **model.layout(),
-                            train_seconds=spent_s + time.time() - t0, resumed_at=resumed_at),
+                            train_seconds=spent_s + time.time() - t0, resumed_at_steps=resumed_at),
                        ckpt_path + ".tmp")
             os.replace(ckpt_path + ".tmp", ckpt_path)
     bar.close()
