@@ -20,6 +20,8 @@ import os
 import subprocess
 import sys
 
+import struct
+
 import numpy as np
 from PIL import Image
 
@@ -27,7 +29,19 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import labels  # noqa: E402
 import metrics  # noqa: E402
 
-MODEL_W, MODEL_H = 320, 240
+# Size buckets and the frame-edge test are on half the camera's 640x480, whatever the model's
+# input, so that each bucket holds the same drones for every model scored.
+REF_W, REF_H = 320, 240
+
+
+def model_input(path):
+    """(width, height) of a blob's input: the header's copy of it (vision/ModelFormat.hpp)."""
+    with open(path, "rb") as f:
+        head = f.read(78)
+    if len(head) < 78 or head[:4] != b"KSTM":
+        raise SystemExit(f"eval: {path} is not a kestrel model blob")
+    h, w = struct.unpack_from("<HH", head, 72)
+    return w, h
 
 
 def run_detect(detect, model, engine, images, out_json, threshold):
@@ -58,7 +72,7 @@ def masked_ap(preds, gts, masks):
 def by_size(preds, gts, within=None, buckets=metrics.SIZE_BUCKETS_PX):
     """AP@0.5 per size bucket, of the ground truth in `within` only when given."""
     out = {}
-    for name, masks in metrics.size_masks(gts, MODEL_W, MODEL_H, buckets).items():
+    for name, masks in metrics.size_masks(gts, REF_W, REF_H, buckets).items():
         if within is not None:
             masks = [m & w for m, w in zip(masks, within)]
         scored = masked_ap(preds, gts, masks)
@@ -73,7 +87,7 @@ def split_metrics(preds, gts):
            "by_size": by_size(preds, gts)}
     # The same AP with the drones the frame edge cuts left out (a box on one is neither true
     # nor false), and of those alone: how much of the split's score is the clipped ones.
-    cut = metrics.edge_masks(gts, MODEL_W, MODEL_H)
+    cut = metrics.edge_masks(gts, REF_W, REF_H)
     clear = [~m for m in cut]
     res["by_frame_edge"] = {}
     for name, masks in (("clear of the edge", clear), ("cut by the edge", cut)):
@@ -173,9 +187,11 @@ def recall_by_contrast(hit, ranges, contrast):
 
 
 def window_sweep(a, images, ranges, gts, sweep, prefix):
-    """The sweep as the firmware sees a tracked target: a model-sized window (320x240) cut from
-    the full-resolution frame around where guidance predicts it, off by up to 48 x 36 px (the
-    prediction's error), so the drone shows at twice the pixels of the whole-frame view."""
+    """The sweep as the firmware sees a tracked target: a window of the model's input size cut
+    from the full-resolution frame around where guidance predicts it, off by up to 48 x 36 px
+    (the prediction's error), so the drone shows at the camera's own pixels (twice those of a
+    320x240 whole-frame view, 1.43 times those of 448x336)."""
+    win_w, win_h = model_input(a.model)
     rng = np.random.default_rng(7)
     out_dir = os.path.join(a.out, f"{prefix}-window")
     os.makedirs(out_dir, exist_ok=True)
@@ -183,16 +199,16 @@ def window_sweep(a, images, ranges, gts, sweep, prefix):
     for i, (f, g) in enumerate(zip(images, gts)):
         im = Image.open(f).convert("RGB")
         w, h = im.size
-        if w < 2 * MODEL_W or h < 2 * MODEL_H or len(g) == 0:
+        if w < win_w or h < win_h or len(g) == 0:
             continue
         px = g[0] * np.array([w, h, w, h])
         cx = 0.5 * (px[0] + px[2]) + rng.uniform(-48, 48)
         cy = 0.5 * (px[1] + px[3]) + rng.uniform(-36, 36)
-        x0 = int(np.clip(round(cx - MODEL_W / 2), 0, w - MODEL_W)) & ~1
-        y0 = int(np.clip(round(cy - MODEL_H / 2), 0, h - MODEL_H))
-        box = (px - np.array([x0, y0, x0, y0])) / np.array([MODEL_W, MODEL_H, MODEL_W, MODEL_H])
+        x0 = int(np.clip(round(cx - win_w / 2), 0, w - win_w)) & ~1
+        y0 = int(np.clip(round(cy - win_h / 2), 0, h - win_h))
+        box = (px - np.array([x0, y0, x0, y0])) / np.array([win_w, win_h, win_w, win_h])
         path = os.path.join(out_dir, f"{i:06d}.png")
-        im.crop((x0, y0, x0 + MODEL_W, y0 + MODEL_H)).save(path)
+        im.crop((x0, y0, x0 + win_w, y0 + win_h)).save(path)
         crops.append((i, path))
         crop_gts.append(np.clip(box, 0.0, 1.0).reshape(1, 4))
     if not crops:

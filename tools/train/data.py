@@ -45,6 +45,30 @@ def _decode(path):
     return np.asarray(im, dtype=np.uint8)
 
 
+def _engine_taps(src, dst):
+    """vision/Preprocess.cpp's bilinear taps: per output index the first source index and the
+    8-bit weight of the next, half-pixel centres, clamped at both ends."""
+    d = np.arange(dst, dtype=np.int64)
+    pos = np.maximum(((2 * d + 1) * src * 256) // (2 * dst) - 128, 0)
+    base, frac = pos >> 8, pos & 255
+    last = base >= src - 1
+    base[last], frac[last] = src - 1, 0
+    return base, np.minimum(base + 1, src - 1), frac
+
+
+def decode_as_engine(path, h, w):
+    """One picture resized to h x w with the engine's own arithmetic, bit for bit. The cache's
+    DCT decode equals it only at 2:1; the input the blob runs at (net.DEPLOY_H x DEPLOY_W, 0.7
+    of the camera's) is not, and PIL's bilinear there is a wider antialiasing filter."""
+    rgb = np.asarray(Image.open(path).convert("RGB"), dtype=np.int32)
+    y0, y1, fy = _engine_taps(rgb.shape[0], h)
+    x0, x1, fx = _engine_taps(rgb.shape[1], w)
+    fx, fy = fx[None, :, None], fy[:, None, None]
+    top = rgb[y0][:, x0] * (256 - fx) + rgb[y0][:, x1] * fx
+    bottom = rgb[y1][:, x0] * (256 - fx) + rgb[y1][:, x1] * fx
+    return ((top * (256 - fy) + bottom * fy + 32768) >> 16).astype(np.uint8)
+
+
 class Cached:
     """Images of one split as an N x H x W x 3 uint8 memmap plus per-image box arrays."""
 

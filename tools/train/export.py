@@ -9,7 +9,12 @@ frames (ReLU6 tensors keep zero point -128 and cover [0, min(6, observed max)]);
 at the accumulator's scale; requantisation multipliers as Q31 + shift; residual adds at a
 common 2^20 point. The heads of one kind share one quantisation, so their concat is a copy.
 
-  export.py --checkpoint final.pt --calibration DIR (a simulator dump) [--real DIR] --out DIR [--name N]
+The blob runs at net.DEPLOY_H x DEPLOY_W by default (--input HxW): the same weights over more
+of the camera's pixels than they trained on, with the anchors laid on that input's grid at the
+pixel sizes they were fitted at, and calibration frames resized as the engine resizes them.
+
+  export.py --checkpoint final.pt --calibration DIR (a simulator dump) [--real DIR] --out DIR
+            [--name N] [--input 336x448]
 """
 import argparse
 import hashlib
@@ -164,31 +169,46 @@ def sha256(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
-def calibration_pixels(synthetic_cached, real_cached=None):
+def calibration_pixels(synthetic_cached, real_cached=None, input_hw=(netmod.INPUT_H, netmod.INPUT_W)):
     """CALIBRATION_FRAMES frames: the first synthetic training frames and, when the real set is
     there, its share of real ones spread evenly over its train split (its frames come in runs
     from few videos). Ranges seen only on synthetic frames clipped real activations: int8 lost
-    3.9 points of real mAP@0.5 to FP32 that way (tools/train/README.md)."""
+    3.9 points of real mAP@0.5 to FP32 that way (tools/train/README.md). At the training size
+    they come from the cache; at any other they are decoded again as the engine resizes."""
     n_real = int(round(CALIBRATION_FRAMES * data.REAL_FRACTION)) if real_cached is not None and len(real_cached) else 0
     n_syn = min(CALIBRATION_FRAMES - n_real, len(synthetic_cached))
-    frames = [np.asarray(synthetic_cached.pixels[:n_syn])]
+    picks = [(synthetic_cached, np.arange(n_syn))]
     if n_real:
-        pick = np.linspace(0, len(real_cached) - 1, n_real).round().astype(int)
-        frames.append(np.asarray(real_cached.pixels[pick]))
+        picks.append((real_cached, np.linspace(0, len(real_cached) - 1, n_real).round().astype(int)))
+    if tuple(input_hw) == (netmod.INPUT_H, netmod.INPUT_W):
+        frames = [np.asarray(c.pixels[i]) for c, i in picks]
+    else:
+        frames = [np.stack([data.decode_as_engine(c.paths[k], *input_hw) for k in i]) for c, i in picks]
     return np.concatenate(frames), n_real
 
 
-def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone", real_cached=None):
+def parse_input(text):
+    """'336x448' (height x width) -> (336, 448)."""
+    h, w = (int(v) for v in text.lower().split("x"))
+    if not (16 <= h <= 1024 and 16 <= w <= 1024):
+        raise ValueError(f"input {text}: each side 16..1024 px")
+    return h, w
+
+
+def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone", real_cached=None,
+                input_hw=(netmod.DEPLOY_H, netmod.DEPLOY_W)):
     ck = torch.load(checkpoint)
     model = netmod.Detector(**netmod.layout_of(ck))
     model.load_state_dict(ck["model"])
     model.eval()
-    pixels, n_real = calibration_pixels(calibration_cached, real_cached)
+    pixels, n_real = calibration_pixels(calibration_cached, real_cached, input_hw)
     n = len(pixels)
     cal = Calibration(model, pixels)
     g, inp, box, score = build_graph(model, cal)
     import anchors as anc
-    table = ck["anchors"] if "anchors" in ck else anc.build(model, ck["shapes"])
+    # The anchors keep the pixel sizes they were fitted at: a convolution sees a drone by its
+    # pixels, whatever share of the frame those are.
+    table = anc.build(model, ck["shapes"], *input_hw)
     anchors = [tuple(float(v) for v in a) for a in table]
     assert len(anchors) == g.tensors[box][0], (len(anchors), g.tensors[box][0])
     blob = kmodel.serialise(g, inp, box, score, anchors, netmod.CLASSES)
@@ -203,11 +223,12 @@ def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone", r
         "name": name,
         "format": "kestrel int8 blob v1 (vision/ModelFormat.hpp)",
         "files": {os.path.basename(p): {"sha256": sha256(p), "bytes": os.path.getsize(p)} for p in paths.values()},
-        "input": {"height": netmod.INPUT_H, "width": netmod.INPUT_W, "channels": 3, "order": "RGB",
+        "input": {"height": input_hw[0], "width": input_hw[1], "channels": 3, "order": "RGB",
                   "mean": 127.5, "std": 127.5, "int8_scale": INPUT_SCALE, "int8_zero_point": INPUT_ZP,
-                  "resize": "whole frame, bilinear, to 320x240"},
+                  "resize": f"whole frame, bilinear, to {input_hw[1]}x{input_hw[0]}",
+                  "trained_at": {"height": netmod.INPUT_H, "width": netmod.INPUT_W}},
         "anchors": {"count": len(anchors), "per_cell": netmod.ANCHORS_PER_CELL,
-                    "maps": [list(m[:2]) for m in anc.map_geometry(model)],
+                    "maps": [list(m[:2]) for m in anc.map_geometry(model, *input_hw)],
                     "shapes_px_w_h": ck["shapes"], "variances": list(kmodel.VARIANCES)},
         "classes": [{"name": c, "width_m": w, "height_m": h} for c, w, h in netmod.CLASSES],
         "macs_per_frame": g.macs,
@@ -231,12 +252,15 @@ def main(argv):
     p.add_argument("--cache", default="")
     p.add_argument("--out", required=True)
     p.add_argument("--name", default="kestrel-drone")
+    p.add_argument("--input", default=f"{netmod.DEPLOY_H}x{netmod.DEPLOY_W}",
+                   help="height x width the blob runs at (default %(default)s)")
     a = p.parse_args(argv)
+    input_hw = parse_input(a.input)
     cached = data.Cached(*data.synthetic_split(a.calibration, "train"), a.cache or os.path.join(a.out, "cache"), "syn-train")
     real = None
     if a.real and os.path.isdir(os.path.join(a.real, "images")):
         real = data.Cached(*data.real_split(a.real, "train"), a.cache or os.path.join(a.out, "cache"), "real-train")
-    export_from(a.checkpoint, cached, a.out, a.name, real)
+    export_from(a.checkpoint, cached, a.out, a.name, real, input_hw)
     return 0
 
 

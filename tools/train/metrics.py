@@ -4,7 +4,8 @@ IoU thresholds, by box-size bucket, and the precision-recall curve. Boxes are x0
 in any one unit per image; ground truth per image as an (n, 4) array."""
 import numpy as np
 
-# Buckets on the box side (sqrt of area) in model-input pixels (320x240): the small ones are
+# Buckets on the box side (sqrt of area) in pixels at 320x240, half the camera's 640x480, whatever
+# the model's input (tools/eval/eval.py REF_W, REF_H): the small ones are
 # what a forward camera sees of a distant drone.
 SIZE_BUCKETS_PX = [("tiny <8", 0, 8), ("small 8-16", 8, 16), ("medium 16-48", 16, 48),
                    ("large >=48", 48, 1e9)]

@@ -19,6 +19,10 @@ MODEL_INIT ?=
 MODEL_REAL_FRACTION ?= 0.25
 MODEL_LR ?= 3e-3
 MODEL_FINE_BLOCKS ?= 2
+# The input the exported blob runs at (height x width); it trains at 240x320 either way. 336x448
+# finds distant drones the 320x240 export misses, and distant birds too (docs/detector.md,
+# "Input size").
+MODEL_EXPORT_INPUT ?= 336x448
 EVAL_MODEL ?= models/$(MODEL_NAME).kmodel
 EVAL_OUT ?= build/eval
 EVAL_SWEEP ?= build/data/sweep
@@ -56,7 +60,7 @@ model: deps $(MODEL_DATA)/test.txt $(if $(MODEL_MINED),$(MINED_DATA)/train.txt)
 	$(TRAIN_ENV) /usr/bin/python3 tools/train/train.py --synthetic $(MODEL_DATA) --real $(REAL_DATA) \
 	  $(if $(MODEL_MINED),--mined $(MINED_DATA)) $(if $(MODEL_INIT),--init $(MODEL_INIT)) \
 	  --real-fraction $(MODEL_REAL_FRACTION) --lr $(MODEL_LR) --fine-blocks $(MODEL_FINE_BLOCKS) \
-	  --out $(MODEL_OUT) --steps $(MODEL_STEPS) --seed $(MODEL_SEED) --resume
+	  --export-input $(MODEL_EXPORT_INPUT) --out $(MODEL_OUT) --steps $(MODEL_STEPS) --seed $(MODEL_SEED) --resume
 
 model-install:
 	@test -f $(MODEL_OUT)/$(MODEL_NAME).kmodel || { echo "model-install: run make model first"; exit 1; }

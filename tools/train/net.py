@@ -10,7 +10,15 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+# What it trains on: half the camera's 640x480, so a JPEG decodes straight to it (data.py) and
+# a step stays inside make model's hour.
 INPUT_H, INPUT_W = 240, 320
+# What the exported blob runs on. The network is convolutional, so the same weights run on 0.7
+# of the camera's pixels, where a distant drone shows 1.4 times as wide as in training. With the
+# weights of a 320x240 run that raised whole-frame recall over 1-20 m from 0.863 to 0.932 and
+# drone-real-a's test mAP@0.5 from 0.753 to 0.915, for 195 MMAC against 99.7
+# (docs/detector.md, "Input size").
+DEPLOY_H, DEPLOY_W = 336, 448
 # Three anchor shapes per cell on every map; the trainer fits their sizes to the box statistics.
 ANCHORS_PER_CELL = 3
 # Model class index = YOLO class id + 1; labelled objects of a class not listed (the dump's
@@ -141,7 +149,9 @@ class Detector(nn.Module):
         self.fine_blocks = fine_blocks
         stages = list(self.STAGES)
         stages[1] = stages[1][:2] + (fine_blocks,) + stages[1][3:]
-        self.tap_rows = (60, 30, 15) if fine_head else (30, 15)
+        # A head taps the expansion of the first stride-2 block out of each of these strides
+        # (the input's stride there, whatever the input size).
+        self.tap_strides = (4, 8, 16) if fine_head else (8, 16)
         self.stem = Conv(3, 16, 3, 2)
         blocks, cin = [], 16
         for t, c, n, s in stages:
@@ -167,13 +177,15 @@ class Detector(nn.Module):
 
     def feature_maps(self, v):
         v = self.stem(v)
+        stride = self.stem.stride
         taps = []
         for b in self.blocks:
-            if b.dw.stride == 2 and v[0].shape[-2] in self.tap_rows and b.expand is not None:
+            if b.dw.stride == 2 and stride in self.tap_strides and b.expand is not None:
                 v, e = b(v, tap=True)
                 taps.append(e)
             else:
                 v = b(v)
+            stride *= b.dw.stride
         v = self.last(v)
         taps.append(v)
         for ex in self.extras:

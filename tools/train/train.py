@@ -5,12 +5,14 @@ drone-real-a; checkpoints as it goes (resume with --resume); at the end calibrat
 and exports the engine's int8 blob, the ONNX twin and the manifest (export.py).
 
   train.py --synthetic DIR [--real DIR] [--mined DIR] --out DIR [--steps N] [--batch B] [--seed S] [--resume]
-           [--init FINAL.pt] [--real-fraction F] [--lr LR]
+           [--init FINAL.pt] [--real-fraction F] [--lr LR] [--export-input HxW]
 
 --mined DIR: frames rendered from flown runs' mistakes (`kestrel-sim --render-frames`, a
 train.txt list), trained on as more synthetic frames: they join the synthetic share of each batch.
 --init FINAL.pt: fine-tunes a trained model (its weights and anchors) with a fresh optimiser and
 schedule, instead of training from scratch; --real-fraction: drone-real-a's share of each batch.
+--export-input: the input the exported blob runs at (net.DEPLOY_H x DEPLOY_W); it trains at
+net.INPUT_H x INPUT_W.
 
 Reproducible from the seed on the same machine and thread count (CPU kernels are
 deterministic here; data order, augmentation and initialisation all come from the seed)."""
@@ -155,6 +157,9 @@ def main(argv):
     p.add_argument("--checkpoint-every", type=int, default=250)
     p.add_argument("--resume", action="store_true")
     p.add_argument("--no-export", action="store_true")
+    p.add_argument("--export-input", default=f"{netmod.DEPLOY_H}x{netmod.DEPLOY_W}",
+                   help="height x width the exported blob runs at (default %(default)s; it trains at "
+                        f"{netmod.INPUT_H}x{netmod.INPUT_W})")
     p.add_argument("--fine-head", type=int, default=1, help="1: a head on the stride-4 map too")
     p.add_argument("--fine-blocks", type=int, default=netmod.Detector.FINE_BLOCKS,
                    help="inverted-residual blocks at stride 4, ahead of the stride-4 head")
@@ -163,6 +168,11 @@ def main(argv):
     a = p.parse_args(argv)
     if not 0.0 <= a.real_fraction < 1.0:
         p.error("--real-fraction must lie in [0, 1)")
+    import export
+    try:
+        export_hw = export.parse_input(a.export_input)
+    except ValueError as e:
+        p.error(str(e))
     a.cache = a.cache or os.path.join(a.out, "cache")
     os.makedirs(a.out, exist_ok=True)
     torch.set_num_threads(a.threads)
@@ -259,9 +269,8 @@ def main(argv):
         json.dump(summary, f, indent=2)
     print("val (float):", json.dumps(val))
     if not a.no_export:
-        import export
         export.export_from(os.path.join(a.out, "final.pt"), syn["train"], a.out,
-                           real_cached=real["train"] if real else None)
+                           real_cached=real["train"] if real else None, input_hw=export_hw)
     return 0
 
 

@@ -409,6 +409,69 @@ class Network(unittest.TestCase):
             nd, _ = deep.eval()(torch.zeros(1, 3, net.INPUT_H, net.INPUT_W))
         self.assertEqual(nb.shape, nd.shape)  # the same maps, so the same anchors
 
+    def test_the_heads_tap_the_same_strides_at_the_training_and_the_deployed_input(self):
+        """The blob runs the trained weights on a larger input: every head must sit on the same
+        stage there, so its maps grow with the input and its anchors with them."""
+        import anchors as anc
+        import net
+        model = net.Detector(fine_head=True)
+        shapes = [[(4.0, 3.0)] * net.ANCHORS_PER_CELL] * 6
+        for (h, w), maps in (((net.INPUT_H, net.INPUT_W), [(60, 80), (30, 40), (15, 20), (8, 10), (4, 5), (2, 3)]),
+                             ((336, 448), [(84, 112), (42, 56), (21, 28), (11, 14), (6, 7), (3, 4)])):
+            geo = anc.map_geometry(model, h, w)
+            self.assertEqual([g[:2] for g in geo], maps, (h, w))
+            self.assertEqual([g[2][0] for g in geo], [4, 8, 16, 32, 64, 128])  # the stride of each map
+            table = anc.build(model, shapes, h, w)
+            self.assertEqual(len(table), 3 * sum(r * c for r, c in maps))
+            # an anchor keeps its size in pixels, so a smaller share of the larger input
+            np.testing.assert_allclose(table[0, 2:], [3.0 / h, 4.0 / w], rtol=1e-6)
+        self.assertEqual((net.DEPLOY_H, net.DEPLOY_W), (336, 448))
+
+    def test_the_deployed_input_is_resized_as_the_engine_resizes_it(self):
+        """vision/Preprocess.cpp: half-pixel centres, 8-bit weights, the last column and row
+        clamped. At 2:1 that is the mean of each 2x2 block, which the training cache also gives."""
+        from PIL import Image
+        import data
+        with tempfile.TemporaryDirectory() as d:
+            ramp = np.zeros((480, 640, 3), np.uint8)
+            ramp[:, :, 0] = (np.arange(640) * 255 // 639)[None, :]
+            ramp[:, :, 1] = (np.arange(480) * 255 // 479)[:, None]
+            ramp[::2, ::2, 2] = 200  # a checkerboard of 2x2 blocks, one bright pixel in each
+            path = os.path.join(d, "ramp.png")
+            Image.fromarray(ramp).save(path)
+            half = data.decode_as_engine(path, 240, 320).astype(int)
+            blocks = ramp.astype(int).reshape(240, 2, 320, 2, 3).mean((1, 3))
+            self.assertLessEqual(np.abs(half - blocks).max(), 1)
+            deployed = data.decode_as_engine(path, 336, 448)
+            self.assertEqual(deployed.shape, (336, 448, 3))
+            # output column 1 samples source x = 1.5 * 640 / 448 - 0.5 = 1.643: taps 1 and 2,
+            # weight round-down(0.643 * 256) = 164 on the second
+            x0, x1, f = data._engine_taps(640, 448)
+            self.assertEqual((int(x0[1]), int(x1[1]), int(f[1])), (1, 2, 164))
+            self.assertEqual((int(x0[-1]), int(x1[-1]), int(f[-1])), (638, 639, 201))  # x = 638.79
+            up0, up1, upf = data._engine_taps(4, 8)  # an upscale runs past the last column: clamped
+            self.assertEqual((int(up0[-1]), int(up1[-1]), int(upf[-1])), (3, 3, 0))
+            self.assertEqual((int(up0[0]), int(upf[0])), (0, 0))  # and before the first
+            r = ramp[0, :, 0].astype(int)
+            want = ((r[1] * (256 - 164) + r[2] * 164) * 256 + 32768) >> 16
+            self.assertEqual(int(deployed[0, 1, 0]), want)
+
+    def test_eval_reads_the_input_a_blob_runs_at_from_its_header(self):
+        import struct
+        import eval as ev
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "m.kmodel")
+            head = bytearray(96)
+            head[:4] = b"KSTM"
+            struct.pack_into("<HHH", head, 72, 336, 448, 3)
+            with open(path, "wb") as f:
+                f.write(bytes(head))
+            self.assertEqual(ev.model_input(path), (448, 336))
+            with open(path, "wb") as f:
+                f.write(b"not a blob")
+            with self.assertRaises(SystemExit):
+                ev.model_input(path)
+
     def test_every_convolution_pads_the_tensorflow_same_way(self):
         """The float net must see the pixels the int8 engine sees; the stride-1 layers pad inside
         the convolution (for speed), which must equal the explicit SAME pad of the others."""
