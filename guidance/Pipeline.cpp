@@ -159,7 +159,7 @@ Pipeline::LookPoint Pipeline::lookPoint(const VehicleState& veh) const noexcept 
         }
     }
     if (pick == nullptr && m_lead.seen_us != 0 && veh.time_us <= m_lead.seen_us + kLookSeenUs) {
-        // Where the box was, not predicted: a lead has no velocity. A 320 x 240 px window keeps
+        // Where the box was, not predicted: a lead has no velocity. A model-sized window keeps
         // it in view over the 0.3 s a lead lasts unless the vehicle turns hard.
         return m_lead.look;
     }

@@ -23,8 +23,9 @@ void WindowSchedule::configure(uint32_t frame_w_px, uint32_t frame_h_px, uint32_
     m_frameH = frame_h_px;
     m_winW = model_w_px;
     m_winH = model_h_px;
-    m_usable = model_w_px > 0 && model_h_px > 0 && 2u * frame_w_px >= 3u * model_w_px &&
-               2u * frame_h_px >= 3u * model_h_px;
+    // 1.4 times: the default 448x336 model on the 640x480 camera (1.43) still zooms in.
+    m_usable = model_w_px > 0 && model_h_px > 0 && 5u * frame_w_px >= 7u * model_w_px &&
+               5u * frame_h_px >= 7u * model_h_px;
 }
 
 vision::Roi WindowSchedule::whole() noexcept {

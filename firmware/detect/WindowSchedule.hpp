@@ -18,19 +18,19 @@ struct WindowHint {
     uint64_t time_us = 0;     // when guidance predicted it
 };
 
-// The region of each frame the detector runs on. The model sees 320x240; a 640x480 frame
-// shrunk to that halves every target, and a drone 20 m away is 4-5 px. A window of the model's
-// own size cut from the full-resolution frame shows it twice as large:
+// The region of each frame the detector runs on. The model sees 448x336; a 640x480 frame
+// shrunk to that takes 0.7 of every target's width, and a drone 20 m away is 6-7 px. A window
+// of the model's own size cut from the full-resolution frame shows it 1.43 times as large:
 //   - a small (far) target in view: two frames of three on a window centred on it, the third
 //     on the whole frame, so the rest of the scene is still watched (three of five scans still
 //     see the target: the tracker's confirmation holds);
 //   - a large (near) target: every frame whole, at the full rate the close-in laws need;
 //   - nothing to look at: every frame whole, or (hint->search) every other frame whole and the
 //     rest stepping through overlapping search windows, centre first, so a distant threat
-//     anywhere in view is found at double size. Off by default: at full resolution distant
+//     anywhere in view is found at the camera's own pixels. Off by default: at full resolution distant
 //     birds score as drones often enough to start tracks, and a bird class cost the model its
 //     distant drones (docs/detector.md).
-// Frames smaller than 1.5 times the model input in either side always run whole.
+// Frames smaller than 1.4 times the model input in either side always run whole.
 class WindowSchedule {
 public:
     static constexpr uint64_t kHintMaxAgeUs = 300000;

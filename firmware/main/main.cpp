@@ -35,6 +35,8 @@
 #include "hal/linux/UdpLink.hpp"
 #include "hal/sim/RingFile.hpp"
 #include "hal/sim/SimCamera.hpp"
+#include "vision/DefaultModel.hpp"
+#include "vision/ModelLoader.hpp"
 
 namespace {
 
@@ -218,7 +220,15 @@ int main(int argc, char** argv) {
     if (opt.accel == fw::AccelKind::kNcs2) {
         char error[256];
         const char* onnx = opt.model_onnx != nullptr ? opt.model_onnx : "kestrel.onnx";
-        accelerator = kestrel_main::openNcs2(onnx, error, sizeof error);
+        // The NCS2 runs the flown (embedded) model's twin, so it takes that model's input.
+        static vision::Model flown;
+        vision::ErrorText why;
+        if (vision::loadModel(vision::defaultModelBlob(), flown, why) != common::Status::kOk) {
+            std::snprintf(error, sizeof error, "the embedded model does not load: %s", why.text());
+        } else {
+            const vision::Shape& in = flown.tensors[flown.inputTensor].shape;
+            accelerator = kestrel_main::openNcs2(onnx, in.h, in.w, in.c, error, sizeof error);
+        }
         if (accelerator == nullptr) fw::logLine(fw::Severity::kWarning, "accel: NCS2 not used (%s); running the int8 CPU engine", error);
         else fw::logLine(fw::Severity::kInfo, "accel: NCS2 (FP16) on %s", onnx);
     }

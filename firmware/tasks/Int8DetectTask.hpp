@@ -113,7 +113,7 @@ private:
     bool m_onAccel = false;
     uint32_t m_accelFailures = 0;
     // The accelerator's float heads, quantised onto the model's own output scales for the decoder.
-    static constexpr size_t kMaxAccelAnchors = 20480;  // the default model has 19218
+    static constexpr size_t kMaxAccelAnchors = 40960;  // the default model has 37668
     int8_t m_boxes[kMaxAccelAnchors * 4]{};
     int8_t m_scores[kMaxAccelAnchors * vision::kMaxClasses]{};
     bool m_ready = false;

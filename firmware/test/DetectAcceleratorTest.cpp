@@ -27,6 +27,8 @@ public:
         CHECK(vision::loadModel(vision::defaultModelBlob(), m_model, e) == common::Status::kOk);
         CHECK(m_engine.init(m_model, common::ByteSpan(m_arena.get(), kArena), vision::kernels::bestKernels(), e) ==
               common::Status::kOk);
+        m_boxes.reset(new float[static_cast<size_t>(m_model.numAnchors) * 4u]);
+        m_scores.reset(new float[static_cast<size_t>(m_model.numAnchors) * m_model.numClasses]);
     }
     common::Status submit(const hal::TensorView& in) noexcept override {
         std::memcpy(m_engine.input().data(), in.data, in.bytes);
@@ -58,8 +60,8 @@ private:
     bool m_fail;
     bool m_pending = false;
     std::unique_ptr<uint8_t[]> m_arena{new uint8_t[kArena]};
-    std::unique_ptr<float[]> m_boxes{new float[20480 * 4]};
-    std::unique_ptr<float[]> m_scores{new float[20480 * 8]};
+    std::unique_ptr<float[]> m_boxes;  // sized for the model's heads once it is loaded
+    std::unique_ptr<float[]> m_scores;
     vision::Model m_model;
     vision::Engine m_engine;
 };
@@ -165,19 +167,24 @@ TEST(DetectTiming, AHintedTargetIsLookedAtThroughAFullResolutionWindow) {
         x = slot->oneFrame();
     }
     // THEN the first is the whole frame and the next two the model-sized window around the
-    // target, clamped to the frame: its right half, rows 120-360
+    // target, clamped to the frame: its right edge, the rows around the centre
+    vision::Model model;
+    vision::ErrorText e;
+    CHECK(vision::loadModel(vision::defaultModelBlob(), model, e) == common::Status::kOk);
+    const vision::Shape& in = model.tensors[model.inputTensor].shape;
+    const float x0_px = 640.0f - in.w, y0_px = 240.0f - in.h / 2.0f, y1_px = 240.0f + in.h / 2.0f;
     CHECK(f[0].view.whole());
     for (int i = 1; i < 3; ++i) {
-        DOUBLES_EQUAL(0.5, f[i].view.u0, 1e-6);
+        DOUBLES_EQUAL(x0_px / 640.0f, f[i].view.u0, 1e-6);
         DOUBLES_EQUAL(1.0, f[i].view.u1, 1e-6);
-        DOUBLES_EQUAL(0.25, f[i].view.v0, 1e-6);
-        DOUBLES_EQUAL(0.75, f[i].view.v1, 1e-6);
+        DOUBLES_EQUAL(y0_px / 480.0f, f[i].view.v0, 1e-6);
+        DOUBLES_EQUAL(y1_px / 480.0f, f[i].view.v1, 1e-6);
         // and every box it kept lies inside the window, clear of its edges inside the frame
         // (a box the window cut is dropped: its size is not the target's)
         CHECK(f[i].count > 0);
         for (size_t b = 0; b < f[i].count; ++b) {
-            CHECK(f[i].boxes[b].x_min * 640.0f > 322.0f);
-            CHECK(f[i].boxes[b].y_min * 480.0f > 122.0f && f[i].boxes[b].y_max * 480.0f < 358.0f);
+            CHECK(f[i].boxes[b].x_min * 640.0f > x0_px + 2.0f);
+            CHECK(f[i].boxes[b].y_min * 480.0f > y0_px + 2.0f && f[i].boxes[b].y_max * 480.0f < y1_px - 2.0f);
         }
     }
     CHECK(slot->detect->windowEdgeDrops() > 0);

@@ -89,6 +89,35 @@ TEST(WindowSchedule, ASmallTrackedTargetGetsAWindowTwoFramesInThree) {
     CHECK(isWhole(stale) || isWhole(stale2));
 }
 
+TEST(WindowSchedule, TheDefaultModelsInputOnTheVgaCameraStillGetsWindows) {
+    // GIVEN the default model's 448x336 input on the 640x480 camera (1.43 times: more than 1.4)
+    fw::WindowSchedule s;
+    s.configure(640, 480, 448, 336);
+    // AND a far target predicted near the bottom-left corner, 8 px wide at full resolution
+    fw::WindowHint h;
+    h.valid = true;
+    h.u = 0.05f;
+    h.v = 0.95f;
+    h.side = 8.0f / 640.0f;
+    h.time_us = 1000;
+    int windows = 0;
+    for (int k = 0; k < 9; ++k) {
+        const vision::Roi r = s.next(&h, 2000);
+        if (isWhole(r)) continue;
+        ++windows;
+        // THEN two frames in three are a model-sized window on it, clamped inside the frame
+        CHECK_EQUAL(0u, r.x_px);
+        CHECK_EQUAL(144u, r.y_px);
+        CHECK_EQUAL(448u, r.width_px);
+        CHECK_EQUAL(336u, r.height_px);
+    }
+    CHECK_EQUAL(6, windows);
+    // AND a camera just under 1.4 times that input gets none
+    fw::WindowSchedule under;
+    under.configure(626, 470, 448, 336);
+    for (int k = 0; k < 6; ++k) CHECK(isWhole(under.next(&h, 2000)));
+}
+
 TEST(WindowSchedule, NearTargetsSmallCamerasAndTheSwitchKeepTheWholeFrame) {
     // GIVEN a target 150 px wide (the whole-frame view shows it at 75 px)
     fw::WindowSchedule s = vgaSchedule();
@@ -97,7 +126,7 @@ TEST(WindowSchedule, NearTargetsSmallCamerasAndTheSwitchKeepTheWholeFrame) {
     h.u = h.v = 0.5f;
     h.side = 150.0f / 640.0f;
     for (int k = 0; k < 6; ++k) CHECK(isWhole(s.next(&h, 0)));
-    // AND a camera no bigger than 1.5 times the model input, and DET_WINDOWS off
+    // AND a camera under 1.4 times the model input, and DET_WINDOWS off
     fw::WindowSchedule small;
     small.configure(400, 300, 320, 240);
     fw::WindowHint none;
