@@ -7,6 +7,7 @@
 #   make cross-test portable suites built for ARCH and run under qemu-user
 #   make check      no-heap test, link check, banned-constructs check (and their own tests)
 #   make budget     section sizes of the onboard binary and every static pool's high-water mark
+#   make bench      the int8 engine per kernel set, and against OpenCV DNN FP32 (vision/README.md)
 #   make timing-report  docs/timing/report.md with its jitter picture
 .DEFAULT_GOAL := all
 SHELL := /bin/bash

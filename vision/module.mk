@@ -69,6 +69,16 @@ ifeq ($(TARGET),host)
   $(BUILD)/kestrel-bench: $(VISION_MODEL_ONNX)
 endif
 
+# make bench: the default model on the int8 engine (median and p90 per kernel set, per layer
+# kind) and against OpenCV DNN FP32 on its ONNX twin, one thread each, ending with the line
+# "bench: int8_ms=... opencv_ms=... ratio=..." (vision/README.md, "Measured"). One run: quote
+# its medians and ratio, not a timed test.
+BENCH_ARGS ?= --threads 1 --runs 100 --warmup 10 --layers
+.PHONY: bench
+bench: deps
+	@$(MAKE) --no-print-directory TARGET=host build/host/kestrel-bench
+	build/host/kestrel-bench $(BENCH_ARGS)
+
 # fuzz-model: libFuzzer on the blob loader (and on running what it accepts), clang only, run
 # for $(FUZZ_SECONDS) from a small valid seed. Its own recipe: the g++ pattern rule and the
 # core archive are not used.
