@@ -17,9 +17,10 @@ enum class DnnTarget : uint8_t { kCpuFp32, kMyriadFp16 };
 struct DnnConfig {
     DnnTarget target = DnnTarget::kCpuFp32;
     int threads = 0;  // cv::setNumThreads for the CPU target (process-wide); 0 leaves it alone
-    // The model input; an int8 submit must carry exactly in_h * in_w * in_c bytes.
-    uint16_t in_h = 240;
-    uint16_t in_w = 320;
+    // The model input; an int8 submit must carry exactly in_h * in_w * in_c bytes. The defaults
+    // are the default model's; set them from the blob's input for any other.
+    uint16_t in_h = 336;
+    uint16_t in_w = 448;
     uint16_t in_c = 3;
     // Fault injection: after this many forward passes on the worker, every further one throws,
     // as when the NCS2 is pulled out in flight (tests of the fallback path); < 0: never.

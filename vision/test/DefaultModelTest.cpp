@@ -19,7 +19,7 @@ alignas(16) uint8_t g_arenaRef[kArenaBytes];
 alignas(16) uint8_t g_arenaOpt[kArenaBytes];
 Engine g_ref;
 Engine g_opt;
-constexpr uint32_t kGoldenOutputCrc = 0xBF0C541Eu;  // models/kestrel-drone.kmodel (re-pin with the model)
+constexpr uint32_t kGoldenOutputCrc = 0x3AD73632u;  // models/kestrel-drone.kmodel (re-pin with the model)
 
 void loadDefault() {
     ErrorText e;
@@ -40,8 +40,9 @@ TEST_GROUP(DefaultModel){void setup() override { loadDefault(); }};
 
 TEST(DefaultModel, IsAnSsdOfTheRealInputShapeWithinTheMacBudget) {
     const Shape in = g_model.tensors[g_model.inputTensor].shape;
-    LONGS_EQUAL(240, in.h);
-    LONGS_EQUAL(320, in.w);
+    // 448x336: trained at 320x240, run on 0.7 of the camera's pixels (tools/train/README.md)
+    LONGS_EQUAL(336, in.h);
+    LONGS_EQUAL(448, in.w);
     LONGS_EQUAL(3, in.c);
     CHECK(g_model.macs <= 300000000u);
     CHECK(g_model.macs >= 50000000u);  // a real backbone, not a toy

@@ -140,11 +140,19 @@ TEST(OnnxParity, BothDecodeToTheSameTopDetections) {
     decoder.decode(g_engine.tensorData(g_model.boxTensor), g_engine.tensorData(g_model.scoreTensor), a);
     decoder.decode(bq.data(), sq.data(), b);
     // Above the floor: the drone and many weak candidates (measured: 32 and 32, the decoder's
-    // cap; the drone first in both; 25 of 32 matched, the rest near the floor, where a step of
-    // int8 error moves a candidate's box or rank; the same holds at 0.1, where only the drone
-    // is left).
+    // cap; the drone first in both). Near the floor the scores come in int8 steps, and the cap
+    // cuts the list inside a run of tied ones (0.0234 here), so which of those make it is
+    // arbitrary; the candidates above that run are compared (13 of 18 matched: the rest sit a
+    // step or two above the floor, where a step of int8 error moves a box or its rank; the
+    // same holds at 0.1, where only the drone is left).
     CHECK(a.size() >= 2);
     CHECK(a[0].score >= 0.5f);  // the drone
     LONGS_EQUAL(1, matched(a, b, 1));
-    CHECK(3 * matched(a, b, a.size()) >= 2 * a.size());
+    size_t compared = a.size();
+    if (a.size() == vision::kMaxDetections) {
+        compared = 0;
+        while (compared < a.size() && a[compared].score > a[a.size() - 1].score) ++compared;
+    }
+    CHECK(compared >= 8);
+    CHECK(3 * matched(a, b, compared) >= 2 * compared);
 }

@@ -14,7 +14,8 @@ using hal::opencv::DnnTarget;
 using hal::opencv::OpenCvDnnDevice;
 
 namespace {
-constexpr size_t kInputElements = 240 * 320 * 3;
+// The default model's input, which DnnConfig's defaults name.
+constexpr size_t kInputElements = size_t{DnnConfig{}.in_h} * DnnConfig{}.in_w * DnnConfig{}.in_c;
 constexpr float kInputScale = 1.0f / 128.0f;
 constexpr int32_t kInputZero = 3;
 
@@ -100,7 +101,7 @@ TEST(OpenCvDnnDevice, Int8InputIsDequantisedAndTransposedLikeTheFloatInput) {
     CHECK(dev.open(KESTREL_DEFAULT_ONNX, DnnConfig{}) == common::Status::kOk);
     const std::vector<int8_t> q = patternInput();
     std::vector<float> f(kInputElements);
-    const size_t plane = 240 * 320;
+    const size_t plane = kInputElements / 3;
     for (size_t i = 0; i < plane; ++i)
         for (size_t c = 0; c < 3; ++c)
             f[c * plane + i] = kInputScale * static_cast<float>(q[i * 3 + c] - kInputZero);
