@@ -18,6 +18,32 @@ fw::WindowSchedule vgaSchedule() {
     return s;
 }
 
+// A far target (8 px wide at full resolution) predicted at (u, v), fresh.
+fw::WindowHint farTargetAt(float u, float v) {
+    fw::WindowHint h;
+    h.valid = true;
+    h.u = u;
+    h.v = v;
+    h.side = 8.0f / 640.0f;
+    h.time_us = 1000;
+    return h;
+}
+
+// Nine frames on the hint; every window must be `want` (origin and size). Returns how many.
+int windowsOver9Frames(fw::WindowSchedule& s, const fw::WindowHint& h, const vision::Roi& want) {
+    int windows = 0;
+    for (int k = 0; k < 9; ++k) {
+        const vision::Roi r = s.next(&h, 2000);
+        if (isWhole(r)) continue;
+        ++windows;
+        CHECK_EQUAL(want.x_px, r.x_px);
+        CHECK_EQUAL(want.y_px, r.y_px);
+        CHECK_EQUAL(want.width_px, r.width_px);
+        CHECK_EQUAL(want.height_px, r.height_px);
+    }
+    return windows;
+}
+
 }  // namespace
 
 TEST_GROUP(WindowSchedule){};
@@ -65,22 +91,9 @@ TEST(WindowSchedule, WithNothingTrackedEveryOtherFrameSearchesAWindowCentreFirst
 TEST(WindowSchedule, ASmallTrackedTargetGetsAWindowTwoFramesInThree) {
     fw::WindowSchedule s = vgaSchedule();
     // GIVEN a far target predicted near the right edge, 8 px wide at full resolution
-    fw::WindowHint h;
-    h.valid = true;
-    h.u = 0.95f;
-    h.v = 0.5f;
-    h.side = 8.0f / 640.0f;
-    h.time_us = 1000;
-    int windows = 0;
-    for (int k = 0; k < 9; ++k) {
-        const vision::Roi r = s.next(&h, 2000);
-        if (isWhole(r)) continue;
-        ++windows;
-        // THEN the window holds it, clamped inside the frame
-        CHECK_EQUAL(320u, r.x_px);
-        CHECK_EQUAL(120u, r.y_px);
-    }
-    CHECK_EQUAL(6, windows);
+    const fw::WindowHint h = farTargetAt(0.95f, 0.5f);
+    // THEN two frames in three are a window that holds it, clamped inside the frame
+    CHECK_EQUAL(6, windowsOver9Frames(s, h, vision::Roi{320, 120, 320, 240}));
     CHECK_EQUAL(6u, s.targetWindows());
     // AND a prediction older than 0.3 s is not followed: the search resumes
     const vision::Roi stale = s.next(&h, 1000 + fw::WindowSchedule::kHintMaxAgeUs + 1);
@@ -94,24 +107,9 @@ TEST(WindowSchedule, TheDefaultModelsInputOnTheVgaCameraStillGetsWindows) {
     fw::WindowSchedule s;
     s.configure(640, 480, 448, 336);
     // AND a far target predicted near the bottom-left corner, 8 px wide at full resolution
-    fw::WindowHint h;
-    h.valid = true;
-    h.u = 0.05f;
-    h.v = 0.95f;
-    h.side = 8.0f / 640.0f;
-    h.time_us = 1000;
-    int windows = 0;
-    for (int k = 0; k < 9; ++k) {
-        const vision::Roi r = s.next(&h, 2000);
-        if (isWhole(r)) continue;
-        ++windows;
-        // THEN two frames in three are a model-sized window on it, clamped inside the frame
-        CHECK_EQUAL(0u, r.x_px);
-        CHECK_EQUAL(144u, r.y_px);
-        CHECK_EQUAL(448u, r.width_px);
-        CHECK_EQUAL(336u, r.height_px);
-    }
-    CHECK_EQUAL(6, windows);
+    const fw::WindowHint h = farTargetAt(0.05f, 0.95f);
+    // THEN two frames in three are a model-sized window on it, clamped inside the frame
+    CHECK_EQUAL(6, windowsOver9Frames(s, h, vision::Roi{0, 144, 448, 336}));
     // AND a camera just under 1.4 times that input gets none
     fw::WindowSchedule under;
     under.configure(626, 470, 448, 336);
