@@ -20,12 +20,12 @@ import os
 import subprocess
 import sys
 
-import struct
-
 import numpy as np
 from PIL import Image
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "train"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "model"))
+import kmodel  # noqa: E402
 import labels  # noqa: E402
 import metrics  # noqa: E402
 
@@ -37,11 +37,10 @@ REF_W, REF_H = 320, 240
 def model_input(path):
     """(width, height) of a blob's input: the header's copy of it (vision/ModelFormat.hpp)."""
     with open(path, "rb") as f:
-        head = f.read(78)
-    if len(head) < 78 or head[:4] != b"KSTM":
+        shape = kmodel.input_shape(f.read(kmodel.HEADER_BYTES))
+    if shape is None:
         raise SystemExit(f"eval: {path} is not a kestrel model blob")
-    h, w = struct.unpack_from("<HH", head, 72)
-    return w, h
+    return shape[1], shape[0]
 
 
 def run_detect(detect, model, engine, images, out_json, threshold):

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-"""Writes the kestrel int8 model blob (vision/ModelFormat.hpp, version 1) and its C++ embedding.
-The one writer of the format: tools/train's exporter hands it the trained detector's graph.
+"""Writes the kestrel int8 model blob (vision/ModelFormat.hpp, version 1) and its C++ embedding,
+and reads back the input a blob runs at. The one writer of the format: tools/train's exporter
+hands it the trained detector's graph.
 
 A graph has `tensors` [(h, w, c, scale, zero_point, _)], `layers` [dict(op, kernel, stride,
 inputs, output, act=(min, max), weights=bytes, bias=[int], quant=[int], axis)] and `macs`.
@@ -15,6 +16,8 @@ HEADER_BYTES = 96
 LAYER_RECORD = 52
 OP_CONV, OP_DW, OP_ADD, OP_CONCAT, OP_RESHAPE = 1, 2, 3, 4, 5
 VARIANCES = (0.1, 0.1, 0.2, 0.2)
+# The header's fields up to and including the copy of the input's h, w, c (the rest is zero).
+HEADER_FORMAT = "<IHHIHHHHHHIIIII4fffIHHH"
 
 
 def quantize_multiplier(real):
@@ -67,13 +70,23 @@ def serialise(g, inp, box, score, anchors, classes, variances=VARIANCES, mean=12
     body = tensors + b"".join(records) + anchor_bytes + class_bytes + bytes(data)
     total = HEADER_BYTES + len(body) + 4
     h, w, c = g.tensors[inp][:3]
-    header = struct.pack("<IHHIHHHHHHIIIII4fffIHHH", MAGIC, VERSION, HEADER_BYTES, total,
+    header = struct.pack(HEADER_FORMAT, MAGIC, VERSION, HEADER_BYTES, total,
                          len(g.tensors), len(g.layers), inp, box, score, len(classes),
                          len(anchors), tensor_off, layer_off, anchor_off, class_off,
                          *variances, mean, std, g.macs, h, w, c)
     header += bytes(HEADER_BYTES - len(header))
     blob = header + body
     return blob + struct.pack("<I", zlib.crc32(blob) & 0xFFFFFFFF)
+
+
+def input_shape(head):
+    """(h, w, c) of the input a blob runs at, from its first header bytes; None if they are
+    not a kestrel blob's header."""
+    size = struct.calcsize(HEADER_FORMAT)
+    if len(head) < size:
+        return None
+    fields = struct.unpack_from(HEADER_FORMAT, head)
+    return tuple(fields[-3:]) if fields[0] == MAGIC else None
 
 
 def write_cpp(path, blob, generator):
