@@ -15,8 +15,8 @@ import torch.nn.functional as F
 INPUT_H, INPUT_W = 240, 320
 # What the exported blob runs on. The network is convolutional, so the same weights run on 0.7
 # of the camera's pixels, where a distant drone shows 1.4 times as wide as in training. With the
-# weights of a 320x240 run that raised whole-frame recall over 1-20 m from 0.863 to 0.932 and
-# drone-real-a's test mAP@0.5 from 0.753 to 0.915, for 195 MMAC against 99.7
+# weights of a 320x240 run that raised whole-frame recall over 1-20 m from 0.863 to 0.928 and
+# drone-real-a's test mAP@0.5 from 0.753 to 0.917, for 195 MMAC against 99.7
 # (docs/detector.md, "Input size").
 DEPLOY_H, DEPLOY_W = 336, 448
 # Three anchor shapes per cell on every map; the trainer fits their sizes to the box statistics.
