@@ -168,9 +168,7 @@ TEST(DetectTiming, AHintedTargetIsLookedAtThroughAFullResolutionWindow) {
     }
     // THEN the first is the whole frame and the next two the model-sized window around the
     // target, clamped to the frame: its right edge, the rows around the centre
-    vision::Model model;
-    vision::ErrorText e;
-    CHECK(vision::loadModel(vision::defaultModelBlob(), model, e) == common::Status::kOk);
+    const vision::Model& model = slot->detect->model();
     const vision::Shape& in = model.tensors[model.inputTensor].shape;
     const float x0_px = 640.0f - in.w, y0_px = 240.0f - in.h / 2.0f, y1_px = 240.0f + in.h / 2.0f;
     CHECK(f[0].view.whole());
