@@ -16,6 +16,16 @@ constexpr float kThreatSigma = 2.0f;     // closing speed judged this many sigma
 constexpr float kResumeMin_mps = 0.5f;  // slower than this, the resumed flight has no direction
 constexpr float kHeldOffFrac = 0.1f;  // closing by less than this fraction of the range ...
 constexpr uint64_t kHeldOffUs = 3000000;  // ... for this long: the target holds off
+// The track law's dead zone in metres, as a fraction of the net's half size on each axis.
+// Inside it the target's own estimated velocity still drives the vehicle, and vertically that
+// is the filter's noisiest state across the LOS: a level target read 0.4-0.95 m/s up or down
+// at 5-20 m. With half the half-height (0.25 m) the vehicle walked 0.43 m off a level target
+// before the correction came back, past the net's 0.5 m with the last metre blind (the demo
+// with the real detector, seed 7). A quarter (0.125 m) brings it back sooner. Dropping the
+// vertical velocity inside the dead zone instead lost a target climbing at 0.5 m/s
+// (track_climb) in 2 of 20 runs.
+constexpr float kDeadZoneSideFrac = 0.5f;
+constexpr float kDeadZoneVertFrac = 0.25f;
 constexpr float kHeldOffJumpFrac = 0.25f;  // a range this much beyond the watch's: another target
 
 float clampf(float v, float lo, float hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
@@ -331,11 +341,11 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
         // requirement 3); each axis of the image box releases its own correction. The image
         // box alone is not enough near the net: at 5 m, 40 % of the half-frame is 1.2 m
         // sideways and 0.9 m vertically, outside a 2 m x 1 m net. An axis is only left alone
-        // while the target is also within half the net's half-size on it.
+        // while the target is also within a fraction of the net's half-size on it.
         const bool in_x = std::fabs(m.centre_x) <= p.s_x &&
-                          std::fabs(off_body.y()) <= 0.5f * p.net_half_width_m;
+                          std::fabs(off_body.y()) <= kDeadZoneSideFrac * p.net_half_width_m;
         const bool in_y = std::fabs(m.centre_y) <= p.s_y &&
-                          std::fabs(off_body.z()) <= 0.5f * p.net_half_height_m;
+                          std::fabs(off_body.z()) <= kDeadZoneVertFrac * p.net_half_height_m;
         if (in_x) body.y() = 0.0f;
         if (in_y) body.z() = 0.0f;
         out.dead_zone = in_x && in_y;

@@ -409,6 +409,33 @@ TEST(Engagement, TrackLawClosesAVerticalOffsetFasterThanTheRange) {
     CHECK_FALSE(out.dead_zone);
 }
 
+TEST(Engagement, TrackLawCorrectsAFifthOfAMetreVerticallyNearTheNet) {
+    // GIVEN a target 2 m ahead and 0.2 m below, moving with us and centred in the image box:
+    // a fifth of a metre is a fifth of the way to the net's 1 m tall edge here, and the last
+    // metre is flown on the track's prediction alone
+    TargetState t;
+    t.valid = true;
+    t.r_ned_m = Vec3f(2.0f, 0.0f, 0.2f);
+    t.range_m = t.r_ned_m.norm();
+    t.last_meas.valid = true;
+    t.last_meas.centre_y = -0.1f;
+    const LawParams lp;
+    // WHEN the track law runs
+    const LawOutput out = trackLaw(t, 0.0f, lp);
+    // THEN the vertical offset is corrected at k2 per metre (on top of the LOS approach's
+    // share), not left to the dead zone
+    const float v_app = lp.k_net * (t.range_m - lp.net_distance_m);  // within its clamp here
+    const float los_share = v_app * 0.2f / t.range_m;
+    DOUBLES_EQUAL(lp.k2 * 0.2f + los_share, out.sp.v_ned_mps.z(), 0.02);
+    CHECK_FALSE(out.dead_zone);
+    // AND a target within a few centimetres of the net's centre line still sits in the dead zone
+    t.r_ned_m = Vec3f(2.0f, 0.0f, 0.05f);
+    t.range_m = t.r_ned_m.norm();
+    const LawOutput centred = trackLaw(t, 0.0f, lp);
+    CHECK(centred.dead_zone);
+    DOUBLES_EQUAL(0.0, centred.sp.v_ned_mps.z(), 1e-6);
+}
+
 namespace {
 
 struct PitchingRun {
