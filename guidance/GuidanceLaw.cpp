@@ -16,6 +16,7 @@ constexpr float kThreatSigma = 2.0f;     // closing speed judged this many sigma
 constexpr float kResumeMin_mps = 0.5f;  // slower than this, the resumed flight has no direction
 constexpr float kHeldOffFrac = 0.1f;  // closing by less than this fraction of the range ...
 constexpr uint64_t kHeldOffUs = 3000000;  // ... for this long: the target holds off
+constexpr float kHeldOffJumpFrac = 0.25f;  // a range this much beyond the watch's: another target
 // The track law's dead zone in metres, as a fraction of the net's half size on each axis.
 // Inside it the target's own estimated velocity still drives the vehicle, and vertically that
 // is the filter's noisiest state across the LOS: a level target read 0.4-0.95 m/s up or down
@@ -26,7 +27,6 @@ constexpr uint64_t kHeldOffUs = 3000000;  // ... for this long: the target holds
 // (track_climb) in 2 of 20 runs.
 constexpr float kDeadZoneSideFrac = 0.5f;
 constexpr float kDeadZoneVertFrac = 0.25f;
-constexpr float kHeldOffJumpFrac = 0.25f;  // a range this much beyond the watch's: another target
 
 float clampf(float v, float lo, float hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
 

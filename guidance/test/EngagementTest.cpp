@@ -411,8 +411,8 @@ TEST(Engagement, TrackLawClosesAVerticalOffsetFasterThanTheRange) {
 
 TEST(Engagement, TrackLawCorrectsAFifthOfAMetreVerticallyNearTheNet) {
     // GIVEN a target 2 m ahead and 0.2 m below, moving with us and centred in the image box:
-    // a fifth of a metre is a fifth of the way to the net's 1 m tall edge here, and the last
-    // metre is flown on the track's prediction alone
+    // 0.2 m is two fifths of the way to the edge of the 1 m tall net, and the last metre is
+    // flown on the track's prediction alone
     TargetState t;
     t.valid = true;
     t.r_ned_m = Vec3f(2.0f, 0.0f, 0.2f);
