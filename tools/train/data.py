@@ -7,6 +7,7 @@ Two sources: the simulator's dump (`kestrel-sim --dump-dataset`, lists train.txt
 test.txt) and drone-real-a (`images/<split>_<name>.jpg`, `labels/<same>.txt`, splits train,
 valid, test). Boxes are YOLO (cx, cy, w, h) normalised, which survives the resize to 320x240.
 """
+import functools
 import hashlib
 import os
 from multiprocessing import Pool
@@ -15,10 +16,15 @@ import numpy as np
 from PIL import Image
 
 from labels import DRONE, label_path, read_yolo
-from net import INPUT_H, INPUT_W
+from net import DEPLOY_H, DEPLOY_W, INPUT_H, INPUT_W
 
 # drone-real-a's share, when it is there, of each training batch and of the calibration frames.
 REAL_FRACTION = 0.25
+# The share of training frames that are a crop of the frame at the blob's own input size (net.DEPLOY_H x
+# DEPLOY_W) instead of the whole frame at the training size: the blob sees every drone 1.4 times
+# as large as the whole 320x240 frame shows it, and only crops train it on those pixels.
+DEPLOY_CROP_FRACTION = 0.5
+# A drone cut by a crop stays a target while its centre is inside it, as SSD's own crops keep it.
 
 
 def synthetic_split(root, split):
@@ -69,12 +75,49 @@ def decode_as_engine(path, h, w):
     return ((top * (256 - fy) + bottom * fy + 32768) >> 16).astype(np.uint8)
 
 
+def _crop_start(rng, big, size, centre=None):
+    """A crop's first index on one axis, uniform over those whose crop holds centre (pixels)
+    when one is given, else over all."""
+    lo, hi = 0, big - size
+    if centre is not None:
+        c = int(np.clip(np.floor(centre), 0, big - 1))
+        lo, hi = max(lo, c - size + 1), min(hi, c)
+    return int(rng.integers(lo, hi + 1))
+
+
+def deploy_crop(pixels, objects, rng, h=INPUT_H, w=INPUT_W):
+    """A random h x w crop of one frame at the blob's input size and its objects (n, 4 or more:
+    YOLO cx, cy, w, h normalised, then any class column) in the crop's own normalised terms,
+    clipped to it; an object whose centre falls outside the crop is dropped. A frame with objects
+    is cropped around one of them, drawn at random: a crop anywhere would leave the drone out of
+    half of them and train those as empty sky."""
+    big_h, big_w = pixels.shape[:2]
+    pick = objects[int(rng.integers(len(objects)))] if len(objects) else None
+    y0 = _crop_start(rng, big_h, h, None if pick is None else pick[1] * big_h)
+    x0 = _crop_start(rng, big_w, w, None if pick is None else pick[0] * big_w)
+    out = objects.copy()
+    if len(out):
+        cx, cy = out[:, 0] * big_w - x0, out[:, 1] * big_h - y0
+        half_w, half_h = out[:, 2] * big_w / 2, out[:, 3] * big_h / 2
+        keep = (cx >= 0) & (cx < w) & (cy >= 0) & (cy < h)
+        left, right = np.clip(cx - half_w, 0, w), np.clip(cx + half_w, 0, w)
+        top, bottom = np.clip(cy - half_h, 0, h), np.clip(cy + half_h, 0, h)
+        out[:, 0], out[:, 1] = (left + right) / (2 * w), (top + bottom) / (2 * h)
+        out[:, 2], out[:, 3] = (right - left) / w, (bottom - top) / h
+        out = out[keep & (out[:, 2] > 0) & (out[:, 3] > 0)]
+    return pixels[y0:y0 + h, x0:x0 + w], out
+
+
 class Cached:
     """Images of one split as an N x H x W x 3 uint8 memmap plus per-image box arrays."""
 
-    def __init__(self, images, labels, cache_dir, tag, workers=2, progress=None, classes=1):
+    def __init__(self, images, labels, cache_dir, tag, workers=2, progress=None, classes=1,
+                 hw=(INPUT_H, INPUT_W)):
         """classes: how many object classes the model has (YOLO ids 0 .. classes-1); objects of
-        other classes are kept out of the training targets, so they train as background."""
+        other classes are kept out of the training targets, so they train as background.
+        hw: the cached size; the training size decodes through the JPEG's own 2:1 scaling, any
+        other with the engine's resize (decode_as_engine), as the blob sees the frame."""
+        cache_h, cache_w = hw
         self.paths = images
         every = [read_yolo(p, with_class=True) for p in labels]  # (n, 5): cx, cy, w, h, class
         self.objects = [o[o[:, 4] < classes] for o in every]     # the training targets
@@ -87,13 +130,15 @@ class Cached:
             stamp.append("%s %d %d" % (p, st.st_size, st.st_mtime_ns))
         key = hashlib.sha256("\n".join(stamp).encode()).hexdigest()[:16]
         os.makedirs(cache_dir, exist_ok=True)
-        path = os.path.join(cache_dir, f"{tag}-{key}-{INPUT_H}x{INPUT_W}.u8")
-        shape = (len(images), INPUT_H, INPUT_W, 3)
+        path = os.path.join(cache_dir, f"{tag}-{key}-{cache_h}x{cache_w}.u8")
+        shape = (len(images), cache_h, cache_w, 3)
+        decode = _decode if (cache_h, cache_w) == (INPUT_H, INPUT_W) else \
+            functools.partial(decode_as_engine, h=cache_h, w=cache_w)
         if not os.path.exists(path):
             tmp = path + ".part"
             mm = np.memmap(tmp, dtype=np.uint8, mode="w+", shape=shape)
             with Pool(workers) as pool:
-                it = pool.imap(_decode, images, chunksize=32)
+                it = pool.imap(decode, images, chunksize=32)
                 if progress is not None:
                     it = progress(it, total=len(images), desc=f"cache {tag}", unit="img")
                 for i, arr in enumerate(it):

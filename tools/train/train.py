@@ -59,19 +59,37 @@ def seed_all(seed):
     torch.manual_seed(seed)
 
 
-def load_sources(a, progress):
+def load_sources(a, progress, crop_hw=None):
+    """The splits at the training size; with crop_hw, also each training source at that size
+    (the blob's input), keyed by id() of its training-size twin, for deploy crops."""
     k = len(netmod.CLASSES) - 1
     syn = {s: data.Cached(*data.synthetic_split(a.synthetic, s), a.cache, f"syn-{s}", progress=progress, classes=k)
            for s in ("train", "val", "test")}
+    train_sets = [(syn["train"], data.synthetic_split(a.synthetic, "train"), "syn-train")]
     real = None
     if a.real and os.path.isdir(os.path.join(a.real, "images")):
         real = {s: data.Cached(*data.real_split(a.real, s), a.cache, f"real-{s}", progress=progress, classes=k)
                 for s in ("train", "valid", "test")}
+        train_sets.append((real["train"], data.real_split(a.real, "train"), "real-train"))
     mined = None
     if a.mined:
         mined = data.Cached(*data.synthetic_split(a.mined, "train"), a.cache, "mined-train", progress=progress,
                             classes=k)
-    return syn, real, mined
+        train_sets.append((mined, data.synthetic_split(a.mined, "train"), "mined-train"))
+    deploy = {}
+    if crop_hw is not None:
+        for small, split, tag in train_sets:
+            deploy[id(small)] = data.Cached(*split, a.cache, tag, progress=progress, classes=k, hw=crop_hw)
+    return syn, real, mined, deploy
+
+
+def training_frame(src, i, deploy, fraction, rng):
+    """Frame i of src and its objects: with probability fraction a crop of the same frame at the
+    blob's input size (data.deploy_crop), else the whole frame at the training size."""
+    big = deploy.get(id(src))
+    if big is not None and rng.random() < fraction:
+        return data.deploy_crop(big.pixels[i], src.objects[i], rng)
+    return src.pixels[i], src.objects[i]
 
 
 def box_sizes_px(cached):
@@ -165,9 +183,13 @@ def main(argv):
                    help="inverted-residual blocks at stride 4, ahead of the stride-4 head")
     p.add_argument("--init", default="", help="a final.pt to fine-tune instead of starting from scratch")
     p.add_argument("--real-fraction", type=float, default=data.REAL_FRACTION)
+    p.add_argument("--deploy-crops", type=float, default=data.DEPLOY_CROP_FRACTION,
+                   help="share of training frames cropped from the frame at the export input (default %(default)s)")
     a = p.parse_args(argv)
     if not 0.0 <= a.real_fraction < 1.0:
         p.error("--real-fraction must lie in [0, 1)")
+    if not 0.0 <= a.deploy_crops <= 1.0:
+        p.error("--deploy-crops must lie in [0, 1]")
     import export
     try:
         export_hw = export.parse_input(a.export_input)
@@ -178,7 +200,10 @@ def main(argv):
     torch.set_num_threads(a.threads)
     seed_all(a.seed)
 
-    syn, real, mined = load_sources(a, tqdm)
+    # Crops need a larger frame than the training input; at the training size there is nothing to crop.
+    crop_hw = export_hw if a.deploy_crops > 0 and export_hw[0] > netmod.INPUT_H and export_hw[1] > netmod.INPUT_W \
+        else None
+    syn, real, mined, deploy = load_sources(a, tqdm, crop_hw)
     init = load_init(a.init) if a.init else None
     if a.fine_blocks < 1:
         p.error("--fine-blocks must be at least 1")
@@ -193,6 +218,9 @@ def main(argv):
             sizes = np.concatenate([sizes, box_sizes_px(real["train"])])
         if mined is not None:
             sizes = np.concatenate([sizes, box_sizes_px(mined)])
+        if crop_hw is not None:  # the crops show the same boxes at the export input's scale
+            sizes = np.concatenate([sizes, sizes * np.array([crop_hw[1] / netmod.INPUT_W,
+                                                             crop_hw[0] / netmod.INPUT_H], np.float32)])
         shapes = anc.fit_shapes(sizes, seed=a.seed, maps=len(model.box_heads))
     anchors_np = anc.build(model, shapes)
     anchors_t = torch.from_numpy(anchors_np)
@@ -221,8 +249,9 @@ def main(argv):
     while step < a.steps:
         pick = next(gen)
         items = [pick_source(syn["train"], mined, i) if s == "syn" else (real["train"], i) for s, i in pick]
-        pixels = np.stack([src.pixels[i] for src, i in items])
-        boxes = [src.objects[i] for src, i in items]
+        frames = [training_frame(src, i, deploy, a.deploy_crops, rng) for src, i in items]
+        pixels = np.stack([f for f, _ in frames])
+        boxes = [b for _, b in frames]
         x, boxes = data.augment(pixels, boxes, rng)
         x = torch.from_numpy(x).contiguous(memory_format=torch.channels_last)
         lab, tgt = zip(*(lossmod.match(torch.from_numpy(b), anchors_t, anchor_corners) for b in boxes))
@@ -258,6 +287,8 @@ def main(argv):
                    data={"synthetic_train_sha256": syn["train"].digest(),
                          "real_train_sha256": real["train"].digest() if real else None,
                          "synthetic_images": len(syn["train"]), "real_images": len(real["train"]) if real else 0})
+    if crop_hw is not None:  # absent without them, as mined frames are
+        summary["deploy_crops"] = dict(fraction=a.deploy_crops, input_hw=list(crop_hw))
     if mined is not None:  # absent otherwise, so a model without them has the manifest it had
         summary["data"].update(mined_train_sha256=mined.digest(), mined_images=len(mined))
     if init:  # what it was fine-tuned from, and how that one was made

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
 """Unit tests of the training and evaluation pipeline's own logic (labels, matching,
-augmentation, false-alarm counting, the network's padding, the flight sweep's summary). make
-test runs this beside the CppUTest suites; its last line copies CppUTest's summary so
-test/run_tests.sh counts it the same way."""
+augmentation and the crops at the export input, false-alarm counting, the network's padding,
+the flight sweep's summary). make test runs this beside the CppUTest suites; its last line
+copies CppUTest's summary so test/run_tests.sh counts it the same way."""
 import os
 import sys
 import tempfile
@@ -111,6 +111,80 @@ class Augment(unittest.TestCase):
             self.assertAlmostEqual(float(out[0][0, 0]), 0.8 if mirrored else 0.2, places=5)
             self.assertEqual(out[0][0, 4], labels.BIRD)
             self.assertEqual(out[0].shape, (1, 5))
+
+
+class DeployCrop(unittest.TestCase):
+    @staticmethod
+    def frame():
+        """336 x 448 whose pixels spell their own row and column, so a crop says where it came from."""
+        y, x = np.mgrid[0:336, 0:448]
+        return np.stack([y % 256, x % 256, (y // 256) * 16 + x // 256], -1).astype(np.uint8)
+
+    @staticmethod
+    def origin(crop):
+        c = crop[0, 0].astype(int)
+        return c[0] + 256 * (c[2] // 16), c[1] + 256 * (c[2] % 16)
+
+    def test_a_crop_keeps_the_drones_whose_centre_it_holds_in_its_own_terms_and_clips_them(self):
+        import data
+        big = self.frame()
+        # centre (224, 168) px: inside every 320 x 240 crop; (2, 2) px: inside only one at the corner;
+        # (440, 168): inside none (a crop's right edge reaches 448 only from column 128, where 440 is
+        # 312 in, and the box runs 20 px past the crop's right edge then)
+        objects = np.array([[0.5, 0.5, 40 / 448, 30 / 336, 0], [2 / 448, 2 / 336, 8 / 448, 8 / 336, 0],
+                            [440 / 448, 0.5, 40 / 448, 30 / 336, 0]], np.float32)
+        seen_cut, corner_kept = False, 0
+        for seed in range(40):
+            crop, out = data.deploy_crop(big, objects, np.random.default_rng(seed))
+            self.assertEqual(crop.shape, (240, 320, 3))
+            y0, x0 = self.origin(crop)
+            self.assertTrue(np.array_equal(crop, big[y0:y0 + 240, x0:x0 + 320]))
+            px = out[:, :4] * np.array([320, 240, 320, 240])
+            # the middle drone: 40 x 30 px, at the same place in the camera's pixels
+            np.testing.assert_allclose(px[0], [224 - x0, 168 - y0, 40, 30], atol=1e-3)
+            self.assertEqual(out[0, 4], 0)
+            for cx, cy, w, h in px[1:]:
+                self.assertTrue(-1e-3 <= cx - w / 2 and cx + w / 2 <= 320 + 1e-3 and -1e-3 <= cy - h / 2 and cy + h / 2 <= 240 + 1e-3)
+            third_kept = 440 - x0 < 320
+            self.assertEqual(len(out), 1 + (x0 <= 2 and y0 <= 2) + third_kept)
+            corner_kept += x0 <= 2 and y0 <= 2
+            if third_kept:  # cut by the crop's right edge: what is left of it
+                seen_cut = True
+                right = out[-1, :4] * np.array([320, 240, 320, 240])
+                np.testing.assert_allclose(right, [(420 - x0 + 320) / 2, 168 - y0, 320 - (420 - x0), 30], atol=1e-3)
+        self.assertTrue(seen_cut)
+        # Each crop is drawn around one of the three: the corner drone, which a crop anywhere
+        # would hold once in 129 x 97 draws, is held about a third of the time.
+        self.assertGreater(corner_kept, 5)
+
+    def test_a_frame_without_objects_is_cropped_anywhere(self):
+        import data
+        big = self.frame()
+        starts = {self.origin(data.deploy_crop(big, np.zeros((0, 5), np.float32), np.random.default_rng(s))[0])
+                  for s in range(30)}
+        self.assertGreater(len(starts), 25)
+        for y0, x0 in starts:
+            self.assertTrue(0 <= y0 <= 96 and 0 <= x0 <= 128)
+
+    def test_the_fraction_picks_the_whole_training_frame_or_a_crop_of_the_larger_one(self):
+        import train
+
+        class Source:
+            def __init__(self, pixels):
+                self.pixels = pixels
+                self.objects = [np.array([[0.5, 0.5, 0.1, 0.1, 0]], np.float32)]
+        small = Source(np.zeros((1, 240, 320, 3), np.uint8))
+        big = Source(self.frame()[None])
+        deploy = {id(small): big}
+        rng = np.random.default_rng(5)
+        def is_whole(frame):  # the training-size frame is all zeros
+            return frame.shape == (240, 320, 3) and not frame.any()
+        self.assertTrue(all(is_whole(train.training_frame(small, 0, deploy, 0.0, rng)[0]) for _ in range(20)))
+        crops = [train.training_frame(small, 0, deploy, 1.0, rng)[0] for _ in range(20)]
+        self.assertTrue(all(c.shape == (240, 320, 3) and c.any() for c in crops))  # from the frame that spells itself
+        half = sum(is_whole(train.training_frame(small, 0, deploy, 0.5, rng)[0]) for _ in range(400))
+        self.assertTrue(150 < half < 250, half)
+        self.assertTrue(is_whole(train.training_frame(small, 0, {}, 1.0, rng)[0]))  # no larger frame: whole
 
 
 class FalseAlarms(unittest.TestCase):
