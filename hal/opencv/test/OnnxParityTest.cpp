@@ -139,20 +139,17 @@ TEST(OnnxParity, BothDecodeToTheSameTopDetections) {
     common::FixedVector<vision::Detection, vision::kMaxDetections> a, b;
     decoder.decode(g_engine.tensorData(g_model.boxTensor), g_engine.tensorData(g_model.scoreTensor), a);
     decoder.decode(bq.data(), sq.data(), b);
-    // Above the floor: the drone and many weak candidates (measured: 32 and 32, the decoder's
-    // cap; the drone first in both). Near the floor the scores come in int8 steps, and the cap
-    // cuts the list inside a run of tied ones (0.0234 here), so which of those make it is
-    // arbitrary; the candidates above that run are compared (13 of 18 matched: the rest sit a
-    // step or two above the floor, where a step of int8 error moves a box or its rank; the
-    // same holds at 0.1, where only the drone is left).
+    // Above the floor: the drone and many weak candidates (measured: 24 int8 and 17 float, the
+    // drone first in both, at 0.999). Near the floor the scores come in int8 steps, and the last
+    // run of tied ones (0.0212 here, a step above the floor; when the decoder's cap of 32 is
+    // reached, the run the cap cuts) is where a step of int8 error decides whether a box is kept
+    // at all, so which of those make it is arbitrary; the candidates above that run are
+    // compared (measured: 10 of 12 matched; the earlier model, which filled the cap, 13 of 18).
     CHECK(a.size() >= 2);
     CHECK(a[0].score >= 0.5f);  // the drone
     LONGS_EQUAL(1, matched(a, b, 1));
-    size_t compared = a.size();
-    if (a.size() == vision::kMaxDetections) {
-        compared = 0;
-        while (compared < a.size() && a[compared].score > a[a.size() - 1].score) ++compared;
-    }
+    size_t compared = 0;
+    while (compared < a.size() && a[compared].score > a[a.size() - 1].score) ++compared;
     CHECK(compared >= 8);
     CHECK(3 * matched(a, b, compared) >= 2 * compared);
 }
