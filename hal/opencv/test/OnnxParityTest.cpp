@@ -106,9 +106,10 @@ TEST(OnnxParity, FloatHeadsHaveTheBlobsShapeAndAnchorCount) {
 }
 
 // Each int8 layer rounds its output to a step and the error compounds through ~50 layers, so
-// exact agreement is not expected; measured with the trained model on this frame: 95 % of box
-// and 99.99 % of score values within 3 steps, 99.5 % / 100 % within 6, worst 14.5 / 3.3 steps
-// (the worst box offsets sit at background anchors, whose boxes are never decoded). A wrong
+// exact agreement is not expected; measured with the trained model on this frame: 87.9 % of
+// box and 99.997 % of score values within 3 steps, 97.9 % / 100 % within 6, worst 18.3 / 3.4
+// steps (the model before: 95 % / 99.99 %, 99.5 % / 100 %, 14.5 / 3.3; the worst box offsets
+// sit at background anchors, whose boxes are never decoded). A wrong
 // weight layout or anchor order lands most values tens of steps off.
 TEST(OnnxParity, Int8HeadsFollowTheFloatHeadsWithinInt8Error) {
     const Outputs f = runDnn(dev);
