@@ -16,7 +16,7 @@ import numpy as np
 from PIL import Image
 
 from labels import DRONE, label_path, read_yolo
-from net import DEPLOY_H, DEPLOY_W, INPUT_H, INPUT_W
+from net import INPUT_H, INPUT_W
 
 # drone-real-a's share, when it is there, of each training batch and of the calibration frames.
 REAL_FRACTION = 0.25
@@ -24,7 +24,6 @@ REAL_FRACTION = 0.25
 # DEPLOY_W) instead of the whole frame at the training size: the blob sees every drone 1.4 times
 # as large as the whole 320x240 frame shows it, and only crops train it on those pixels.
 DEPLOY_CROP_FRACTION = 0.5
-# A drone cut by a crop stays a target while its centre is inside it, as SSD's own crops keep it.
 
 
 def synthetic_split(root, split):

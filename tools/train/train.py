@@ -63,23 +63,21 @@ def load_sources(a, progress, crop_hw=None):
     """The splits at the training size; with crop_hw, also each training source at that size
     (the blob's input), keyed by id() of its training-size twin, for deploy crops."""
     k = len(netmod.CLASSES) - 1
-    syn = {s: data.Cached(*data.synthetic_split(a.synthetic, s), a.cache, f"syn-{s}", progress=progress, classes=k)
-           for s in ("train", "val", "test")}
-    train_sets = [(syn["train"], data.synthetic_split(a.synthetic, "train"), "syn-train")]
+    deploy = {}
+
+    def load(split, tag, train=False):
+        small = data.Cached(*split, a.cache, tag, progress=progress, classes=k)
+        if train and crop_hw is not None:
+            deploy[id(small)] = data.Cached(*split, a.cache, tag, progress=progress, classes=k, hw=crop_hw)
+        return small
+
+    syn = {s: load(data.synthetic_split(a.synthetic, s), f"syn-{s}", s == "train") for s in ("train", "val", "test")}
     real = None
     if a.real and os.path.isdir(os.path.join(a.real, "images")):
-        real = {s: data.Cached(*data.real_split(a.real, s), a.cache, f"real-{s}", progress=progress, classes=k)
-                for s in ("train", "valid", "test")}
-        train_sets.append((real["train"], data.real_split(a.real, "train"), "real-train"))
+        real = {s: load(data.real_split(a.real, s), f"real-{s}", s == "train") for s in ("train", "valid", "test")}
     mined = None
     if a.mined:
-        mined = data.Cached(*data.synthetic_split(a.mined, "train"), a.cache, "mined-train", progress=progress,
-                            classes=k)
-        train_sets.append((mined, data.synthetic_split(a.mined, "train"), "mined-train"))
-    deploy = {}
-    if crop_hw is not None:
-        for small, split, tag in train_sets:
-            deploy[id(small)] = data.Cached(*split, a.cache, tag, progress=progress, classes=k, hw=crop_hw)
+        mined = load(data.synthetic_split(a.mined, "train"), "mined-train", True)
     return syn, real, mined, deploy
 
 
