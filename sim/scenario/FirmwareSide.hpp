@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hal/sim/Image.hpp"
+#include "sim/scenario/ParamsReport.hpp"
 #include "sim/scenario/Scenario.hpp"
 
 namespace sim::scenario {
@@ -80,11 +81,9 @@ struct FirmwareOptions {
 };
 
 // nullptr with `error` set when the firmware cannot start (bad parameters, ports in use, a
-// params file that cannot be read). `params_report` receives what loading o.params_file said:
-// one "PATH:LINE: message" per refused line (that parameter keeps the simulator's value), then
-// a summary line.
+// params file that cannot be read). `params_report` receives what loading o.params_file said.
 std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const FirmwareOptions& o, std::string& error,
-                                                    std::vector<std::string>* params_report = nullptr);
+                                                    ParamsReport* params_report = nullptr);
 std::unique_ptr<FirmwareSide> makeRealtimeFirmware(const FirmwareOptions& o, std::string& error);
 
 }  // namespace sim::scenario

@@ -65,7 +65,7 @@ public:
     }
     // kestrel --params FILE's path: the firmware's loader through the parameter server's
     // checked set, before init(). A refused line keeps the simulator's value and is reported.
-    bool loadParams(const std::string& path, std::vector<std::string>& report, std::string& error) {
+    bool loadParams(const std::string& path, ParamsReport& report, std::string& error) {
         if (m_app->initParams() != common::Status::kOk) {
             error = "the firmware's parameter table is unusable";
             return false;
@@ -77,12 +77,14 @@ public:
                 error = "cannot read the parameter file '" + path + "': " + e.message;
                 return false;
             }
-            report.push_back("params: " + hal::params::describe(e, path));
-            fw::logLine(fw::Severity::kWarning, "%s", report.back().c_str());
+            report.lines.push_back("params: " + hal::params::describe(e, path));
+            fw::logLine(fw::Severity::kWarning, "%s", report.lines.back().c_str());
         }
-        report.push_back("params: " + std::to_string(r.applied) + " values from " + path + " (" +
-                         std::to_string(r.errors.size()) + " lines refused)");
-        fw::logLine(fw::Severity::kInfo, "%s", report.back().c_str());
+        report.applied = static_cast<uint32_t>(r.applied);
+        report.refused = static_cast<uint32_t>(r.errors.size());
+        report.lines.push_back("params: " + std::to_string(r.applied) + " values from " + path + " (" +
+                               std::to_string(r.errors.size()) + " lines refused)");
+        fw::logLine(fw::Severity::kInfo, "%s", report.lines.back().c_str());
         return true;
     }
     bool init() {
@@ -176,7 +178,7 @@ private:
 }  // namespace
 
 std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const FirmwareOptions& o, std::string& error,
-                                                    std::vector<std::string>* params_report) {
+                                                    ParamsReport* params_report) {
     std::vector<uint8_t> model;
     if (o.vision && !o.model_file.empty()) {
         std::ifstream f(o.model_file, std::ios::binary);
@@ -187,7 +189,7 @@ std::unique_ptr<FirmwareSide> makeInProcessFirmware(const Scenario& sc, const Fi
         model.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
     }
     auto f = std::make_unique<InProcessFirmware>(sc, o, std::move(model));
-    std::vector<std::string> report;
+    ParamsReport report;
     if (!o.params_file.empty() && !f->loadParams(o.params_file, report, error)) return nullptr;
     if (params_report != nullptr) *params_report = report;
     if (!f->init()) {

@@ -30,6 +30,8 @@ std::string Metrics::toJson() const {
     j << "  \"profile\": " << str(profile) << ",\n";
     j << "  \"detector\": " << str(detector) << ",\n";
     j << "  \"params_file\": " << (params_file.empty() ? "null" : str(params_file)) << ",\n";
+    j << "  \"params_applied\": " << params_applied << ",\n";
+    j << "  \"params_refused\": " << params_refused << ",\n";
     j << "  \"seed\": " << seed << ",\n";
     j << "  \"has_net\": " << (has_net ? "true" : "false") << ",\n";
     j << "  \"duration_s\": " << num(duration_s) << ",\n";

@@ -34,6 +34,8 @@ struct Metrics {
     std::string profile;
     std::string detector;
     std::string params_file;  // the .params file the firmware loaded (kestrel-sim --params); empty: none
+    uint32_t params_applied = 0;  // its lines the firmware took
+    uint32_t params_refused = 0;  // ... and refused (those parameters kept their values)
     uint32_t seed = 0;
     bool has_net = false;
     double duration_s = 0;

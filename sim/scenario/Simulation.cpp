@@ -108,6 +108,8 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
         result.verdicts.push_back({"firmware start: " + fw_error, false});
         return result;
     }
+    m.params_applied = result.params_report.applied;
+    m.params_refused = result.params_report.refused;
 
     // Outputs.
     if (!opt.out_dir.empty()) makeFolders(opt.out_dir);  // a failure shows as the outputs' own errors

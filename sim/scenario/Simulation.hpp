@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/scenario/Metrics.hpp"
+#include "sim/scenario/ParamsReport.hpp"
 #include "sim/scenario/Scenario.hpp"
 
 namespace sim::scenario {
@@ -39,8 +40,7 @@ struct RunResult {
         return true;
     }
     std::vector<std::string> files;  // what was written
-    // What loading params_file said: "params: PATH:LINE: message" per refused line, then a summary.
-    std::vector<std::string> params_report;
+    ParamsReport params_report;  // what loading params_file said
 };
 
 // Flies one scenario in lockstep: the firmware's App on a stepped clock, the PX4-like vehicle,

@@ -275,7 +275,7 @@ int main(int argc, char** argv) {
         o.scenario_file = f;
         if (!suite_dir.empty()) o.out_dir = out_root + "/" + sc.name;
         const auto r = sim::scenario::runScenario(sc, o);
-        for (const auto& line : r.params_report) {
+        for (const auto& line : r.params_report.lines) {
             if (reported.insert(line).second) std::fprintf(stderr, "kestrel-sim: %s\n", line.c_str());
         }
         printRow(r);

@@ -19,7 +19,8 @@ scored on runs it has not seen.
 
 With --params FILE (a QGroundControl .params file, as `kestrel --params` loads it) the firmware
 flies with those parameters; repeat it to compare several, and name `defaults` for the
-firmware's own. Every model flies with every parameter file.
+firmware's own. Every model flies with every parameter file. A file the firmware does not
+take whole (a line it refuses keeps its default) stops the study before it flies.
 
     tools/eval/flight.py --params defaults --params tuned.params \
         --scenario sim/scenarios/enemy_below.yaml --seeds 20 --jobs 2
@@ -72,6 +73,28 @@ def fly(sim, scenario, model, params, seed, out):
         return None  # crashed or refused its input: summarise() counts it
     with open(path) as f:
         return json.load(f)
+
+
+def check_params(sim, scenario, params, out):
+    """Flies `scenario` once with the oracle to see that the firmware took every line of
+    `params`. It refuses a line it cannot take (a misspelt name, a value out of range) and
+    flies that parameter at its default, so a study would otherwise show the defaults' figures
+    under the file's name. None when every line was taken, else why not."""
+    cmd = [sim, "--scenario", scenario, "--out", out, "--detector", "oracle", "--no-video",
+           "--params", params]
+    if os.path.isfile(os.path.join(out, "metrics.json")):
+        os.remove(os.path.join(out, "metrics.json"))
+    said = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True).stderr
+    told = [line for line in said.splitlines() if line.strip()]
+    path = os.path.join(out, "metrics.json")
+    if not os.path.isfile(path):
+        return "the simulator did not fly with it%s" % (": " + told[-1] if told else "")
+    with open(path) as f:
+        m = json.load(f)
+    if m.get("params_refused", 0) > 0:
+        return "the firmware refused %d of its lines:\n%s" % (
+            m["params_refused"], "\n".join(line for line in told if "params:" in line))
+    return None
 
 
 def summarise(runs):
@@ -156,6 +179,10 @@ def main(argv):
     for path in [m for m in models if m != EMBEDDED] + [p for p in param_files if p != DEFAULTS] + a.scenario:
         if not os.path.isfile(path):
             sys.exit("flight: no such file: %s" % path)
+    for k, prm in enumerate(p for p in param_files if p != DEFAULTS):
+        why = check_params(a.sim, a.scenario[0], prm, os.path.join(a.work, "params-check-%d" % k))
+        if why:
+            sys.exit("flight: %s: %s" % (prm, why))
     names = {m: (EMBEDDED if m == EMBEDDED else "m%d-%s" % (i, os.path.basename(m)))
              for i, m in enumerate(models)}
     seeds = range(a.first_seed, a.first_seed + a.seeds)

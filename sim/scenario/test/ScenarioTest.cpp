@@ -232,10 +232,11 @@ TEST_GROUP(Params) {
     }
     // metrics.json without its params_file line: what the run measured.
     std::string measured(const std::string& out) {
+        // Less what names the file and counts its lines (params_file, params_applied, ...).
         std::string j = slurp(dir + "/" + out + "/metrics.json");
-        const size_t at = j.find("  \"params_file\": ");
-        CHECK(at != std::string::npos);
-        return j.erase(at, j.find('\n', at) + 1 - at);
+        CHECK(j.find("  \"params_file\": ") != std::string::npos);
+        for (size_t at; (at = j.find("  \"params_")) != std::string::npos;) j.erase(at, j.find('\n', at) + 1 - at);
+        return j;
     }
     // The medium class (every enemy of headon_08mps) as `scale` times the simulator's quad.
     std::string mediumScaled(const std::string& name, double scale) {
@@ -258,8 +259,8 @@ TEST(Params, AnEmptyFileFliesExactlyTheSimulatorsTableAndIsRecorded) {
     CHECK(slurp(dir + "/none/telemetry.tlog") == slurp(dir + "/empty/telemetry.tlog"));
     STRCMP_CONTAINS("\"params_file\": null,", slurp(dir + "/none/metrics.json").c_str());
     STRCMP_CONTAINS(("\"params_file\": \"" + empty + "\",").c_str(), slurp(dir + "/empty/metrics.json").c_str());
-    CHECK(a.params_report.empty());
-    STRCMP_CONTAINS("0 values from", b.params_report.back().c_str());
+    CHECK(a.params_report.lines.empty());
+    STRCMP_CONTAINS("0 values from", b.params_report.lines.back().c_str());
 }
 
 TEST(Params, ALargerMediumClassMakesTheFirmwarePlaceTheSameBoxFarther) {
@@ -303,7 +304,7 @@ TEST(Params, TheMediumClassSizeMovesTheRangeErrorAndTheManoeuvreOfAScenario) {
     const RunResult base = fly("base", "");
     const RunResult larger = fly("larger", mediumScaled("larger.params", 1.5));
     const RunResult smaller = fly("smaller", mediumScaled("smaller.params", 1.0 / 1.5));
-    STRCMP_CONTAINS("2 values from", larger.params_report.back().c_str());
+    STRCMP_CONTAINS("2 values from", larger.params_report.lines.back().c_str());
     // THEN where the simulator's table ranges it within a few per cent, the firmware's range is
     // off by tens of per cent (each box 1.5 times as far; the filter, which knows the vehicle's
     // own motion, settles between that and the truth: 20-50 % by phase of the encounter)
@@ -334,11 +335,14 @@ TEST(Params, ABadLineIsReportedByNumberAndItsParameterKeepsTheSimulatorsValue) {
     (void)fly("default", "");
     // THEN both bad lines are reported by number, the good one is applied, and the run flies
     // the simulator's medium class as before
-    LONGS_EQUAL(3, r.params_report.size());
-    STRCMP_CONTAINS((path + ":3: CLS1_W_M refused").c_str(), r.params_report[0].c_str());
-    STRCMP_CONTAINS((path + ":4: unknown parameter 'NO_SUCH_PARAM'").c_str(), r.params_report[1].c_str());
-    STRCMP_CONTAINS("1 values from", r.params_report[2].c_str());
-    STRCMP_CONTAINS("(2 lines refused)", r.params_report[2].c_str());
+    LONGS_EQUAL(3, r.params_report.lines.size());
+    STRCMP_CONTAINS((path + ":3: CLS1_W_M refused").c_str(), r.params_report.lines[0].c_str());
+    STRCMP_CONTAINS((path + ":4: unknown parameter 'NO_SUCH_PARAM'").c_str(), r.params_report.lines[1].c_str());
+    STRCMP_CONTAINS("1 values from", r.params_report.lines[2].c_str());
+    STRCMP_CONTAINS("(2 lines refused)", r.params_report.lines[2].c_str());
+    // AND metrics.json counts them, so a study over many runs can refuse a file it did not fly
+    STRCMP_CONTAINS("\"params_applied\": 1,\n  \"params_refused\": 2,", slurp(dir + "/bad/metrics.json").c_str());
+    STRCMP_CONTAINS("\"params_applied\": 0,\n  \"params_refused\": 0,", slurp(dir + "/default/metrics.json").c_str());
     CHECK(r.passed());
     CHECK(measured("default") == measured("bad"));
 }

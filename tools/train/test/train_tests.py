@@ -361,6 +361,62 @@ class FlightSummary(unittest.TestCase):
             self.assertEqual(str(e.exception), "flight: no such file: %s" % missing)
 
 
+class FlightParams(unittest.TestCase):
+    # A stand-in for kestrel-sim: it refuses every line of a .params file that names BAD_NAME,
+    # as the firmware refuses an unknown name, and writes metrics.json with the counts.
+    FAKE_SIM = (
+        "#!/usr/bin/python3\n"
+        "import json, os, sys\n"
+        "a = sys.argv\n"
+        "out, prm = a[a.index('--out') + 1], a[a.index('--params') + 1]\n"
+        "rows = [r for r in open(prm) if r.strip()]\n"
+        "bad = [i + 1 for i, r in enumerate(rows) if 'BAD_NAME' in r]\n"
+        "for i in bad: print('kestrel-sim: params: %s:%d: unknown parameter' % (prm, i), file=sys.stderr)\n"
+        "os.makedirs(out, exist_ok=True)\n"
+        "json.dump({'params_applied': len(rows) - len(bad), 'params_refused': len(bad)},\n"
+        "          open(os.path.join(out, 'metrics.json'), 'w'))\n")
+
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.sim = os.path.join(self.dir.name, "sim")
+        with open(self.sim, "w") as f:
+            f.write(self.FAKE_SIM)
+        os.chmod(self.sim, 0o755)
+        self.scenario = os.path.join(self.dir.name, "s.yaml")
+        open(self.scenario, "w").close()
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def params(self, name, rows):
+        path = os.path.join(self.dir.name, name)
+        with open(path, "w") as f:
+            f.write(rows)
+        return path
+
+    def test_a_file_the_firmware_takes_whole_passes_and_one_with_a_refused_line_is_named(self):
+        import flight
+        good = self.params("good.params", "1\t191\tCONF_MIN\t0.6\t9\n")
+        bad = self.params("bad.params", "1\t191\tCONF_MIN\t0.6\t9\n1\t191\tBAD_NAME\t1\t9\n")
+        out = os.path.join(self.dir.name, "check")
+        self.assertIsNone(flight.check_params(self.sim, self.scenario, good, out))
+        why = flight.check_params(self.sim, self.scenario, bad, out)
+        self.assertIn("refused 1 of its lines", why)
+        self.assertIn("bad.params:2: unknown parameter", why)
+        # A simulator that writes no metrics (it would not fly) is no pass either
+        self.assertIn("did not fly", flight.check_params(sys.executable, self.scenario, good, out))
+
+    def test_the_study_stops_before_it_flies_when_a_file_is_not_taken_whole(self):
+        import flight
+        bad = self.params("bad.params", "1\t191\tBAD_NAME\t1\t9\n")
+        work = os.path.join(self.dir.name, "work")
+        with self.assertRaises(SystemExit) as e:
+            flight.main(["--sim", self.sim, "--scenario", self.scenario, "--params", flight.DEFAULTS,
+                         "--params", bad, "--work", work, "--seeds", "2"])
+        self.assertTrue(str(e.exception).startswith("flight: %s: the firmware refused 1" % bad))
+        self.assertEqual(sorted(os.listdir(work)), ["params-check-0"])  # nothing flown
+
+
 class MinedFrames(unittest.TestCase):
     def test_the_synthetic_share_runs_over_the_dump_then_the_mined_frames(self):
         import train
