@@ -60,19 +60,25 @@ def variant_name(model_name, params):
     return model_name if params == DEFAULTS else "%s + %s" % (model_name, os.path.basename(params))
 
 
-def fly(sim, scenario, model, params, seed, out):
-    """One run; kestrel-sim exits non-zero when a scenario misses its expectations: a result.
-    It makes out and the folders above it itself."""
-    cmd = command(sim, scenario, model, params, seed, out)
+def run_sim(cmd, out):
+    """Runs one kestrel-sim command that writes into out -> (its metrics.json, or None when it
+    wrote none; its stderr lines). kestrel-sim exits non-zero when a scenario misses its
+    expectations: a result. It makes out and the folders above it itself."""
     for stale in ("metrics.json",) + MINED_FILES:  # an earlier run's: not this one's result
         if os.path.isfile(os.path.join(out, stale)):
             os.remove(os.path.join(out, stale))
-    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    said = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True).stderr
+    told = [line for line in said.splitlines() if line.strip()]
     path = os.path.join(out, "metrics.json")
     if not os.path.isfile(path):
-        return None  # crashed or refused its input: summarise() counts it
+        return None, told
     with open(path) as f:
-        return json.load(f)
+        return json.load(f), told
+
+
+def fly(sim, scenario, model, params, seed, out):
+    """One run's metrics; None when it crashed or refused its input (summarise() counts it)."""
+    return run_sim(command(sim, scenario, model, params, seed, out), out)[0]
 
 
 def check_params(sim, scenario, params, out):
@@ -82,15 +88,9 @@ def check_params(sim, scenario, params, out):
     under the file's name. None when every line was taken, else why not."""
     cmd = [sim, "--scenario", scenario, "--out", out, "--detector", "oracle", "--no-video",
            "--params", params]
-    if os.path.isfile(os.path.join(out, "metrics.json")):
-        os.remove(os.path.join(out, "metrics.json"))
-    said = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True).stderr
-    told = [line for line in said.splitlines() if line.strip()]
-    path = os.path.join(out, "metrics.json")
-    if not os.path.isfile(path):
+    m, told = run_sim(cmd, out)
+    if m is None:
         return "the simulator did not fly with it%s" % (": " + told[-1] if told else "")
-    with open(path) as f:
-        m = json.load(f)
     if m.get("params_refused", 0) > 0:
         return "the firmware refused %d of its lines:\n%s" % (
             m["params_refused"], "\n".join(line for line in told if "params:" in line))

@@ -230,9 +230,9 @@ TEST_GROUP(Params) {
         o.seed = seed;
         return runScenario(s, o);
     }
-    // metrics.json without its params_file line: what the run measured.
+    // metrics.json without the lines that name the params file and count its lines
+    // (params_file, params_applied, params_refused): what the run measured.
     std::string measured(const std::string& out) {
-        // Less what names the file and counts its lines (params_file, params_applied, ...).
         std::string j = slurp(dir + "/" + out + "/metrics.json");
         CHECK(j.find("  \"params_file\": ") != std::string::npos);
         for (size_t at; (at = j.find("  \"params_")) != std::string::npos;) j.erase(at, j.find('\n', at) + 1 - at);
