@@ -72,9 +72,10 @@ common::Status App::init() noexcept {
         return common::Status::kInvalid;
     }
     m_detect.setAccelerator(m_hal.accelerator);
-    // The decoder follows CONF_MIN and CONF_LOOK as guidance applies them, after an encounter
-    // like the rest.
-    m_detect.followConfidence(&m_gnc.pipeline().confidenceMin(), &m_gnc.pipeline().confidenceLook());
+    // The decoder follows CONF_MIN, CONF_GND and CONF_LOOK as guidance applies them, after an
+    // encounter like the rest.
+    const guidance::Pipeline& pipe = m_gnc.pipeline();
+    m_detect.followConfidence(&pipe.confidenceMin(), &pipe.confidenceGround(), &pipe.confidenceLook());
     m_detect.setWindowHint(&m_window);
     m_runnables[kSlotMavRx] = &m_mavRx;
     m_runnables[kSlotCamera] = &m_camera;

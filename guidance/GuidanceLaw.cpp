@@ -30,10 +30,22 @@ constexpr float kDeadZoneVertFrac = 0.25f;
 
 float clampf(float v, float lo, float hi) noexcept { return v < lo ? lo : (v > hi ? hi : v); }
 
-// Escape direction: away from the predicted closest-approach point, across the line of sight.
+// How much of an escape's vertical part counts, up or down: the vehicle flies it at its climb
+// or descent rate, not at the speed limit, so it gains miss distance that much slower.
+float verticalWeight(float vertical_mps, float speed_mps) noexcept {
+    if (!(speed_mps > 0.0f) || !(vertical_mps < speed_mps)) return 1.0f;
+    return vertical_mps > 0.0f ? vertical_mps / speed_mps : 0.0f;
+}
+
+// Escape direction: away from the predicted closest-approach point, across the line of sight,
+// its vertical part weighed by the climb or descent the vehicle has. Unweighed, a drone
+// closing from 10 deg below sent the vehicle straight up at its 3 m/s climb instead of
+// sideways at 5 m/s (enemy_below, docs/detector.md, "The track threshold with this model").
 Vec3f escapeDirection(const Vec3f& r_ca, const Vec3f& u_los, float heading_rad,
-                      float ambiguous_m) noexcept {
+                      float ambiguous_m, const SpeedBudget& budget) noexcept {
     Vec3f d = -(r_ca - u_los * r_ca.dot(u_los));
+    d.z() *= d.z() < 0.0f ? verticalWeight(budget.climb_mps, budget.speed_mps)
+                          : verticalWeight(budget.descent_mps, budget.speed_mps);
     if (d.norm() >= ambiguous_m && d.norm() >= kHeadOnMiss_m) return d.normalized();
     // Dead head-on: no side is better, so break right (the rule of the air), across the LOS.
     Vec3f right(-u_los.y(), u_los.x(), 0.0f);
@@ -99,9 +111,9 @@ bool passedForGood(const TargetState& t, const Vec3f& u, const Vec3f& v_own_ned_
 // or to the right when the estimate cannot tell), kept across the current LOS, and swapped
 // only when the closest approach is predicted a metre onto the chosen side.
 Vec3f latchedEscape(const TargetState& t, const Vec3f& r_ca, const Vec3f& u, float heading_rad,
-                    const LawParams& p, AvoidMemory* memory) noexcept {
+                    const LawParams& p, const SpeedBudget& budget, AvoidMemory* memory) noexcept {
     const float ambiguous_m = kAmbiguousMissFrac * p.avoid_radius_m;
-    if (memory == nullptr) return escapeDirection(r_ca, u, heading_rad, kHeadOnMiss_m);
+    if (memory == nullptr) return escapeDirection(r_ca, u, heading_rad, kHeadOnMiss_m, budget);
     if (memory->engaged) {
         Vec3f d = memory->dir_ned - u * memory->dir_ned.dot(u);
         const float side = r_ca.dot(memory->dir_ned);
@@ -112,7 +124,7 @@ Vec3f latchedEscape(const TargetState& t, const Vec3f& r_ca, const Vec3f& u, flo
     }
     memory->id = t.id;
     memory->engaged = true;
-    memory->dir_ned = escapeDirection(r_ca, u, heading_rad, ambiguous_m);
+    memory->dir_ned = escapeDirection(r_ca, u, heading_rad, ambiguous_m, budget);
     return memory->dir_ned;
 }
 
@@ -173,8 +185,8 @@ bool heldOff(const TargetState& t, AvoidMemory* memory) noexcept {
 // threat eases, keeps an escape built against an early, uncertain closing speed for good (in
 // the overtaking scenario a 2.5 m/s sideways drift for 15 s, until the target left the frame).
 Vec3f resumeClear(const TargetState& t, const Vec3f& u, const Vec3f& v_own, const Vec3f& v_resume,
-                  float recede_worst_mps, float heading_rad, const LawParams& p, float budget,
-                  AvoidMemory* memory) noexcept {
+                  float recede_worst_mps, float heading_rad, const LawParams& p,
+                  const SpeedBudget& budget, AvoidMemory* memory) noexcept {
     TargetState resumed = t;
     resumed.v_rel_ned_mps = t.v_rel_ned_mps + (v_own - v_resume);
     Approach a = worstApproach(resumed, u);
@@ -187,9 +199,9 @@ Vec3f resumeClear(const TargetState& t, const Vec3f& u, const Vec3f& v_own, cons
         a = worstApproach(resumed, u);
         if (!(a.closing_mps > 0.0f)) return v;
     }
-    const Vec3f dir = latchedEscape(resumed, a.r_ca_m, u, heading_rad, p, memory);
+    const Vec3f dir = latchedEscape(resumed, a.r_ca_m, u, heading_rad, p, budget, memory);
     v += dir * escapeShortfall(a, dir, p);
-    return prioritiseEscape(v, u, budget);
+    return prioritiseEscape(v, u, budget.speed_mps);
 }
 
 }  // namespace
@@ -245,7 +257,7 @@ LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
 }
 
 LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                   const LawParams& p, float speed_budget_mps, AvoidMemory* memory,
+                   const LawParams& p, const SpeedBudget& budget, AvoidMemory* memory,
                    const Vec3f* v_resume_ned_mps) noexcept {
     LawOutput out;
     if (!t.valid || !(t.range_m > 1e-3f)) {
@@ -279,7 +291,7 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
         out.sp.v_ned_mps = fwd * v_own_ned_mps.dot(fwd);
         if (!out.passed && receding) {
             out.sp.v_ned_mps = resumeClear(t, u, v_own_ned_mps, v_resume, recede_worst_mps,
-                                           heading_rad, p, speed_budget_mps, memory);
+                                           heading_rad, p, budget, memory);
         }
         return out;
     }
@@ -295,7 +307,7 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
             out.passed = opening_est && passedForGood(t, u, v_own_ned_mps, v_resume, p);
         }
         out.sp.v_ned_mps = receding ? resumeClear(t, u, v_own_ned_mps, v_resume, recede_worst_mps,
-                                                  heading_rad, p, speed_budget_mps, memory)
+                                                  heading_rad, p, budget, memory)
                                     : v_own_ned_mps;
         return out;
     }
@@ -306,12 +318,12 @@ LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float headi
     // read a 12 m/s head-on target as receding at 10 m/s, 5 m/s sigma, still receding at
     // the worst case.
     (void)capToward(v, u, towardMax(p, receding ? recede_worst_mps : 0.0f));
-    const Vec3f dir = latchedEscape(t, a.r_ca_m, u, heading_rad, p, memory);
+    const Vec3f dir = latchedEscape(t, a.r_ca_m, u, heading_rad, p, budget, memory);
     // What the escape still lacks; k1 and k2 scale its horizontal and vertical parts (urgency
     // grows as the time to go shrinks).
     const float dv = escapeShortfall(a, dir, p);
     v += Vec3f(p.k1 * dv * dir.x(), p.k1 * dv * dir.y(), p.k2 * dv * dir.z());
-    out.sp.v_ned_mps = prioritiseEscape(v, u, speed_budget_mps);
+    out.sp.v_ned_mps = prioritiseEscape(v, u, budget.speed_mps);
     return out;
 }
 
@@ -356,11 +368,11 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
 }
 
 LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                       bool has_net, const LawParams& p, float speed_budget_mps,
+                       bool has_net, const LawParams& p, const SpeedBudget& budget,
                        AvoidMemory* memory, const Vec3f* v_resume_ned_mps) noexcept {
     if (has_net && memory != nullptr) memory->held_since_us = 0;  // the watch is the avoid law's
     return has_net ? trackLaw(t, heading_rad, p)
-                   : avoidLaw(t, v_own_ned_mps, heading_rad, p, speed_budget_mps, memory,
+                   : avoidLaw(t, v_own_ned_mps, heading_rad, p, budget, memory,
                               v_resume_ned_mps);
 }
 

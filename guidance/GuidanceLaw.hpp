@@ -41,6 +41,24 @@ struct LawOutput {
     bool dead_zone = false;  // track: target centred, lateral/vertical corrections suppressed
 };
 
+// What the avoid law may fly: the speed limit, and the vehicle's climb and descent
+// (LimitParams). An escape's vertical part is weighed by how fast the vehicle can fly it
+// against the speed limit (climb_mps / speed_mps up, descent_mps / speed_mps down, at most 1):
+// the side an escape takes is where it gains the most miss distance in the time left. Built
+// from a speed alone (implicitly, as the law's unit tests do), every direction flies at that
+// speed.
+struct SpeedBudget {
+    float speed_mps;
+    float climb_mps;
+    float descent_mps;
+    // Implicit on purpose: a plain speed is the common case.
+    SpeedBudget(float speed) noexcept : speed_mps(speed), climb_mps(speed), descent_mps(speed) {}
+    SpeedBudget(float speed, float climb, float descent) noexcept
+        : speed_mps(speed), climb_mps(climb), descent_mps(descent) {}
+    explicit SpeedBudget(const LimitParams& l) noexcept
+        : SpeedBudget(l.speed_max_mps, l.climb_max_mps, l.descent_max_mps) {}
+};
+
 // Algorithm 2 exactly as printed, on the raw detection (x_D, y_D, z_D) and the heading in
 // degrees; x_I, y_I are centre_modified. Branches overwrite each other in line order.
 LawOutput paperLaw(const CameraMeasurement& m, float heading_deg, bool has_net,
@@ -60,8 +78,9 @@ struct AvoidMemory {
 };
 
 // Avoid: escape velocity out of the collision cone, away from the predicted closest-approach
-// point, scaled by urgency; forward speed held, closing speed capped. speed_budget_mps (the
-// speed limit) is spent on the escape first: the closing speed gives way, not the escape.
+// point, scaled by urgency; forward speed held, closing speed capped. The budget's speed is
+// spent on the escape first (the closing speed gives way, not the escape); its climb and
+// descent weigh which way the escape goes.
 // With memory (kept by the caller per encounter), the threat is held while it still closes
 // and its predicted miss stays under twice the radius, and the escape keeps its side unless
 // the predicted closest approach moves a metre onto that side. v_resume_ned_mps is the velocity
@@ -71,7 +90,7 @@ struct AvoidMemory {
 // flies that resumed velocity instead of holding its escape, its closing speed capped and with
 // just the escape the worst case still needs, so it passes the target instead of trailing it.
 LawOutput avoidLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                   const LawParams& p, float speed_budget_mps, AvoidMemory* memory = nullptr,
+                   const LawParams& p, const SpeedBudget& budget, AvoidMemory* memory = nullptr,
                    const Vec3f* v_resume_ned_mps = nullptr) noexcept;
 
 // Track: parallel navigation toward the target with an approach speed scheduled on range down
@@ -80,7 +99,7 @@ LawOutput trackLaw(const TargetState& t, float heading_rad, const LawParams& p) 
 
 // The corrected profile's dispatcher: has_net -> track, no net -> avoid.
 LawOutput correctedLaw(const TargetState& t, const Vec3f& v_own_ned_mps, float heading_rad,
-                       bool has_net, const LawParams& p, float speed_budget_mps,
+                       bool has_net, const LawParams& p, const SpeedBudget& budget,
                        AvoidMemory* memory = nullptr,
                        const Vec3f* v_resume_ned_mps = nullptr) noexcept;
 

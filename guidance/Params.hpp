@@ -52,6 +52,14 @@ struct PositioningParams {
     // itself (Pipeline::lookPoint): a drone against the ground scores low at half resolution
     // and high at full. 1 turns it off.
     float confidence_look = 0.5f;
+    // Below the horizon (corrected profile) boxes are tracked over this instead of
+    // confidence_min: there a drone stands against the ground and scores lower than against
+    // the sky (docs/detector.md: at 8-20 m, one within 15 luma levels of its surround is found
+    // in 39 % of frames), and above the horizon the weaker boxes are mostly distant birds,
+    // which is what confidence_min is set against. Tracking at 0.6 below it confirmed a drone
+    // closing from below sooner, and left the birds alone (docs/detector.md, "The track
+    // threshold with this model"). Above confidence_min, the ground is stricter than the sky.
+    float confidence_ground = 0.6f;
     // Rotor-tip span and side-on height of small, medium and large multirotors (height 0.28
     // span: a flat airframe; a square box per class read such targets 40 % short).
     ClassSize class_size[kClassCount] = {{0.25f, 0.07f}, {0.35f, 0.098f}, {0.6f, 0.168f}};
@@ -102,6 +110,12 @@ struct LawParams {
 
 struct LimitParams {
     float speed_max_mps = 5.0f;
+    // Vertical speed, up and down: the vehicle's own (PX4 MPC_Z_VEL_MAX_UP, MPC_Z_VEL_MAX_DN;
+    // the simulator's multirotor flies 3 and 1.5). Setpoints keep to them, and the avoid law
+    // weighs an escape's vertical part by them: an escape the vehicle climbs at 3 m/s or sinks
+    // at 1.5 gains miss distance at 0.6 or 0.3 of the rate one flown level does.
+    float climb_max_mps = 3.0f;
+    float descent_max_mps = 1.5f;
     float accel_max_mps2 = 5.0f;
     float alt_floor_m = 2.0f;  // altitude above the local origin (-down)
     float alt_ceiling_m = 60.0f;

@@ -9,12 +9,15 @@ Pipeline::Pipeline(const Params& p) noexcept
       m_latency_us(static_cast<uint64_t>(p.tracker.latency_s * 1e6f)),
       m_timeSigma_s(p.tracker.time_sigma_s),
       m_positioning(p.positioning),
+      m_groundPositioning(p.positioning),
       m_lawParams(p.law),
-      m_speedMax_mps(p.limits.speed_max_mps),
+      m_budget(p.limits),
       m_cameraParams(p.camera),
       m_camera(p.camera),
       m_tracker(p.tracker, p.camera, p.t_r_s),
-      m_modes(p) {}
+      m_modes(p) {
+    m_groundPositioning.confidence_min = p.positioning.confidence_ground;
+}
 
 void Pipeline::remember(const VehicleState& veh) noexcept {
     if (m_historyCount > 0) {
@@ -79,18 +82,19 @@ bool Pipeline::belowHorizon(const BoxDetection& b, const VehicleState& veh) cons
     return (m_tracker.cameraToNed(veh) * Vec3f(c.x(), c.y(), 1.0f)).z() > 0.0f;
 }
 
-void Pipeline::considerLead(const BoxDetection& b, const VehicleState& veh, uint64_t now_us) noexcept {
+void Pipeline::considerLead(const BoxDetection& b, bool below_horizon, uint64_t now_us) noexcept {
     // Below the horizon only. There a drone stands against the ground, where at half
     // resolution it scores low (docs/detector.md: at 8-20 m, one within 15 luma levels of its
     // surround is found in 39 % of frames) and a full-resolution look scores it high. Above
     // it, the weak boxes are mostly distant birds, specks on the sky that a full-resolution look
     // scores as drones: leads there took the vehicle over for birds in 16 of 20 birds_only runs.
-    if (m_windows < 1 || !(b.confidence > m_positioning.confidence_look) ||
-        !(b.confidence <= m_positioning.confidence_min) || b.class_id >= kClassCount || !boxWellFormed(b)) {
+    if (m_windows < 1 || !below_horizon || !(b.confidence > m_positioning.confidence_look) ||
+        !(b.confidence <= m_positioning.confidence_ground) || b.class_id >= kClassCount ||
+        !boxWellFormed(b)) {
         return;
     }
     const bool fresh = m_lead.seen_us != 0 && now_us <= m_lead.seen_us + kLookSeenUs;
-    if ((fresh && !(b.confidence > m_lead.score)) || !belowHorizon(b, veh)) return;
+    if (fresh && !(b.confidence > m_lead.score)) return;
     m_lead.seen_us = now_us;
     m_lead.score = b.confidence;
     m_lead.look.u = 0.5f * (b.x_min + b.x_max);
@@ -111,13 +115,16 @@ void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetect
     size_t n = 0;
     for (const BoxDetection& b : boxes) {
         if (n == kMaxMeasurementsPerScan) break;
-        const CameraMeasurement m = m_profile == Profile::kPaper
-                                        ? positionPaper(b, m_cameraParams, m_positioning)
-                                        : positionCorrected(b, m_camera, m_positioning);
+        // The paper has one threshold; corrected, a box below the horizon has conf_gnd's.
+        const bool below = m_profile == Profile::kCorrected && boxWellFormed(b) && belowHorizon(b, veh);
+        const CameraMeasurement m =
+            m_profile == Profile::kPaper
+                ? positionPaper(b, m_cameraParams, m_positioning)
+                : positionCorrected(b, m_camera, below ? m_groundPositioning : m_positioning);
         if (m.valid) {
             meas[n++] = m;
         } else {
-            considerLead(b, veh, veh_now.time_us);
+            considerLead(b, below, veh_now.time_us);
         }
     }
     // A box placed with the attitude of a slightly wrong instant is off in bearing by the turn
@@ -191,7 +198,7 @@ ModeOutput Pipeline::onTick(const AutopilotState& ap, const VehicleState& veh,
             m_resume_ned_mps = veh.v_ned_mps;
         }
         m_law = correctedLaw(m_target, veh.v_ned_mps, heading_rad, has_net, m_lawParams,
-                             m_speedMax_mps, &m_avoid, &m_resume_ned_mps);
+                             m_budget, &m_avoid, &m_resume_ned_mps);
     }
     ModeInput in;
     in.time_us = veh.time_us;

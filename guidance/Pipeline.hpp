@@ -36,7 +36,7 @@ public:
     // Where the detector should look next (its full-resolution window): the primary target, or
     // before one is confirmed the newest tentative track the detector saw in the last 0.3 s,
     // predicted into the image at veh's time; with no such track, the best lead of the last
-    // 0.3 s (a box below the horizon scored over conf_look but not over conf_min), where it was
+    // 0.3 s (a box below the horizon scored over conf_look but not over conf_gnd), where it was
     // in the image; invalid when there is none in view.
     struct LookPoint {
         bool valid = false;
@@ -65,6 +65,7 @@ public:
     // follows them).
     const float& confidenceMin() const noexcept { return m_positioning.confidence_min; }
     const float& confidenceLook() const noexcept { return m_positioning.confidence_look; }
+    const float& confidenceGround() const noexcept { return m_positioning.confidence_ground; }
     // Frames taken before the oldest remembered state (placed with that one), or stamped
     // after now (a clock fault: placed with the state now).
     uint32_t framesOlderThanHistory() const noexcept { return m_framesTooOld; }
@@ -81,7 +82,7 @@ private:
     VehicleState stateAt(uint64_t time_us, const VehicleState& now) const noexcept;
     float turnRateAt(uint64_t time_us, const VehicleState& now) const noexcept;
     // A box positioning refused for its score alone may still lead the next window.
-    void considerLead(const BoxDetection& b, const VehicleState& veh, uint64_t now_us) noexcept;
+    void considerLead(const BoxDetection& b, bool below_horizon, uint64_t now_us) noexcept;
     bool belowHorizon(const BoxDetection& b, const VehicleState& veh) const noexcept;
 
     Profile m_profile;
@@ -92,8 +93,9 @@ private:
     size_t m_historyCount = 0;
     size_t m_historyNext = 0;
     PositioningParams m_positioning;
+    PositioningParams m_groundPositioning;  // the same, tracking over conf_gnd (below the horizon)
     LawParams m_lawParams;
-    float m_speedMax_mps;
+    SpeedBudget m_budget;  // the speed limit and the vehicle's climb and descent
     CameraParams m_cameraParams;
     CameraModel m_camera;
     Tracker m_tracker;

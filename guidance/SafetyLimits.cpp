@@ -26,8 +26,25 @@ float axisLimit(float v, float x, float lo, float hi, float tau, bool& hit_lo,
 
 void SafetyLimits::reset(const Vec3f& v_start_ned_mps) noexcept {
     m_last = v_start_ned_mps.allFinite() ? v_start_ned_mps : Vec3f::Zero();
-    const float speed = m_last.norm();
-    if (speed > m_p.speed_max_mps) m_last *= m_p.speed_max_mps / speed;
+    (void)speedLimit(m_last);
+}
+
+bool SafetyLimits::speedLimit(Vec3f& v) const noexcept {
+    bool limited = false;
+    // NED: up is -z.
+    if (v.z() < -m_p.climb_max_mps) {
+        v.z() = -m_p.climb_max_mps;
+        limited = true;
+    } else if (v.z() > m_p.descent_max_mps) {
+        v.z() = m_p.descent_max_mps;
+        limited = true;
+    }
+    const float speed = v.norm();
+    if (speed > m_p.speed_max_mps) {
+        v *= m_p.speed_max_mps / speed;
+        limited = true;
+    }
+    return limited;
 }
 
 Vec3f SafetyLimits::boxLimit(const Vec3f& v, const Vec3f& p_ned_m, uint8_t& flags) const noexcept {
@@ -62,11 +79,7 @@ Setpoint SafetyLimits::apply(const Setpoint& in, const Vec3f& p_ned_m, float dt_
     } else {
         out.v_ned_mps = boxLimit(in.v_ned_mps, p_ned_m, flags);
     }
-    const float speed = out.v_ned_mps.norm();
-    if (speed > m_p.speed_max_mps) {
-        out.v_ned_mps *= m_p.speed_max_mps / speed;
-        flags |= kLimitSpeed;
-    }
+    if (speedLimit(out.v_ned_mps)) flags |= kLimitSpeed;
     const float dt = (std::isfinite(dt_s) && dt_s > 0.0f) ? dt_s : 0.0f;
     bool rate_limited = false;
     out.v_ned_mps = stepToward(m_last, out.v_ned_mps, m_p.accel_max_mps2 * dt, &rate_limited);

@@ -31,8 +31,9 @@ inline Vec3f stepToward(const Vec3f& v_from, const Vec3f& v_to, float step_max,
 
 // The last filter before any setpoint leaves: geofence box and altitude band (a setpoint may
 // not reach a boundary sooner than lookahead_s, and points back inside once beyond it), then
-// the speed ball, then the acceleration (rate) limit against the previous setpoint. Both the
-// speed ball and the rate step are convex, so the result always respects speed and accel.
+// the vertical speed band (climb, descent; flagged as speed), the speed ball, then the
+// acceleration (rate) limit against the previous setpoint. The band, the ball and the rate step
+// are convex and the previous setpoint lies in both, so the result respects all three.
 class SafetyLimits {
 public:
     explicit SafetyLimits(const LimitParams& p) noexcept : m_p(p) {}
@@ -47,6 +48,8 @@ public:
 
 private:
     Vec3f boxLimit(const Vec3f& v, const Vec3f& p_ned_m, uint8_t& flags) const noexcept;
+    // Into the speed band and ball; true when it had to move.
+    bool speedLimit(Vec3f& v) const noexcept;
 
     LimitParams m_p;
     Vec3f m_last = Vec3f::Zero();

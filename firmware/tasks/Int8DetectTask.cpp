@@ -124,10 +124,15 @@ common::Status Int8DetectTask::setScoreThreshold(float threshold) noexcept {
 }
 
 void Int8DetectTask::followGuidanceThreshold() noexcept {
-    if (m_confidenceMin == nullptr && m_confidenceLook == nullptr) return;
-    // Both validated by the parameter table: 0..1.
-    float want = m_confidenceMin != nullptr ? *m_confidenceMin : 1.0f;
-    if (m_confidenceLook != nullptr && *m_confidenceLook < want) want = *m_confidenceLook;
+    // Each validated by the parameter table: 0..1.
+    bool any = false;
+    float want = 1.0f;
+    for (const float* c : m_confidence) {
+        if (c == nullptr) continue;
+        any = true;
+        if (*c < want) want = *c;
+    }
+    if (!any) return;
     float floor = want < kDefaultScoreFloor ? want : kDefaultScoreFloor;
     floor = floor < kMinScoreFloor ? kMinScoreFloor : floor;
     if (floor != m_scoreThreshold) (void)setScoreThreshold(floor);

@@ -42,14 +42,17 @@ public:
     // refused (kInvalid) and the old floor kept. Guidance applies its own confidence threshold
     // on top.
     common::Status setScoreThreshold(float threshold) noexcept;
-    // Guidance's confidence thresholds (CONF_MIN, and CONF_LOOK for the boxes that only lead
-    // its windows, as the pipeline applies them), read before each frame: the lower of them,
-    // when under the default floor, lowers the decoder's floor to it (not under
-    // kMinScoreFloor), so the boxes the operator asked for reach guidance; above it, the boxes
-    // in between still reach logs and metrics. nullptr: that one is not followed.
-    void followConfidence(const float* confidence_min, const float* confidence_look) noexcept {
-        m_confidenceMin = confidence_min;
-        m_confidenceLook = confidence_look;
+    // Guidance's confidence thresholds (CONF_MIN, CONF_GND below the horizon, and CONF_LOOK
+    // for the boxes that only lead its windows, as the pipeline applies them), read before
+    // each frame: the lowest of them, when under the default floor, lowers the decoder's floor
+    // to it (not under kMinScoreFloor), so the boxes the operator asked for reach guidance;
+    // above it, the boxes in between still reach logs and metrics. nullptr: that one is not
+    // followed.
+    void followConfidence(const float* confidence_min, const float* confidence_ground,
+                          const float* confidence_look) noexcept {
+        m_confidence[0] = confidence_min;
+        m_confidence[1] = confidence_ground;
+        m_confidence[2] = confidence_look;
     }
     // Guidance's prediction of where its target will be (nullptr: every frame whole).
     void setWindowHint(const WindowHint* hint) noexcept { m_hint = hint; }
@@ -100,8 +103,7 @@ private:
     vision::TimeSource m_time;
     uint32_t m_frameWidth = 0, m_frameHeight = 0, m_sequence = 0;
     uint64_t m_captureUs = 0;
-    const float* m_confidenceMin = nullptr;
-    const float* m_confidenceLook = nullptr;
+    const float* m_confidence[3] = {};  // followConfidence's, in its order
     const WindowHint* m_hint = nullptr;
     WindowSchedule m_windows;
     uint32_t m_scheduledW = 0, m_scheduledH = 0;

@@ -150,6 +150,21 @@ TEST(AppParams, ConfidenceThresholdBelowTheDecoderFloorLowersIt) {
     DOUBLES_EQUAL(fw::Int8DetectTask::kMinScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
 }
 
+TEST(AppParams, GroundThresholdBelowTheDecoderFloorLowersItToo) {
+    // GIVEN CONF_GND at its 0.6, over the detector's default floor
+    DOUBLES_EQUAL(0.6, g_rig->app.gnc().pipeline().confidenceGround(), 1e-6);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+    // WHEN the operator lowers it to 0.4 THEN the boxes below the horizon it asks for reach guidance
+    g_rig->set("CONF_GND", 0.4f);
+    g_rig->run(40);
+    DOUBLES_EQUAL(0.4, g_rig->app.gnc().pipeline().confidenceGround(), 1e-6);
+    DOUBLES_EQUAL(0.4, g_rig->app.detect().scoreThreshold(), 1e-6);
+    // AND back over the floor, the default floor returns
+    g_rig->set("CONF_GND", 0.8f);
+    g_rig->run(40);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+}
+
 TEST(AppParams, LookThresholdBelowTheDecoderFloorLowersItToo) {
     // GIVEN CONF_MIN at 0.7 and CONF_LOOK at its 0.5, the detector at its default floor
     DOUBLES_EQUAL(0.5, g_rig->app.gnc().pipeline().confidenceLook(), 1e-6);

@@ -392,6 +392,37 @@ TEST(Engagement, TheEscapeKeepsItsSideWhileTheMissEstimateWanders) {
     CHECK(stateless.sp.v_ned_mps.y() > next.sp.v_ned_mps.y());
 }
 
+TEST(Engagement, TheEscapeIsWeighedByTheClimbAndDescentTheVehicleHas) {
+    // GIVEN a head-on threat at 20 m, closing at 10 m/s, predicted to pass 0.8 m/s * t below
+    // and 0.5 m/s * t to the right: away from it is up and left, 1.6 times as much up
+    const LawParams lp;
+    TargetState below = headOn(20.0f, 10.0f, 0.5f);
+    below.v_rel_ned_mps = Vec3f(-10.0f, 0.5f, 0.8f);
+    closestApproach(below.r_ned_m, below.v_rel_ned_mps, below.tca_s, below.miss_m);
+    const Vec3f v_own(5.0f, 0.0f, 0.0f);
+    // WHEN every direction flies at the 5 m/s limit THEN the escape is 1.6 times as much up
+    const LawOutput even = avoidLaw(below, v_own, 0.0f, lp, SpeedBudget(5.0f));
+    CHECK(even.threat);
+    CHECK(even.sp.v_ned_mps.y() < -0.1f);
+    DOUBLES_EQUAL(1.6, even.sp.v_ned_mps.z() / even.sp.v_ned_mps.y(), 0.02);
+    // WHEN the vehicle climbs at 3 m/s THEN the vertical part weighs 3/5 as much: more of the
+    // escape goes sideways, where it flies faster
+    const SpeedBudget own(5.0f, 3.0f, 1.5f);
+    const LawOutput up = avoidLaw(below, v_own, 0.0f, lp, own);
+    CHECK(up.sp.v_ned_mps.z() < 0.0f);
+    DOUBLES_EQUAL(1.6 * 0.6, up.sp.v_ned_mps.z() / up.sp.v_ned_mps.y(), 0.02);
+    // AND a threat passing above sends it down, at 1.5/5 of the weight
+    TargetState above = below;
+    above.v_rel_ned_mps.z() = -0.8f;
+    closestApproach(above.r_ned_m, above.v_rel_ned_mps, above.tca_s, above.miss_m);
+    const LawOutput down = avoidLaw(above, v_own, 0.0f, lp, own);
+    CHECK(down.sp.v_ned_mps.z() > 0.0f);
+    DOUBLES_EQUAL(-1.6 * 0.3, down.sp.v_ned_mps.z() / down.sp.v_ned_mps.y(), 0.02);
+    // AND climb and descent at or over the speed limit weigh nothing less
+    const LawOutput fast = avoidLaw(below, v_own, 0.0f, lp, SpeedBudget(5.0f, 8.0f, 8.0f));
+    DOUBLES_EQUAL(1.6, fast.sp.v_ned_mps.z() / fast.sp.v_ned_mps.y(), 0.02);
+}
+
 TEST(Engagement, TrackLawClosesAVerticalOffsetFasterThanTheRange) {
     // GIVEN a target 4 m ahead and 1 m above, moving with us, centred in the image box
     TargetState t;
@@ -624,13 +655,14 @@ BoxDetection scoredBox(const Params& p, const Vec3f& target_ned, const VehicleSt
 }  // namespace
 
 TEST(Engagement, AWeakBoxBelowTheHorizonLeadsTheWindowButStartsNoTrack) {
-    // GIVEN nothing tracked, and a box scored between CONF_LOOK (0.5) and CONF_MIN (0.7) on a
-    // quad 15 m ahead and 4 m below the vehicle: against the ground
+    // GIVEN nothing tracked, and a box scored between CONF_LOOK (0.5) and CONF_GND (0.6, the
+    // track threshold below the horizon) on a quad 15 m ahead and 4 m below the vehicle:
+    // against the ground
     Params p;
     Pipeline pipe(p);
     const Vec3f target(15.0f, 2.0f, -16.0f);
     const VehicleState seen = vehicleAt(20 * kScanUs);
-    const BoxDetection b = scoredBox(p, target, seen, 0.6f);
+    const BoxDetection b = scoredBox(p, target, seen, 0.55f);
     pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
     // THEN the next window is pointed where the box was, as wide as it
     const VehicleState now = vehicleAt(21 * kScanUs);
@@ -651,11 +683,11 @@ TEST(Engagement, AWeakBoxOnTheSkyOrUnderTheLookThresholdLeadsNothing) {
     Params p;
     const VehicleState seen = vehicleAt(20 * kScanUs);
     const VehicleState now = vehicleAt(21 * kScanUs);
-    // WHEN a 0.6 box is on a quad 15 m ahead and 4 m above the vehicle (against the sky, where
+    // WHEN a 0.55 box is on a quad 15 m ahead and 4 m above the vehicle (against the sky, where
     // such boxes are mostly distant birds) THEN it leads nothing
     {
         Pipeline pipe(p);
-        const BoxDetection b = scoredBox(p, Vec3f(15.0f, 2.0f, -24.0f), seen, 0.6f);
+        const BoxDetection b = scoredBox(p, Vec3f(15.0f, 2.0f, -24.0f), seen, 0.55f);
         pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
         CHECK_FALSE(pipe.lookPoint(now).valid);
         CHECK_EQUAL(0u, pipe.leads());
@@ -667,21 +699,21 @@ TEST(Engagement, AWeakBoxOnTheSkyOrUnderTheLookThresholdLeadsNothing) {
         pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
         CHECK_FALSE(pipe.lookPoint(now).valid);
     }
-    // WHEN CONF_LOOK is 1 (off) or the windows are off THEN a 0.6 box below it leads nothing
+    // WHEN CONF_LOOK is 1 (off) or the windows are off THEN a 0.55 box below it leads nothing
     Params off = p;
     off.positioning.confidence_look = 1.0f;
     Params no_windows = p;
     no_windows.detect_windows = 0;
     for (const Params* q : {&off, &no_windows}) {
         Pipeline pipe(*q);
-        const BoxDetection b = scoredBox(*q, Vec3f(15.0f, 2.0f, -16.0f), seen, 0.6f);
+        const BoxDetection b = scoredBox(*q, Vec3f(15.0f, 2.0f, -16.0f), seen, 0.55f);
         pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
         CHECK_FALSE(pipe.lookPoint(now).valid);
     }
 }
 
 TEST(Engagement, TheHorizonIsTheCameraRayInTheWorldNotTheImageCentre) {
-    // GIVEN a camera pitched 10 degrees down on a level vehicle, and a 0.6 box 3 degrees above
+    // GIVEN a camera pitched 10 degrees down on a level vehicle, and a 0.55 box 3 degrees above
     // the image centre: 7 degrees below the horizon
     Params p;
     p.camera.mount_pitch_deg = -10.0f;
@@ -689,7 +721,7 @@ TEST(Engagement, TheHorizonIsTheCameraRayInTheWorldNotTheImageCentre) {
     const VehicleState seen = vehicleAt(20 * kScanUs);
     const float el = degToRad(-7.0f);
     const Vec3f below = seen.p_ned_m + Vec3f(std::cos(el), 0.0f, -std::sin(el)) * 20.0f;
-    const BoxDetection b = scoredBox(p, below, seen, 0.6f);
+    const BoxDetection b = scoredBox(p, below, seen, 0.55f);
     CHECK(0.5f * (b.y_min + b.y_max) < 0.5f);  // above the image centre
     pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
     // THEN it leads the window
@@ -698,10 +730,69 @@ TEST(Engagement, TheHorizonIsTheCameraRayInTheWorldNotTheImageCentre) {
     Pipeline tracked(p);
     const Vec3f other = seen.p_ned_m + Vec3f(20.0f, -5.0f, 2.0f);
     const BoxDetection strong = scoredBox(p, other, seen, 0.9f);
-    const BoxDetection weak = scoredBox(p, below, seen, 0.6f);
+    const BoxDetection weak = scoredBox(p, below, seen, 0.55f);
     const BoxDetection both[2] = {strong, weak};
     tracked.onFrame(seen, common::Span<const BoxDetection>(both, 2));
     const Pipeline::LookPoint look = tracked.lookPoint(vehicleAt(21 * kScanUs));
     CHECK(look.valid);
     DOUBLES_EQUAL(0.5f * (strong.x_min + strong.x_max), look.u, 0.01);
+}
+
+namespace {
+
+bool anyTrack(const Pipeline& pipe) {
+    for (size_t i = 0; i < kTrackCapacity; ++i) {
+        if (pipe.tracker().track(i).status != TrackStatus::kFree) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+TEST(Engagement, BelowTheHorizonABoxIsTrackedOverTheGroundThreshold) {
+    // GIVEN the defaults: CONF_MIN 0.7, CONF_GND 0.6; a 0.65 box on a quad 4 m below the
+    // vehicle and one on a quad 4 m above it, 15 m ahead
+    Params p;
+    const VehicleState seen = vehicleAt(20 * kScanUs);
+    const Vec3f ground(15.0f, 2.0f, -16.0f);
+    const Vec3f sky(15.0f, 2.0f, -24.0f);
+    // WHEN the box is against the ground THEN it is a measurement (a track starts) and no lead
+    {
+        Pipeline pipe(p);
+        const BoxDetection b = scoredBox(p, ground, seen, 0.65f);
+        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+        CHECK_TRUE(anyTrack(pipe));
+        CHECK_EQUAL(0u, pipe.leads());
+    }
+    // WHEN the same score is against the sky THEN it starts nothing
+    {
+        Pipeline pipe(p);
+        const BoxDetection b = scoredBox(p, sky, seen, 0.65f);
+        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+        CHECK_FALSE(anyTrack(pipe));
+    }
+    // WHEN CONF_GND is above CONF_MIN (0.8) THEN a 0.75 box below the horizon starts no track
+    // but leads the window, and above the horizon the same box is tracked
+    Params strict = p;
+    strict.positioning.confidence_ground = 0.8f;
+    {
+        Pipeline pipe(strict);
+        const BoxDetection b = scoredBox(strict, ground, seen, 0.75f);
+        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+        CHECK_FALSE(anyTrack(pipe));
+        CHECK_EQUAL(1u, pipe.leads());
+        Pipeline above(strict);
+        const BoxDetection a = scoredBox(strict, sky, seen, 0.75f);
+        above.onFrame(seen, common::Span<const BoxDetection>(&a, 1));
+        CHECK_TRUE(anyTrack(above));
+    }
+    // AND the paper's profile keeps its one threshold: the 0.65 box below the horizon is refused
+    Params paper = p;
+    paper.profile = Profile::kPaper;
+    {
+        Pipeline pipe(paper);
+        const BoxDetection b = scoredBox(paper, ground, seen, 0.65f);
+        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+        CHECK_FALSE(anyTrack(pipe));
+    }
 }

@@ -40,6 +40,8 @@ TEST(SafetyLimits, RandomInputsNeverBreakSpeedOrAcceleration) {
         // THEN the output is finite, inside the speed ball and within a_max * dt of the last
         CHECK(out.v_ned_mps.allFinite());
         CHECK(out.v_ned_mps.norm() <= lp.speed_max_mps + 1e-4f);
+        CHECK(out.v_ned_mps.z() >= -lp.climb_max_mps - 1e-4f);  // NED: up is -z
+        CHECK(out.v_ned_mps.z() <= lp.descent_max_mps + 1e-4f);
         CHECK((out.v_ned_mps - prev).norm() <= lp.accel_max_mps2 * dt + 1e-4f);
         // AND unless the rate limit held it back, it respects the fence and the altitude band:
         // within the lookahead bound, or (beyond a boundary, where the speed limit may not
@@ -117,4 +119,36 @@ TEST(SafetyLimits, NonFiniteInputBrakesAndIsReported) {
     // THEN it brakes toward a hover within the acceleration limit, and says so
     CHECK(flags & kLimitNonFinite);
     DOUBLES_EQUAL(4.0 - lp.accel_max_mps2 * 0.05, out.v_ned_mps.x(), 1e-4);
+}
+
+TEST(SafetyLimits, ClimbAndDescentKeepToTheVehiclesOwn) {
+    // GIVEN the defaults (speed 5 m/s, climb 3, descent 1.5) and no rate limit to speak of
+    LimitParams lp;
+    lp.accel_max_mps2 = 20.0f;
+    SafetyLimits lim(lp);
+    lim.reset(Vec3f::Zero());
+    const Vec3f p(0.0f, 0.0f, -20.0f);
+    uint8_t flags = 0;
+    // WHEN the law asks for 4 m/s straight up THEN it gets the climb, flagged as speed
+    Setpoint up;
+    up.v_ned_mps = Vec3f(0.0f, 0.0f, -4.0f);
+    Setpoint out = lim.apply(up, p, 1.0f, flags);
+    DOUBLES_EQUAL(-3.0, out.v_ned_mps.z(), 1e-5);
+    CHECK(flags & kLimitSpeed);
+    // AND 3 m/s down gets the descent, the horizontal part untouched
+    Setpoint down;
+    down.v_ned_mps = Vec3f(2.0f, -1.0f, 3.0f);
+    out = lim.apply(down, p, 1.0f, flags);
+    DOUBLES_EQUAL(1.5, out.v_ned_mps.z(), 1e-5);
+    DOUBLES_EQUAL(2.0, out.v_ned_mps.x(), 1e-5);
+    DOUBLES_EQUAL(-1.0, out.v_ned_mps.y(), 1e-5);
+    CHECK(flags & kLimitSpeed);
+    // AND inside the band nothing is flagged
+    Setpoint level;
+    level.v_ned_mps = Vec3f(3.0f, 0.0f, -1.0f);
+    out = lim.apply(level, p, 1.0f, flags);
+    CHECK_EQUAL(0, flags);
+    // AND a stream that starts from a vehicle sinking at 2.5 m/s starts from the descent limit
+    lim.reset(Vec3f(0.0f, 0.0f, 2.5f));
+    DOUBLES_EQUAL(1.5, lim.last().z(), 1e-5);
 }
