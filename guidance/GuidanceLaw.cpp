@@ -38,9 +38,9 @@ float verticalWeight(float vertical_mps, float speed_mps) noexcept {
 }
 
 // Escape direction: away from the predicted closest-approach point, across the line of sight,
-// its vertical part weighed by the climb or descent the vehicle has. Unweighed, a drone
-// closing from 10 deg below sent the vehicle straight up at its 3 m/s climb instead of
-// sideways at 5 m/s (enemy_below, docs/detector.md, "The track threshold with this model").
+// its vertical part weighed by the climb or descent the vehicle has. Unweighed, the vertical
+// velocity noise of a young head-on track sent the vehicle down at its 1.5 m/s instead of
+// sideways at 5 (headon_12mps, docs/detector.md, "The track threshold with this model").
 Vec3f escapeDirection(const Vec3f& r_ca, const Vec3f& u_los, float heading_rad,
                       float ambiguous_m, const SpeedBudget& budget) noexcept {
     Vec3f d = -(r_ca - u_los * r_ca.dot(u_los));
