@@ -747,52 +747,45 @@ bool anyTrack(const Pipeline& pipe) {
     return false;
 }
 
+// One frame with one box of the given score on a quad at target_ned, into a fresh pipeline:
+// did it start a track, and how many leads did it give.
+struct OneBox {
+    bool tracked;
+    uint32_t leads;
+};
+
+OneBox oneBox(const Params& p, const Vec3f& target_ned, float score) {
+    Pipeline pipe(p);
+    const VehicleState seen = vehicleAt(20 * kScanUs);
+    const BoxDetection b = scoredBox(p, target_ned, seen, score);
+    pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
+    return OneBox{anyTrack(pipe), pipe.leads()};
+}
+
 }  // namespace
 
 TEST(Engagement, BelowTheHorizonABoxIsTrackedOverTheGroundThreshold) {
-    // GIVEN the defaults: CONF_MIN 0.7, CONF_GND 0.6; a 0.65 box on a quad 4 m below the
-    // vehicle and one on a quad 4 m above it, 15 m ahead
+    // GIVEN the defaults: CONF_MIN 0.7, CONF_GND 0.6; a quad 4 m below the vehicle and one
+    // 4 m above it, 15 m ahead
     Params p;
-    const VehicleState seen = vehicleAt(20 * kScanUs);
     const Vec3f ground(15.0f, 2.0f, -16.0f);
     const Vec3f sky(15.0f, 2.0f, -24.0f);
-    // WHEN the box is against the ground THEN it is a measurement (a track starts) and no lead
-    {
-        Pipeline pipe(p);
-        const BoxDetection b = scoredBox(p, ground, seen, 0.65f);
-        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
-        CHECK_TRUE(anyTrack(pipe));
-        CHECK_EQUAL(0u, pipe.leads());
-    }
+    // WHEN a 0.65 box is against the ground THEN it is a measurement (a track starts), no lead
+    const OneBox low = oneBox(p, ground, 0.65f);
+    CHECK_TRUE(low.tracked);
+    CHECK_EQUAL(0u, low.leads);
     // WHEN the same score is against the sky THEN it starts nothing
-    {
-        Pipeline pipe(p);
-        const BoxDetection b = scoredBox(p, sky, seen, 0.65f);
-        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
-        CHECK_FALSE(anyTrack(pipe));
-    }
+    CHECK_FALSE(oneBox(p, sky, 0.65f).tracked);
     // WHEN CONF_GND is above CONF_MIN (0.8) THEN a 0.75 box below the horizon starts no track
     // but leads the window, and above the horizon the same box is tracked
     Params strict = p;
     strict.positioning.confidence_ground = 0.8f;
-    {
-        Pipeline pipe(strict);
-        const BoxDetection b = scoredBox(strict, ground, seen, 0.75f);
-        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
-        CHECK_FALSE(anyTrack(pipe));
-        CHECK_EQUAL(1u, pipe.leads());
-        Pipeline above(strict);
-        const BoxDetection a = scoredBox(strict, sky, seen, 0.75f);
-        above.onFrame(seen, common::Span<const BoxDetection>(&a, 1));
-        CHECK_TRUE(anyTrack(above));
-    }
+    const OneBox strict_low = oneBox(strict, ground, 0.75f);
+    CHECK_FALSE(strict_low.tracked);
+    CHECK_EQUAL(1u, strict_low.leads);
+    CHECK_TRUE(oneBox(strict, sky, 0.75f).tracked);
     // AND the paper's profile keeps its one threshold: the 0.65 box below the horizon is refused
     Params paper = p;
     paper.profile = Profile::kPaper;
-    {
-        Pipeline pipe(paper);
-        const BoxDetection b = scoredBox(paper, ground, seen, 0.65f);
-        pipe.onFrame(seen, common::Span<const BoxDetection>(&b, 1));
-        CHECK_FALSE(anyTrack(pipe));
-    }
+    CHECK_FALSE(oneBox(paper, ground, 0.65f).tracked);
 }
