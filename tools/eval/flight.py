@@ -102,6 +102,11 @@ def summarise(runs):
     done = [(s, m) for s, m in runs if m is not None]
     s = {"runs": len(runs), "failed_runs": sorted(seed for seed, m in runs if m is None)}
     s["repeat_entries"] = sorted(seed for seed, m in done if m["offboard_entries"] > 1)
+    # Where there is nothing to avoid (birds_only), any takeover is a false one: how many runs
+    # were taken over, on how many entries, and for how long over all the runs.
+    s["runs_taken_over"] = sum(1 for _, m in done if m["offboard_entries"] > 0)
+    s["offboard_entries"] = sum(m["offboard_entries"] for _, m in done)
+    s["time_in_offboard_s"] = sum(m["time_in_offboard_s"] for _, m in done)
     false_frames = [m["vision"]["frames_false_alarm"] for _, m in done if "vision" in m]
     s["false_alarm_frames_median"] = statistics.median(false_frames) if false_frames else None
     s["has_net"] = any(m["has_net"] for _, m in done)
@@ -142,8 +147,9 @@ def fmt(v, digits=2):
 def table(results):
     """results: {(model, scenario): summary} -> Markdown lines."""
     lines = ["| model | scenario | smallest / median separation (m) | seeds under 3 m | captures "
-             "| median time to capture (s) | runs with > 1 Offboard entry | median frames with a box on nothing "
-             "| failed runs |", "|---|---|---|---|---|---|---|---|---|"]
+             "| median time to capture (s) | runs with > 1 Offboard entry "
+             "| runs taken over (entries); time in Offboard, all runs (s) | median frames with a box on nothing "
+             "| failed runs |", "|---|---|---|---|---|---|---|---|---|---|"]
     for (model, scenario), s in results.items():
         sep, under, caps, ttc = "–", "–", "–", "–"
         if s["min_separation_m"] is not None:
@@ -151,8 +157,9 @@ def table(results):
             under = fmt(s["seeds_under_3m"])
         if s["has_net"]:
             caps, ttc = "%d / %d" % (s["captures"], s["runs"]), fmt(s["capture_time_median_s"], 1)
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-            model, scenario, sep, under, caps, ttc, fmt(s["repeat_entries"]),
+        taken = "%d (%d); %.1f" % (s["runs_taken_over"], s["offboard_entries"], s["time_in_offboard_s"])
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            model, scenario, sep, under, caps, ttc, fmt(s["repeat_entries"]), taken,
             fmt(s["false_alarm_frames_median"], 1), fmt(s["failed_runs"])))
     return lines
 

@@ -280,10 +280,20 @@ class SweepBins(unittest.TestCase):
 
 class FlightSummary(unittest.TestCase):
     @staticmethod
-    def run_metrics(has_net, sep=None, entries=1, captured=False, ttc=None, false_frames=0):
+    def run_metrics(has_net, sep=None, entries=1, captured=False, ttc=None, false_frames=0, offboard_s=5.0):
         return {"has_net": has_net, "min_separation_m": sep, "offboard_entries": entries,
-                "captured": captured, "time_to_capture_s": ttc,
+                "captured": captured, "time_to_capture_s": ttc, "time_in_offboard_s": offboard_s,
                 "vision": {"frames_false_alarm": false_frames}}
+
+    def test_runs_with_nothing_to_avoid_count_each_takeover_and_its_time(self):
+        import flight
+        m = self.run_metrics
+        s = flight.summarise([(1, m(False, entries=0, offboard_s=0.0)), (2, m(False, entries=2, offboard_s=12.5)),
+                              (3, None), (4, m(False, entries=1, offboard_s=3.0))])
+        self.assertEqual(s["runs_taken_over"], 2)
+        self.assertEqual(s["offboard_entries"], 3)
+        self.assertAlmostEqual(s["time_in_offboard_s"], 15.5)
+        self.assertIn("| 1 (2) | 2 (3); 15.5 |", flight.table({("embedded", "birds_only"): s})[2])
 
     def test_a_parameter_file_reaches_the_simulator_and_names_its_rows_and_defaults_pass_none(self):
         import flight
