@@ -88,9 +88,11 @@ void Pipeline::considerLead(const BoxDetection& b, bool below_horizon, uint64_t 
     // surround is found in 39 % of frames) and a full-resolution look scores it high. Above
     // it, the weak boxes are mostly distant birds, specks on the sky that a full-resolution look
     // scores as drones: leads there took the vehicle over for birds in 16 of 20 birds_only runs.
+    // Not over the threshold a box below the horizon is tracked over (the paper has just one).
+    const float track_min = m_profile == Profile::kCorrected ? m_positioning.confidence_ground
+                                                             : m_positioning.confidence_min;
     if (m_windows < 1 || !below_horizon || !(b.confidence > m_positioning.confidence_look) ||
-        !(b.confidence <= m_positioning.confidence_ground) || b.class_id >= kClassCount ||
-        !boxWellFormed(b)) {
+        !(b.confidence <= track_min) || b.class_id >= kClassCount || !boxWellFormed(b)) {
         return;
     }
     const bool fresh = m_lead.seen_us != 0 && now_us <= m_lead.seen_us + kLookSeenUs;
@@ -115,8 +117,9 @@ void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetect
     size_t n = 0;
     for (const BoxDetection& b : boxes) {
         if (n == kMaxMeasurementsPerScan) break;
-        // The paper has one threshold; corrected, a box below the horizon has conf_gnd's.
-        const bool below = m_profile == Profile::kCorrected && boxWellFormed(b) && belowHorizon(b, veh);
+        // The paper has one threshold; corrected, a box below the horizon has conf_gnd's. The
+        // leads steer the detector's windows, which both profiles share.
+        const bool below = boxWellFormed(b) && belowHorizon(b, veh);
         const CameraMeasurement m =
             m_profile == Profile::kPaper
                 ? positionPaper(b, m_cameraParams, m_positioning)

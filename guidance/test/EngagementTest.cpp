@@ -784,8 +784,11 @@ TEST(Engagement, BelowTheHorizonABoxIsTrackedOverTheGroundThreshold) {
     CHECK_FALSE(strict_low.tracked);
     CHECK_EQUAL(1u, strict_low.leads);
     CHECK_TRUE(oneBox(strict, sky, 0.75f).tracked);
-    // AND the paper's profile keeps its one threshold: the 0.65 box below the horizon is refused
+    // AND the paper's profile keeps its one threshold: the 0.65 box below the horizon is refused,
+    // and leads the window as any box under CONF_MIN there does (the windows are both profiles')
     Params paper = p;
     paper.profile = Profile::kPaper;
-    CHECK_FALSE(oneBox(paper, ground, 0.65f).tracked);
+    const OneBox paper_low = oneBox(paper, ground, 0.65f);
+    CHECK_FALSE(paper_low.tracked);
+    CHECK_EQUAL(1u, paper_low.leads);
 }
