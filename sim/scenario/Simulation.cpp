@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -127,6 +128,9 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     if (vision) feed = std::make_unique<CameraFeed>(cam.width_px, cam.height_px, seed);
     VisionScore vision_score(sc.oracle.max_range_m);
     MinedFrames mined;  // vision: recipes of the frames with a box on nothing or a drone missed
+    // vision: every box the firmware's detector reported, for studies of its behaviour in flight
+    std::vector<std::string> box_lines = {"t_s,frame,view_x0,view_y0,view_x1,view_y1,x0,y0,x1,y1,score,iou_enemy,gnc"};
+    std::vector<float> box_iou;
     OnboardDetections onboard;
     std::unique_ptr<VideoRecorder> video;
     if (!opt.out_dir.empty() && opt.video) {
@@ -215,8 +219,16 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
         }
         const FirmwareView fv = firmware->view();
         if (firmware->takeOnboardDetections(onboard)) {
-            const VisionScore::Verdict verdict = vision_score.onDetections(onboard);
+            const VisionScore::Verdict verdict = vision_score.onDetections(onboard, &box_iou);
             const auto& v = onboard.view;
+            for (size_t k = 0; k < onboard.boxes.size(); ++k) {
+                const OnboardDetections::Box& b = onboard.boxes[k];
+                char line[256];
+                std::snprintf(line, sizeof line, "%.3f,%u,%.0f,%.0f,%.0f,%.0f,%.2f,%.2f,%.2f,%.2f,%.4f,%.3f,%s", t,
+                              static_cast<unsigned>(onboard.frame_sequence), v.x0_px, v.y0_px, v.x1_px, v.y1_px,
+                              b.x0_px, b.y0_px, b.x1_px, b.y1_px, b.score, box_iou[k], fv.gnc_state.c_str());
+                box_lines.emplace_back(line);
+            }
             if (verdict.false_alarm) {
                 mined.onMined(MinedFrames::Kind::kFalseAlarm, onboard.frame_sequence, v.x0_px, v.y0_px, v.x1_px, v.y1_px);
             }
@@ -356,6 +368,10 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             };
             write(MinedFrames::Kind::kFalseAlarm, "false_alarms.txt", "with a box on nothing");
             write(MinedFrames::Kind::kMissed, "missed.txt", "with a drone in view and no box on it");
+        }
+        if (vision) {
+            const std::string path = opt.out_dir + "/boxes.csv";
+            if (writeLines(path, box_lines)) result.files.push_back(path);
         }
     }
     firmware.reset();  // prints the pool table when asked

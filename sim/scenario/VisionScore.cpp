@@ -20,7 +20,8 @@ void VisionScore::onCameraFrame(uint32_t sequence, const std::vector<TruthBox>& 
     if (m_recent.size() > 16) m_recent.pop_front();
 }
 
-VisionScore::Verdict VisionScore::onDetections(const OnboardDetections& d) {
+VisionScore::Verdict VisionScore::onDetections(const OnboardDetections& d, std::vector<float>* best_iou) {
+    if (best_iou != nullptr) best_iou->assign(d.boxes.size(), -1.0f);
     const auto it = std::find_if(m_recent.begin(), m_recent.end(),
                                  [&](const auto& r) { return r.first == d.frame_sequence; });
     if (it == m_recent.end()) {
@@ -37,12 +38,14 @@ VisionScore::Verdict VisionScore::onDetections(const OnboardDetections& d) {
         if (t.visible && t.range_m <= m_maxRange_m && in_view) any_truth = true;
     }
     bool any_false = false;
-    for (const OnboardDetections::Box& b : d.boxes) {
+    for (size_t k = 0; k < d.boxes.size(); ++k) {
+        const OnboardDetections::Box& b = d.boxes[k];
         ++m_stats.boxes;
         float best = 0.0f;
         for (const TruthBox& t : it->second) {
             if (t.visible) best = std::max(best, iou(b, t));
         }
+        if (best_iou != nullptr) (*best_iou)[k] = best;
         if (best >= kMatchIou) {
             ++m_stats.boxes_matched;
             m_iouSum += best;

@@ -25,7 +25,9 @@ public:
         bool false_alarm = false;  // a box on nothing
         bool missed = false;       // a drone in the region it ran on, and no box on it
     };
-    Verdict onDetections(const OnboardDetections& d);
+    // best_iou (when given) gets each box's best IoU with a visible enemy of its frame, in the
+    // boxes' order (-1 for every box when the frame is no longer remembered).
+    Verdict onDetections(const OnboardDetections& d, std::vector<float>* best_iou = nullptr);
     const VisionStats& stats() const { return m_stats; }
 
 private:

@@ -2,6 +2,7 @@
 // --detector vision: rendered frames through the sim camera into the App's own detector.
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -138,7 +139,12 @@ TEST(VisionScore, BoxesAreMatchedToTheTruthOfTheFrameTheyCameFrom) {
     OnboardDetections d1;
     d1.frame_sequence = 1;
     d1.boxes = {{102, 101, 141, 121, 0.9f}, {400, 400, 420, 410, 0.5f}};
-    score.onDetections(d1);
+    std::vector<float> best_iou;
+    score.onDetections(d1, &best_iou);
+    // AND each box is told its best IoU with an enemy, in order: the good box over 0.8, the other 0
+    LONGS_EQUAL(2, best_iou.size());
+    CHECK(best_iou[0] > 0.8f);
+    DOUBLES_EQUAL(0.0, best_iou[1], 1e-9);
     OnboardDetections d2;
     d2.frame_sequence = 2;
     d2.boxes = {{102, 101, 141, 121, 0.9f}};
@@ -152,11 +158,14 @@ TEST(VisionScore, BoxesAreMatchedToTheTruthOfTheFrameTheyCameFrom) {
     LONGS_EQUAL(3, s.boxes);
     LONGS_EQUAL(1, s.boxes_matched);
     CHECK(s.mean_matched_iou > 0.8);
-    // AND a result for a frame never shown is counted apart
+    // AND a result for a frame never shown is counted apart, its boxes' IoU unknown (-1)
     OnboardDetections d9;
     d9.frame_sequence = 9;
-    score.onDetections(d9);
+    d9.boxes = {{102, 101, 141, 121, 0.9f}};
+    score.onDetections(d9, &best_iou);
     LONGS_EQUAL(1, score.stats().unmatched_frames);
+    LONGS_EQUAL(1, best_iou.size());
+    DOUBLES_EQUAL(-1.0, best_iou[0], 1e-9);
 }
 
 TEST_GROUP(OnboardPairing){};
@@ -212,6 +221,33 @@ TEST(VisionInTheLoop, EveryRenderedFrameReachesTheFirmwaresDetectorAndGuidanceTa
     CHECK(m.min_range_any_m < 1e8);
     CHECK(m.timeline.size() >= 1);
     STRCMP_CONTAINS("\"vision\": {\"frames\": ", m.toJson().c_str());
+}
+
+TEST(VisionInTheLoop, EveryBoxTheDetectorReportedIsListedWithItsIouAndTheModeThen) {
+    // GIVEN a 2 s head-on vision run that writes its outputs
+    RunOptions o = visionOptions();
+    o.out_dir = "build/host/test-out/vision_boxes";
+    const RunResult r = runScenario(shortHeadOn(2.0), o);
+    CHECK(firmwareStarted(r));
+    // THEN boxes.csv has one row per box the metrics counted, as many on an enemy as matched
+    std::ifstream f(o.out_dir + "/boxes.csv");
+    CHECK(f.good());
+    std::string line;
+    std::getline(f, line);
+    STRCMP_EQUAL("t_s,frame,view_x0,view_y0,view_x1,view_y1,x0,y0,x1,y1,score,iou_enemy,gnc", line.c_str());
+    int rows = 0, on_enemy = 0;
+    while (std::getline(f, line)) {
+        ++rows;
+        std::vector<std::string> cols;
+        std::stringstream ss(line);
+        for (std::string c; std::getline(ss, c, ',');) cols.push_back(c);
+        LONGS_EQUAL(13, cols.size());
+        if (std::stof(cols[11]) >= VisionScore::kMatchIou) ++on_enemy;
+        CHECK(std::stof(cols[10]) >= 0.0f && std::stof(cols[10]) <= 1.0f);
+    }
+    CHECK(rows > 10);
+    LONGS_EQUAL(r.metrics.vision.boxes, rows);
+    LONGS_EQUAL(r.metrics.vision.boxes_matched, on_enemy);
 }
 
 TEST(VisionInTheLoop, SameSeedGivesTheSameMetrics) {
