@@ -68,7 +68,8 @@ struct Rig {
         mavlink_gen::ParamSet s;
         s.target_system = 1;
         s.target_component = 191;
-        std::strncpy(s.param_id, id, sizeof s.param_id);
+        // MAVLink's 16-char id: no NUL when all 16 are used (s.param_id starts zeroed).
+        std::memcpy(s.param_id, id, strnlen(id, sizeof s.param_id));
         s.param_value = value;
         s.param_type = 9;  // REAL32
         gcs.send(s, link.endB());
@@ -132,22 +133,28 @@ TEST(AppParams, NetParameterSwitchesTheModeManager) {
     CHECK_TRUE(g_rig->app.gnc().pipeline().modes().hasNet());
 }
 
+namespace {
+
+// Sets a parameter, lets the change reach guidance and the detector, and gives the detector's
+// score floor then.
+float floorAfterSetting(const char* name, float value) {
+    g_rig->set(name, value);
+    g_rig->run(40);
+    return g_rig->app.detect().scoreThreshold();
+}
+
+}  // namespace
+
 TEST(AppParams, ConfidenceThresholdBelowTheDecoderFloorLowersIt) {
     // GIVEN the detector at its default floor and CONF_MIN at 0.7
     DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
     // WHEN the operator lowers CONF_MIN under the floor, the decoder's floor follows it
-    g_rig->set("CONF_MIN", 0.3f);
-    g_rig->run(40);
+    DOUBLES_EQUAL(0.3, floorAfterSetting("CONF_MIN", 0.3f), 1e-6);
     DOUBLES_EQUAL(0.3, g_rig->app.gnc().pipeline().confidenceMin(), 1e-6);
-    DOUBLES_EQUAL(0.3, g_rig->app.detect().scoreThreshold(), 1e-6);
     // THEN a value above the floor restores it (the boxes in between still reach the logs)
-    g_rig->set("CONF_MIN", 0.9f);
-    g_rig->run(40);
-    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, floorAfterSetting("CONF_MIN", 0.9f), 1e-6);
     // AND zero does not open the decoder to every background anchor
-    g_rig->set("CONF_MIN", 0.0f);
-    g_rig->run(40);
-    DOUBLES_EQUAL(fw::Int8DetectTask::kMinScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kMinScoreFloor, floorAfterSetting("CONF_MIN", 0.0f), 1e-6);
 }
 
 TEST(AppParams, GroundThresholdBelowTheDecoderFloorLowersItToo) {
@@ -155,14 +162,10 @@ TEST(AppParams, GroundThresholdBelowTheDecoderFloorLowersItToo) {
     DOUBLES_EQUAL(0.6, g_rig->app.gnc().pipeline().confidenceGround(), 1e-6);
     DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
     // WHEN the operator lowers it to 0.4 THEN the boxes below the horizon it asks for reach guidance
-    g_rig->set("CONF_GND", 0.4f);
-    g_rig->run(40);
+    DOUBLES_EQUAL(0.4, floorAfterSetting("CONF_GND", 0.4f), 1e-6);
     DOUBLES_EQUAL(0.4, g_rig->app.gnc().pipeline().confidenceGround(), 1e-6);
-    DOUBLES_EQUAL(0.4, g_rig->app.detect().scoreThreshold(), 1e-6);
     // AND back over the floor, the default floor returns
-    g_rig->set("CONF_GND", 0.8f);
-    g_rig->run(40);
-    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, floorAfterSetting("CONF_GND", 0.8f), 1e-6);
 }
 
 TEST(AppParams, LookThresholdBelowTheDecoderFloorLowersItToo) {
@@ -170,12 +173,8 @@ TEST(AppParams, LookThresholdBelowTheDecoderFloorLowersItToo) {
     DOUBLES_EQUAL(0.5, g_rig->app.gnc().pipeline().confidenceLook(), 1e-6);
     DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
     // WHEN the operator lowers CONF_LOOK to 0.35 THEN the boxes it asks for reach guidance
-    g_rig->set("CONF_LOOK", 0.35f);
-    g_rig->run(40);
+    DOUBLES_EQUAL(0.35, floorAfterSetting("CONF_LOOK", 0.35f), 1e-6);
     DOUBLES_EQUAL(0.35, g_rig->app.gnc().pipeline().confidenceLook(), 1e-6);
-    DOUBLES_EQUAL(0.35, g_rig->app.detect().scoreThreshold(), 1e-6);
     // AND CONF_LOOK 1 (leads off) leaves the floor to CONF_MIN and the default
-    g_rig->set("CONF_LOOK", 1.0f);
-    g_rig->run(40);
-    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, g_rig->app.detect().scoreThreshold(), 1e-6);
+    DOUBLES_EQUAL(fw::Int8DetectTask::kDefaultScoreFloor, floorAfterSetting("CONF_LOOK", 1.0f), 1e-6);
 }
