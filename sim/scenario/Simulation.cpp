@@ -128,7 +128,9 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     if (vision) feed = std::make_unique<CameraFeed>(cam.width_px, cam.height_px, seed);
     VisionScore vision_score(sc.oracle.max_range_m);
     MinedFrames mined;  // vision: recipes of the frames with a box on nothing or a drone missed
-    // vision: every box the firmware's detector reported, for studies of its behaviour in flight
+    // vision with outputs: every box the firmware's detector reported, for studies of its
+    // behaviour in flight (boxes.csv)
+    const bool list_boxes = vision && !opt.out_dir.empty();
     std::vector<std::string> box_lines = {"t_s,frame,view_x0,view_y0,view_x1,view_y1,x0,y0,x1,y1,score,iou_enemy,gnc"};
     std::vector<float> box_iou;
     OnboardDetections onboard;
@@ -221,7 +223,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
         if (firmware->takeOnboardDetections(onboard)) {
             const VisionScore::Verdict verdict = vision_score.onDetections(onboard, &box_iou);
             const auto& v = onboard.view;
-            for (size_t k = 0; k < onboard.boxes.size(); ++k) {
+            for (size_t k = 0; list_boxes && k < onboard.boxes.size(); ++k) {
                 const OnboardDetections::Box& b = onboard.boxes[k];
                 char line[256];
                 std::snprintf(line, sizeof line, "%.3f,%u,%.0f,%.0f,%.0f,%.0f,%.2f,%.2f,%.2f,%.2f,%.4f,%.3f,%s", t,
@@ -369,7 +371,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
             write(MinedFrames::Kind::kFalseAlarm, "false_alarms.txt", "with a box on nothing");
             write(MinedFrames::Kind::kMissed, "missed.txt", "with a drone in view and no box on it");
         }
-        if (vision) {
+        if (list_boxes) {
             const std::string path = opt.out_dir + "/boxes.csv";
             if (writeLines(path, box_lines)) result.files.push_back(path);
         }
