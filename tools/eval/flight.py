@@ -64,7 +64,7 @@ def run_sim(cmd, out):
     """Runs one kestrel-sim command that writes into out -> (its metrics.json, or None when it
     wrote none; its stderr lines). kestrel-sim exits non-zero when a scenario misses its
     expectations: a result. It makes out and the folders above it itself."""
-    for stale in ("metrics.json",) + MINED_FILES:  # an earlier run's: not this one's result
+    for stale in ("metrics.json", "boxes.csv") + MINED_FILES:  # an earlier run's: not this one's result
         if os.path.isfile(os.path.join(out, stale)):
             os.remove(os.path.join(out, stale))
     said = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True).stderr
