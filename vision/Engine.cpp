@@ -21,7 +21,8 @@ uint64_t rowWork(const Model& m, const LayerInfo& l) noexcept {
 }
 
 bool rowTiled(OpType op) noexcept {
-    return op == OpType::kConv2d || op == OpType::kDepthwiseConv2d || op == OpType::kAdd;
+    return op == OpType::kConv2d || op == OpType::kDepthwiseConv2d || op == OpType::kAdd ||
+           op == OpType::kUpsample2x;
 }
 
 }  // namespace
@@ -157,6 +158,7 @@ void Engine::runTile(const LayerInfo& l, uint32_t rowBegin, uint32_t rowEnd) noe
         case OpType::kDepthwiseConv2d: runConv(l, rowBegin, rowEnd); break;
         case OpType::kAdd: runAdd(l, rowBegin, rowEnd); break;
         case OpType::kConcat: runConcat(l); break;
+        case OpType::kUpsample2x: runUpsample(l, rowBegin, rowEnd); break;
         case OpType::kReshape:
             std::memcpy(data(l.output), data(l.inputs[0]),
                         m_model->tensors[l.output].shape.elements());
@@ -218,6 +220,20 @@ void Engine::runAdd(const LayerInfo& l, uint32_t rowBegin, uint32_t rowEnd) noex
     a.actMax = l.actMax;
     const size_t rowElements = static_cast<size_t>(s.w) * s.c;
     m_kernels->add(a, rowBegin * rowElements, rowEnd * rowElements);
+}
+
+// Output pixel (y, x) is input pixel (y / 2, x / 2); the quantisation is the input's.
+void Engine::runUpsample(const LayerInfo& l, uint32_t rowBegin, uint32_t rowEnd) noexcept {
+    const Shape in = m_model->tensors[l.inputs[0]].shape;
+    const Shape out = m_model->tensors[l.output].shape;
+    const int8_t* src = data(l.inputs[0]);
+    int8_t* dst = data(l.output);
+    for (uint32_t y = rowBegin; y < rowEnd; ++y) {
+        const int8_t* srcRow = src + static_cast<size_t>(y / 2) * in.w * in.c;
+        int8_t* dstRow = dst + static_cast<size_t>(y) * out.w * out.c;
+        for (uint32_t x = 0; x < out.w; ++x)
+            std::memcpy(dstRow + static_cast<size_t>(x) * out.c, srcRow + static_cast<size_t>(x / 2) * in.c, out.c);
+    }
 }
 
 // Concat as copies of contiguous runs: outer = product of the dims before the axis.

@@ -61,6 +61,7 @@ private:
     void runTile(const LayerInfo& layer, uint32_t rowBegin, uint32_t rowEnd) noexcept;
     void runConv(const LayerInfo& layer, uint32_t rowBegin, uint32_t rowEnd) noexcept;
     void runAdd(const LayerInfo& layer, uint32_t rowBegin, uint32_t rowEnd) noexcept;
+    void runUpsample(const LayerInfo& layer, uint32_t rowBegin, uint32_t rowEnd) noexcept;
     void runConcat(const LayerInfo& layer) noexcept;
     void planTiles(uint32_t tileMacs) noexcept;
     uint64_t planPacking(uint64_t activationBytes) noexcept;

@@ -20,6 +20,8 @@ enum class OpType : uint8_t {
     kAdd = 3,              // elementwise, TFLite int8 add arithmetic (inverted residuals)
     kConcat = 4,           // along axis 0 (rows), 1 (columns) or 2 (channels), requantising
     kReshape = 5,          // same bytes, new shape (the SSD head reshapes)
+    kUpsample2x = 6,       // nearest: twice the rows and columns (one fewer where the output is
+                           // odd), same quantisation (the top-down path into the stride-4 head)
 };
 
 // Tensors are one image: rows x columns x channels (NHWC with N = 1), int8.

@@ -32,6 +32,10 @@ bool multiplierOk(int32_t mult, int32_t shift) noexcept {
     return mult >= 0 && shift >= kMinShift && shift <= kMaxShift;
 }
 
+bool sameQuantisation(const TensorInfo& a, const TensorInfo& b) noexcept {
+    return a.zeroPoint == b.zeroPoint && std::memcmp(&a.scale, &b.scale, sizeof a.scale) == 0;
+}
+
 bool checkConv(const Model& m, const LayerInfo& l, size_t i, ErrorText& e) noexcept {
     const bool depthwise = l.op == OpType::kDepthwiseConv2d;
     if (l.numInputs != 1) return bad(e, i, "convolution takes one input");
@@ -112,10 +116,25 @@ bool checkReshape(const Model& m, const LayerInfo& l, size_t i, ErrorText& e) no
     const TensorInfo& out = m.tensors[l.output];
     if (in.shape.elements() != out.shape.elements())
         return bad(e, i, "reshape changes the element count");
-    if (in.zeroPoint != out.zeroPoint || std::memcmp(&in.scale, &out.scale, sizeof in.scale) != 0)
-        return bad(e, i, "reshape changes the quantisation");
+    if (!sameQuantisation(in, out)) return bad(e, i, "reshape changes the quantisation");
     if (l.weightsCount != 0 || l.biasCount != 0 || l.quantCount != 0)
         return bad(e, i, "reshape carries no data");
+    return true;
+}
+
+// An odd map at stride s comes from a map at stride 2s with (n + 1) / 2 rows, so doubling it
+// overshoots by one: the output may keep one row (column) fewer than twice the input.
+bool doubles(uint32_t in, uint32_t out) noexcept { return in > 0 && (out == 2 * in || out + 1 == 2 * in); }
+
+bool checkUpsample(const Model& m, const LayerInfo& l, size_t i, ErrorText& e) noexcept {
+    if (l.numInputs != 1) return bad(e, i, "upsample takes one input");
+    const TensorInfo& in = m.tensors[l.inputs[0]];
+    const TensorInfo& out = m.tensors[l.output];
+    if (out.shape.c != in.shape.c || !doubles(in.shape.h, out.shape.h) || !doubles(in.shape.w, out.shape.w))
+        return bad(e, i, "upsample output is not twice the input's rows and columns");
+    if (!sameQuantisation(in, out)) return bad(e, i, "upsample changes the quantisation");
+    if (l.weightsCount != 0 || l.biasCount != 0 || l.quantCount != 0)
+        return bad(e, i, "upsample carries no data");
     return true;
 }
 
@@ -147,6 +166,7 @@ bool validateLayer(Model& m, size_t i, const LayerOffsets& o, common::ConstByteS
         case OpType::kAdd: shapesOk = checkAdd(m, l, i, e); break;
         case OpType::kConcat: shapesOk = checkConcat(m, l, i, e); break;
         case OpType::kReshape: shapesOk = checkReshape(m, l, i, e); break;
+        case OpType::kUpsample2x: shapesOk = checkUpsample(m, l, i, e); break;
         default: return bad(e, i, "unknown operator");
     }
     if (!shapesOk) return false;

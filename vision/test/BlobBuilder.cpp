@@ -114,6 +114,27 @@ void BlobBuilder::reshape(uint16_t in, uint16_t out) {
     m_layers.push_back(s);
 }
 
+void BlobBuilder::upsample(uint16_t in, uint16_t out) {
+    LayerSpec s;
+    s.op = 6; s.inputs = {in}; s.output = out;
+    m_layers.push_back(s);
+}
+
+BlobBuilder BlobBuilder::upsampling(uint16_t h, uint16_t w, uint16_t out_h, uint16_t out_w) {
+    BlobBuilder m;
+    const uint16_t in = m.tensor(h, w, 4, 0.05f, 3);
+    const uint16_t up = m.tensor(out_h, out_w, 4, 0.05f, 3);
+    const uint16_t score = m.tensor(out_h, out_w, 2, 0.1f, 0);
+    const uint16_t boxes = m.tensor(static_cast<uint16_t>(out_h * out_w), 1, 4, 0.05f, 3);
+    const uint16_t scores = m.tensor(static_cast<uint16_t>(out_h * out_w), 1, 2, 0.1f, 0);
+    m.upsample(in, up);
+    m.conv(up, score, 1, 1);
+    m.reshape(up, boxes);
+    m.reshape(score, scores);
+    m.io(in, boxes, scores, 2);
+    return m;
+}
+
 void BlobBuilder::io(uint16_t input, uint16_t box, uint16_t score, uint16_t classes) {
     m_input = input; m_box = box; m_score = score; m_classes = classes;
 }

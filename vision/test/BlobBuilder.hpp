@@ -33,6 +33,10 @@ public:
     void add(uint16_t a, uint16_t b, uint16_t out);
     void concat(const std::vector<uint16_t>& inputs, uint16_t out, uint8_t axis);
     void reshape(uint16_t in, uint16_t out);
+    void upsample(uint16_t in, uint16_t out);
+    // input h x w x 4 -> upsample2x -> out_h x out_w x 4, reshaped into the box tensor; a 1x1
+    // conv of the upsampled map gives the scores.
+    static BlobBuilder upsampling(uint16_t h, uint16_t w, uint16_t out_h, uint16_t out_w);
     void layer(const LayerSpec& spec) { m_layers.push_back(spec); }
     void io(uint16_t input, uint16_t box, uint16_t score, uint16_t classes);
 

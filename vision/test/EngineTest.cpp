@@ -130,3 +130,27 @@ TEST(Engine, SlicedRunMatchesWholeRunAndOverrunsByAtMostOneTile) {
     CHECK(slices > 5);
     CHECK(whole == outputs(engine));
 }
+
+// Nearest upsampling: output pixel (y, x) is input pixel (y / 2, x / 2), channel for channel,
+// for an even output and for one a row and a column short of twice the input (an odd map).
+TEST(Engine, UpsampleRepeatsEachPixelTwiceEachWay) {
+    for (const uint16_t outRows : {uint16_t{6}, uint16_t{5}}) {
+        const uint16_t outCols = static_cast<uint16_t>(outRows + 2);  // 8 or 7, from 4 columns
+        blob = vision::test::BlobBuilder::upsampling(3, 4, outRows, outCols).build();
+        CHECK(vision::loadModel(common::ConstByteSpan(blob.data(), blob.size()), g_model, error) ==
+              Status::kOk);
+        for (const uint32_t tileMacs : {1u, 1u << 20}) {  // a row per tile, and the whole map
+            init(tileMacs);
+            fillInput(engine, 7);
+            engine.runToEnd();
+            const int8_t* in = engine.tensorData(0);
+            // The upsampled map's bytes, as its reshape into the box tensor kept them (the
+            // arena may reuse the map's own bytes once the reshape has read them).
+            const int8_t* up = engine.tensorData(g_model.boxTensor);
+            for (uint32_t y = 0; y < outRows; ++y)
+                for (uint32_t x = 0; x < outCols; ++x)
+                    for (uint32_t c = 0; c < 4; ++c)
+                        CHECK_EQUAL(in[((y / 2) * 4 + x / 2) * 4 + c], up[(y * outCols + x) * 4 + c]);
+        }
+    }
+}

@@ -168,3 +168,30 @@ TEST(ModelLoader, TensorsOver16MiElementsAreRefused) {
     CHECK_EQUAL(Status::kInvalid, load(b.build(), e));
     CHECK(mentions(e, "tensor 5"));
 }
+
+TEST(ModelLoader, UpsampleMustDoubleAndKeepTheQuantisation) {
+    ErrorText e;
+    CHECK_EQUAL(Status::kOk, load(BlobBuilder::upsampling(3, 4, 6, 8).build(), e));
+    CHECK_EQUAL(Status::kOk, load(BlobBuilder::upsampling(3, 4, 5, 7).build(), e));
+    // Three times the rows; one row more than twice; two fewer.
+    for (const uint16_t rows : {uint16_t{9}, uint16_t{7}, uint16_t{4}}) {
+        ErrorText bad;
+        CHECK_EQUAL(Status::kInvalid, load(BlobBuilder::upsampling(3, 4, rows, 8).build(), bad));
+        CHECK(mentions(bad, "layer 0: upsample output is not twice"));
+    }
+    BlobBuilder channels = BlobBuilder::upsampling(3, 4, 6, 8);
+    channels.tensors()[0].c = 3;
+    ErrorText ec;
+    CHECK_EQUAL(Status::kInvalid, load(channels.build(), ec));
+    CHECK(mentions(ec, "upsample output is not twice"));
+    BlobBuilder requant = BlobBuilder::upsampling(3, 4, 6, 8);
+    requant.tensors()[1].scale = 0.06f;
+    ErrorText eq;
+    CHECK_EQUAL(Status::kInvalid, load(requant.build(), eq));
+    CHECK(mentions(eq, "upsample changes the quantisation"));
+    BlobBuilder data = BlobBuilder::upsampling(3, 4, 6, 8);
+    data.layers()[0].quant = {1};
+    ErrorText ed;
+    CHECK_EQUAL(Status::kInvalid, load(data.build(), ed));
+    CHECK(mentions(ed, "upsample carries no data"));
+}
