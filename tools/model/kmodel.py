@@ -14,7 +14,7 @@ MAGIC = 0x4D54534B
 VERSION = 1
 HEADER_BYTES = 96
 LAYER_RECORD = 52
-OP_CONV, OP_DW, OP_ADD, OP_CONCAT, OP_RESHAPE = 1, 2, 3, 4, 5
+OP_CONV, OP_DW, OP_ADD, OP_CONCAT, OP_RESHAPE, OP_UPSAMPLE = 1, 2, 3, 4, 5, 6
 VARIANCES = (0.1, 0.1, 0.2, 0.2)
 # The header's fields up to and including the copy of the input's h, w, c (the rest is zero).
 HEADER_FORMAT = "<IHHIHHHHHHIIIII4fffIHHH"

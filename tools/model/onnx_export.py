@@ -15,7 +15,7 @@ import struct
 
 import onnx_writer as ow
 
-OP_CONV, OP_DW, OP_ADD, OP_CONCAT, OP_RESHAPE = 1, 2, 3, 4, 5
+OP_CONV, OP_DW, OP_ADD, OP_CONCAT, OP_RESHAPE, OP_UPSAMPLE = 1, 2, 3, 4, 5, 6
 
 
 def _real(mult, shift):
@@ -89,6 +89,22 @@ class _Exporter:
         self.nodes.append(ow.node("Transpose", [self.name(x)], [nhwc], nhwc, perm=[0, 2, 3, 1]))
         self.nodes.append(ow.node("Reshape", [nhwc, shape], [self.name(y)], "reshape%d" % i))
 
+    def upsample(self, i, layer):
+        """Resize (opset 10: scales as the second input) by 2, nearest; a Slice cuts the odd
+        map's extra row or column, as the engine's shorter output does."""
+        x, y = layer["inputs"][0], layer["output"]
+        h, w = self.g.tensors[x][:2]
+        oh, ow_ = self.g.tensors[y][:2]
+        scales, pre = "scales%d" % i, "up%d" % i
+        self.inits.append(ow.tensor(scales, [4], [1.0, 1.0, 2.0, 2.0]))
+        out = self.name(y) if (oh, ow_) == (2 * h, 2 * w) else pre
+        self.nodes.append(ow.node("Resize", [self.name(x), scales], [out], pre, mode="nearest"))
+        if out == pre:
+            names = ["starts%d" % i, "ends%d" % i, "axes%d" % i]
+            for n, v in zip(names, ([0, 0], [oh, ow_], [2, 3])):
+                self.inits.append(ow.tensor(n, [2], v, ow.INT64))
+            self.nodes.append(ow.node("Slice", [pre] + names, [self.name(y)], "slice%d" % i))
+
     def concat(self, i, layer):
         assert layer.get("axis", 0) == 0, "only the heads' row concat is exported"
         self.nodes.append(ow.node("Concat", [self.name(t) for t in layer["inputs"]],
@@ -96,7 +112,7 @@ class _Exporter:
 
     def run(self):
         ops = {OP_CONV: self.conv, OP_DW: self.conv, OP_ADD: self.add, OP_RESHAPE: self.reshape,
-               OP_CONCAT: self.concat}
+               OP_CONCAT: self.concat, OP_UPSAMPLE: self.upsample}
         for i, layer in enumerate(self.g.layers):
             ops[layer["op"]](i, layer)
 

@@ -6,7 +6,7 @@ shapes. Field numbers are those of onnx.proto (IR version 7, default domain opse
 import struct
 
 FLOAT, INT64 = 1, 7  # TensorProto.DataType
-ATTR_FLOAT, ATTR_INT, ATTR_INTS = 1, 2, 7  # AttributeProto.AttributeType
+ATTR_FLOAT, ATTR_INT, ATTR_STRING, ATTR_INTS = 1, 2, 3, 7  # AttributeProto.AttributeType
 
 
 def _varint(v):
@@ -41,7 +41,9 @@ def _float(field, v):
 
 
 def attribute(name, value):
-    """AttributeProto: name=1, f=2, i=3, ints=8, type=20."""
+    """AttributeProto: name=1, f=2, i=3, s=4, ints=8, type=20."""
+    if isinstance(value, str):
+        return _bytes(1, name) + _bytes(4, value) + _int(20, ATTR_STRING)
     if isinstance(value, float):
         return _bytes(1, name) + _float(2, value) + _int(20, ATTR_FLOAT)
     if isinstance(value, int):
