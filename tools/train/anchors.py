@@ -31,6 +31,9 @@ def map_geometry(detector, h=netmod.INPUT_H, w=netmod.INPUT_W):
         if node["kind"] == "add":
             geo[node["output"]] = src
             continue
+        if node["kind"] == "upsample2":  # cell j of the doubled map repeats cell j // 2
+            geo[node["output"]] = tuple((a / 2.0, b - a / 4.0) for a, b in src)
+            continue
         m = node["module"]
         ih, iw = rec.values[node["inputs"][0]].shape[-2:]
         out = []

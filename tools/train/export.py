@@ -112,6 +112,13 @@ def build_graph(model, cal):
             g.layers.append(dict(op=kmodel.OP_ADD, inputs=[a, b], output=y, act=(-128, 127), quant=q))
             tid[out] = y
             continue
+        if node["kind"] == "upsample2":  # copies: the input's quantisation
+            x = tid[node["inputs"][0]]
+            _, _, _, sx, zx, _ = g.tensors[x]
+            y = g.tensor(h, w, c, sx, zx)
+            g.layers.append(dict(op=kmodel.OP_UPSAMPLE, inputs=[x], output=y, act=(-128, 127)))
+            tid[out] = y
+            continue
         m = node["module"]
         x = tid[node["inputs"][0]]
         s_in = g.tensors[x][3]

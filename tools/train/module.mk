@@ -19,6 +19,9 @@ MODEL_INIT ?=
 MODEL_REAL_FRACTION ?= 0.25
 MODEL_LR ?= 3e-3
 MODEL_FINE_BLOCKS ?= 2
+# 1: the stride-8 features, projected and doubled, join the stride-4 head's (docs/detector.md,
+# "A top-down path into the stride-4 head"); 0: the network before.
+MODEL_TOP_DOWN ?= 1
 # The share of training frames cropped from the frame at MODEL_EXPORT_INPUT (tools/train/data.py).
 MODEL_DEPLOY_CROPS ?= 0.5
 # The input the exported blob runs at (height x width); it trains at 240x320 either way. 336x448
@@ -62,7 +65,7 @@ model: deps $(MODEL_DATA)/test.txt $(if $(MODEL_MINED),$(MINED_DATA)/train.txt)
 	$(TRAIN_ENV) /usr/bin/python3 tools/train/train.py --synthetic $(MODEL_DATA) --real $(REAL_DATA) \
 	  $(if $(MODEL_MINED),--mined $(MINED_DATA)) $(if $(MODEL_INIT),--init $(MODEL_INIT)) \
 	  --real-fraction $(MODEL_REAL_FRACTION) --deploy-crops $(MODEL_DEPLOY_CROPS) \
-	  --lr $(MODEL_LR) --fine-blocks $(MODEL_FINE_BLOCKS) \
+	  --lr $(MODEL_LR) --fine-blocks $(MODEL_FINE_BLOCKS) --top-down $(MODEL_TOP_DOWN) \
 	  --export-input $(MODEL_EXPORT_INPUT) --out $(MODEL_OUT) --steps $(MODEL_STEPS) --seed $(MODEL_SEED) --resume
 
 model-install:

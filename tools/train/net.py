@@ -93,6 +93,20 @@ class Conv(nn.Module):
         return y, out
 
 
+def upsample2(v, hw):
+    """Nearest-neighbour, twice the rows and columns, cut to hw: an odd map at one stride has
+    one row or column fewer than twice the map at the next (the top-down path into the
+    stride-4 head)."""
+    x, tid = v
+    y = F.interpolate(x, scale_factor=2, mode="nearest")[..., :hw[0], :hw[1]]
+    rec = Recorder.active
+    if rec is None:
+        return y, None
+    out = rec.tensor(y)
+    rec.nodes.append(dict(kind="upsample2", inputs=[tid], output=out))
+    return y, out
+
+
 def add(a, b):
     y = a[0] + b[0]
     rec = Recorder.active
@@ -142,9 +156,10 @@ class Detector(nn.Module):
     STAGES = [(1, 8, 1, 1), (4, 16, 2, 2), (4, 24, 3, 2), (4, 48, 3, 2), (4, 64, 2, 2)]
     FINE_BLOCKS = 2
 
-    def __init__(self, classes=len(CLASSES), fine_head=False, fine_blocks=FINE_BLOCKS):
+    def __init__(self, classes=len(CLASSES), fine_head=False, fine_blocks=FINE_BLOCKS, top_down=False):
         super().__init__()
         self.num_classes = classes
+        self.top_down = top_down and fine_head
         self.fine_head = fine_head
         self.fine_blocks = fine_blocks
         stages = list(self.STAGES)
@@ -168,12 +183,15 @@ class Detector(nn.Module):
         # 60x80)], the expansion of the first stride-2 block into 15x20 (96 ch at 30x40), that
         # of the first into 8x10 (192 ch at 15x20), last (256), extras (128, 64)
         tap_channels = ([16 * 4] if fine_head else []) + [24 * 4, 48 * 4, 256, 128, 64]
+        # top_down: the stride-8 tap (96 ch), projected to the stride-4 tap's 64 channels and
+        # doubled, is added to that tap: the stride-4 head sees the deeper stage's context.
+        self.lateral = Conv(24 * 4, 16 * 4) if self.top_down else None
         self.box_heads = nn.ModuleList([Head(c, 4) for c in tap_channels])
         self.score_heads = nn.ModuleList([Head(c, classes) for c in tap_channels])
 
     def layout(self):
         """The constructor arguments that rebuild this network: saved beside its weights."""
-        return dict(fine_head=self.fine_head, fine_blocks=self.fine_blocks)
+        return dict(fine_head=self.fine_head, fine_blocks=self.fine_blocks, top_down=self.top_down)
 
     def feature_maps(self, v):
         v = self.stem(v)
@@ -192,6 +210,8 @@ class Detector(nn.Module):
             for layer in ex:
                 v = layer(v)
             taps.append(v)
+        if self.top_down:
+            taps[0] = add(taps[0], upsample2(self.lateral(taps[1]), taps[0][0].shape[-2:]))
         return taps
 
     def forward(self, x):
@@ -217,4 +237,5 @@ def layout_of(saved):
     """Detector arguments from a saved checkpoint, final.pt or load_init dict. A file from before
     a field was recorded gets what its network had: no stride-4 head, two blocks at stride 4."""
     return dict(fine_head=bool(saved.get("fine_head", False)),
-                fine_blocks=saved.get("fine_blocks", Detector.FINE_BLOCKS))
+                fine_blocks=saved.get("fine_blocks", Detector.FINE_BLOCKS),
+                top_down=bool(saved.get("top_down", False)))

@@ -179,6 +179,8 @@ def main(argv):
     p.add_argument("--fine-head", type=int, default=1, help="1: a head on the stride-4 map too")
     p.add_argument("--fine-blocks", type=int, default=netmod.Detector.FINE_BLOCKS,
                    help="inverted-residual blocks at stride 4, ahead of the stride-4 head")
+    p.add_argument("--top-down", type=int, default=1,
+                   help="1: the stride-8 tap, projected and doubled, added into the stride-4 head's (default)")
     p.add_argument("--init", default="", help="a final.pt to fine-tune instead of starting from scratch")
     p.add_argument("--real-fraction", type=float, default=data.REAL_FRACTION)
     p.add_argument("--deploy-crops", type=float, default=data.DEPLOY_CROP_FRACTION,
@@ -206,7 +208,8 @@ def main(argv):
     if a.fine_blocks < 1:
         p.error("--fine-blocks must be at least 1")
     model = netmod.Detector(**(netmod.layout_of(init) if init else
-                               dict(fine_head=bool(a.fine_head), fine_blocks=a.fine_blocks)))
+                               dict(fine_head=bool(a.fine_head), fine_blocks=a.fine_blocks,
+                                    top_down=bool(a.top_down))))
     if init:  # its head was trained on its anchors: they stay
         shapes = init["shapes"]
         model.load_state_dict(init["model"])

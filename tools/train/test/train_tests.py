@@ -567,6 +567,60 @@ class Network(unittest.TestCase):
             np.testing.assert_allclose(table[0, 2:], [3.0 / h, 4.0 / w], rtol=1e-6)
         self.assertEqual((net.DEPLOY_H, net.DEPLOY_W), (336, 448))
 
+    def test_the_top_down_path_feeds_the_stride_4_head_and_moves_no_anchor(self):
+        """top_down adds the stride-8 tap, projected and doubled, into the stride-4 tap: the
+        stride-4 head then depends on the deeper stage, and every map and anchor stays put."""
+        import torch
+        import anchors as anc
+        import net
+        torch.manual_seed(1)
+        plain, td = net.Detector(fine_head=True), net.Detector(fine_head=True, top_down=True)
+        self.assertEqual(td.layout()["top_down"], True)
+        self.assertEqual(net.layout_of(dict(fine_head=True))["top_down"], False)  # saved before it
+        self.assertFalse(net.Detector(fine_head=False, top_down=True).top_down)  # no stride-4 head
+        shapes = [[(4.0, 3.0)] * net.ANCHORS_PER_CELL] * 6
+        for h, w in ((net.INPUT_H, net.INPUT_W), (336, 448), (100, 132)):  # the last: odd maps
+            self.assertEqual(anc.map_geometry(plain, h, w), anc.map_geometry(td, h, w), (h, w))
+            np.testing.assert_array_equal(anc.build(plain, shapes, h, w), anc.build(td, shapes, h, w))
+            with torch.no_grad():
+                taps = td.eval().feature_maps((torch.zeros(1, 3, h, w), None))
+            self.assertEqual(taps[0][0].shape[-2:], plain.eval().feature_maps((torch.zeros(1, 3, h, w), None))[0][0].shape[-2:])
+        # With the path the stride-4 map differs from the bare tap; with its projection zeroed
+        # it is the bare tap again.
+        x = torch.randn(1, 3, net.INPUT_H, net.INPUT_W)
+        with torch.no_grad():
+            td.eval()
+            with_path = td.feature_maps((x, None))[0][0]
+            td.top_down = False
+            bare = td.feature_maps((x, None))[0][0]
+            td.top_down = True
+            td.lateral.conv.weight.zero_()
+            td.lateral.bn.bias.zero_()
+            td.lateral.bn.running_mean.zero_()
+            zeroed = td.feature_maps((x, None))[0][0]
+        self.assertFalse(torch.allclose(with_path, bare))
+        self.assertTrue(torch.equal(zeroed, bare))
+
+    def test_the_export_writes_the_doubling_as_an_upsample_layer_in_its_input_quantisation(self):
+        import torch
+        import export
+        import kmodel
+        import net
+        torch.manual_seed(2)
+        model = net.Detector(fine_head=True, top_down=True).eval()
+        pixels = np.random.default_rng(0).integers(0, 256, (2, 84, 112, 3), dtype=np.uint8)
+        g, inp, box, score = export.build_graph(model, export.Calibration(model, pixels))
+        ups = [l for l in g.layers if l["op"] == kmodel.OP_UPSAMPLE]
+        self.assertEqual(len(ups), 1)
+        (x,), y = ups[0]["inputs"], ups[0]["output"]
+        (h, w, c, sx, zx, _), (oh, ow, oc, sy, zy, _) = g.tensors[x], g.tensors[y]
+        # 84 x 112 pixels: 21 x 28 at stride 4, 11 x 14 at stride 8, so one row is cut
+        self.assertEqual(((h, w), (oh, ow, oc)), ((11, 14), (21, 28, c)))
+        self.assertEqual((sy, zy), (sx, zx))
+        adds = [l for l in g.layers if l["op"] == kmodel.OP_ADD and y in l["inputs"]]
+        self.assertEqual(len(adds), 1)
+        self.assertEqual(g.tensors[adds[0]["output"]][:3], (oh, ow, oc))
+
     def test_the_deployed_input_is_resized_as_the_engine_resizes_it(self):
         """vision/Preprocess.cpp: half-pixel centres, 8-bit weights, the last column and row
         clamped. At 2:1 that is the mean of each 2x2 block, which the training cache also gives."""
