@@ -620,6 +620,15 @@ class Network(unittest.TestCase):
         adds = [l for l in g.layers if l["op"] == kmodel.OP_ADD and y in l["inputs"]]
         self.assertEqual(len(adds), 1)
         self.assertEqual(g.tensors[adds[0]["output"]][:3], (oh, ow, oc))
+        # The ONNX twin cuts the odd map's extra row as the engine's shorter output does, and
+        # an even map needs no cut.
+        import onnx_export
+        self.assertIn(b"Slice", onnx_export.export(g, inp, box, score))
+        even = np.random.default_rng(0).integers(0, 256, (2, 96, 128, 3), dtype=np.uint8)
+        g2, inp2, box2, score2 = export.build_graph(model, export.Calibration(model, even))
+        onnx_even = onnx_export.export(g2, inp2, box2, score2)
+        self.assertIn(b"Resize", onnx_even)
+        self.assertNotIn(b"Slice", onnx_even)
 
     def test_the_deployed_input_is_resized_as_the_engine_resizes_it(self):
         """vision/Preprocess.cpp: half-pixel centres, 8-bit weights, the last column and row
