@@ -122,8 +122,10 @@ void profileLayers(const vision::kernels::KernelSet& set, int runs, bool perLaye
     if (g_engine.init(g_model, common::ByteSpan(g_arena, kArenaBytes), set, error, 1u << 31) !=
         common::Status::kOk)
         return;
-    const char* names[] = {"conv1x1", "conv3x3", "depthwise", "add", "concat", "reshape"};
-    double total[6] = {};
+    // Indexed by OpType but for conv, which splits by kernel into 0 and 1.
+    const char* names[] = {"conv1x1", "conv3x3", "depthwise", "add", "concat", "reshape", "upsample"};
+    constexpr int kKinds = sizeof names / sizeof names[0];
+    double total[kKinds] = {};
     std::vector<double> layerMs(g_model.numLayers, 0.0);
     const vision::TimeSource none{steadyUs, nullptr};
     for (int r = 0; r < runs; ++r) {
@@ -135,15 +137,15 @@ void profileLayers(const vision::kernels::KernelSet& set, int runs, bool perLaye
             const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             const int kind = l.op == vision::OpType::kConv2d ? (l.kernel == 1 ? 0 : 1)
                                                              : static_cast<int>(l.op) + 0;
-            total[kind] += ms / runs;
+            if (kind < kKinds) total[kind] += ms / runs;
             layerMs[i] += ms / runs;
         }
     }
     std::printf("%s per layer kind (mean of %d runs):", set.name, runs);
-    for (int k = 0; k < 6; ++k) std::printf("  %s %.2f ms", names[k], total[k]);
+    for (int k = 0; k < kKinds; ++k) std::printf("  %s %.2f ms", names[k], total[k]);
     std::printf("\n");
     if (!perLayer) return;
-    const char* ops[] = {"conv", "dw", "add", "concat", "reshape"};
+    const char* ops[] = {"conv", "dw", "add", "concat", "reshape", "upsample"};
     std::printf("  layer  op       k s  input          output          MMAC    ms     GMAC/s\n");
     for (size_t i = 0; i < g_model.numLayers; ++i) {
         const vision::LayerInfo& l = g_model.layers[i];
@@ -152,7 +154,7 @@ void profileLayers(const vision::kernels::KernelSet& set, int runs, bool perLaye
         const double mmac = static_cast<double>(vision::layerMacs(g_model, l)) / 1e6;
         const unsigned op = static_cast<unsigned>(l.op) - 1u;  // OpType counts from 1
         std::printf("  %5zu  %-7s  %u %u  %3ux%3ux%4u  %3ux%3ux%4u  %6.2f  %6.3f  %6.2f\n", i,
-                    op < 5 ? ops[op] : "?", l.kernel, l.stride, in.h, in.w, in.c, out.h, out.w, out.c,
+                    op < sizeof ops / sizeof ops[0] ? ops[op] : "?", l.kernel, l.stride, in.h, in.w, in.c, out.h, out.w, out.c,
                     mmac, layerMs[i], layerMs[i] > 0 ? mmac / layerMs[i] : 0.0);
     }
 }
