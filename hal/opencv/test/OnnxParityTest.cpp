@@ -106,10 +106,10 @@ TEST(OnnxParity, FloatHeadsHaveTheBlobsShapeAndAnchorCount) {
 }
 
 // Each int8 layer rounds its output to a step and the error compounds through ~50 layers, so
-// exact agreement is not expected; measured with the trained model on this frame: 87.9 % of
-// box and 99.997 % of score values within 3 steps, 97.9 % / 100 % within 6, worst 18.3 / 3.4
-// steps (the model before: 95 % / 99.99 %, 99.5 % / 100 %, 14.5 / 3.3; the worst box offsets
-// sit at background anchors, whose boxes are never decoded). A wrong
+// exact agreement is not expected; measured with the trained model on this frame: 93.5 % of
+// box and 99.995 % of score values within 3 steps, 99.4 % / 100 % within 6, worst 13.2 / 3.3
+// steps (the model before: 87.9 % / 99.997 %, 97.9 % / 100 %, 18.3 / 3.4; the worst box
+// offsets sit at background anchors, whose boxes are never decoded). A wrong
 // weight layout or anchor order lands most values tens of steps off.
 TEST(OnnxParity, Int8HeadsFollowTheFloatHeadsWithinInt8Error) {
     const Outputs f = runDnn(dev);
@@ -135,17 +135,18 @@ TEST(OnnxParity, BothDecodeToTheSameTopDetections) {
     hal::opencv::quantise(f.boxes.data(), f.boxes.size(), bi.scale, bi.zeroPoint, bq.data());
     hal::opencv::quantise(f.scores.data(), f.scores.size(), si.scale, si.zeroPoint, sq.data());
     vision::SsdDecoder decoder;
-    // A low floor, so weak candidates take part too, not only the drone.
-    CHECK(decoder.init(g_model, vision::DecoderConfig{0.02f, 0.45f}) == common::Status::kOk);
+    // A low floor, so weak candidates take part too, not only the drone (at 0.02 this model
+    // leaves 4 boxes on this frame, too few to compare).
+    CHECK(decoder.init(g_model, vision::DecoderConfig{0.01f, 0.45f}) == common::Status::kOk);
     common::FixedVector<vision::Detection, vision::kMaxDetections> a, b;
     decoder.decode(g_engine.tensorData(g_model.boxTensor), g_engine.tensorData(g_model.scoreTensor), a);
     decoder.decode(bq.data(), sq.data(), b);
-    // Above the floor: the drone and many weak candidates (measured: 24 int8 and 17 float, the
-    // drone first in both, at 0.999). Near the floor the scores come in int8 steps, and the last
-    // run of tied ones (0.0212 here, a step above the floor; when the decoder's cap of 32 is
-    // reached, the run the cap cuts) is where a step of int8 error decides whether a box is kept
-    // at all, so which of those make it is arbitrary; the candidates above that run are
-    // compared (measured: 10 of 12 matched; the earlier model, which filled the cap, 13 of 18).
+    // Above the floor: the drone and many weak candidates (measured: the decoder's cap of 32 in
+    // both, the drone first). Near the floor the scores come in int8 steps, and the last run of
+    // tied ones (the run the cap cuts, 0.0179 here; when the cap is not reached, the one a step
+    // above the floor) is where a step of int8 error decides whether a box is kept at all, so
+    // which of those make it is arbitrary; the candidates above that run are compared
+    // (measured: 9 of 10 matched; the model before, at a floor of 0.02, 10 of 12).
     CHECK(a.size() >= 2);
     CHECK(a[0].score >= 0.5f);  // the drone
     LONGS_EQUAL(1, matched(a, b, 1));
