@@ -14,8 +14,7 @@ import math
 import struct
 
 import onnx_writer as ow
-
-OP_CONV, OP_DW, OP_ADD, OP_CONCAT, OP_RESHAPE, OP_UPSAMPLE = 1, 2, 3, 4, 5, 6
+from kmodel import OP_ADD, OP_CONCAT, OP_CONV, OP_DW, OP_RESHAPE, OP_UPSAMPLE  # the blob's op codes
 
 
 def _real(mult, shift):
