@@ -177,8 +177,15 @@ void ModeManager::stream(const ModeInput& in, const Setpoint& sp, ModeOutput& ou
     Setpoint want = sp;
     if (m_profile == Profile::kCorrected && m_state == GncState::kTrack &&
         m_p.track_accel_mps2 > 0.0f) {
-        // Gentle by design, not a clamp: nothing is flagged or reported.
-        want.v_ned_mps = stepToward(m_limits.last(), sp.v_ned_mps, m_p.track_accel_mps2 * dt_s);
+        // Gentle by design, not a clamp: nothing is flagged or reported. Only the horizontal
+        // part tilts the vehicle, and its camera with it; the vertical part is thrust alone and
+        // moves at the safety limit's rate. Ramped with the rest, a vertical correction had to
+        // share 2 m/s^2 with the braking near the net: the vehicle still climbed 0.6 m past a
+        // climbing target when it reached it (track_climb, seeds 1 and 5, the real detector).
+        const Vec3f& last = m_limits.last();
+        const Vec2f h = stepToward(Vec2f(last.head<2>()), Vec2f(sp.v_ned_mps.head<2>()),
+                                   m_p.track_accel_mps2 * dt_s);
+        want.v_ned_mps = Vec3f(h.x(), h.y(), sp.v_ned_mps.z());
     }
     uint8_t flags = 0;
     out.sp = m_limits.apply(want, in.ap.p_ned_m, dt_s, flags);

@@ -137,10 +137,11 @@ struct ModeParams {
     // long, the encounter is over and the vehicle goes back to its mission; 0 waits for t_R
     // without a detection, as the paper does.
     float passed_s = 1.0f;
-    // Corrected tracking changes its setpoint no faster than this (the safety limit
-    // lim_accel_mps2 still applies): a multirotor tilts about atan(a / g) to accelerate, and its
-    // fixed camera with it; braking at 5 m/s2 near the net pitches it 27 deg, more than the
-    // camera's half height, and the target leaves the frame. 0: only the safety limit.
+    // Corrected tracking changes its setpoint's horizontal part no faster than this (the safety
+    // limit lim_accel_mps2 still applies to the whole): a multirotor tilts about atan(a / g) to
+    // accelerate sideways, and its fixed camera with it; braking at 5 m/s2 near the net pitches
+    // it 27 deg, more than the camera's half height, and the target leaves the frame. The
+    // vertical part tilts nothing and is left to the safety limit. 0: only the safety limit.
     float track_accel_mps2 = 2.0f;
 };
 

@@ -19,10 +19,12 @@ enum LimitFlag : uint8_t {
 constexpr size_t kLimitFlagCount = 6;
 
 // v_to, moved back toward v_from until it differs from it by at most step_max (the rate step
-// of an acceleration limit; a NaN step passes unchanged, for the caller to catch).
-inline Vec3f stepToward(const Vec3f& v_from, const Vec3f& v_to, float step_max,
-                        bool* limited = nullptr) noexcept {
-    const Vec3f step = v_to - v_from;
+// of an acceleration limit; a NaN step passes unchanged, for the caller to catch). V is a
+// fixed-size vector: the whole velocity, or its horizontal part.
+template <typename V>
+inline V stepToward(const V& v_from, const V& v_to, float step_max,
+                    bool* limited = nullptr) noexcept {
+    const V step = v_to - v_from;
     const float step_len = step.norm();
     if (!(step_len > step_max)) return v_to;
     if (limited != nullptr) *limited = true;

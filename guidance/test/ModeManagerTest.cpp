@@ -371,18 +371,22 @@ TEST(ModeManager, FailsafeStopsCommanding) {
 
 namespace {
 
-// Engaged under `p` (has_net picks TRACK or AVOID), then the law steps from hovering to 4 m/s
-// north: the largest change between consecutive setpoints in m/s2, and whether a limit clamp
-// was reported.
-float largestSetpointAccel(const Params& p, bool& clamp_reported) {
+// Engaged under `p` (has_net picks TRACK or AVOID), then the law steps from hovering to `to`
+// (4 m/s north unless given): the largest change between consecutive setpoints in m/s2, of the
+// horizontal part only where `horizontal` is given, of the vertical part where `vertical` is,
+// and whether a limit clamp was reported.
+float largestSetpointAccel(const Params& p, bool& clamp_reported, const Vec3f& to = Vec3f(4.0f, 0.0f, 0.0f),
+                           float* horizontal = nullptr, float* vertical = nullptr) {
     Harness h(p);
     h.in.law.sp.v_ned_mps = Vec3f::Zero();
     h.step();
     h.engage();
     for (int i = 0; i < 40; ++i) h.step();
-    h.in.law.sp.v_ned_mps = Vec3f(4.0f, 0.0f, 0.0f);
+    h.in.law.sp.v_ned_mps = to;
     clamp_reported = false;
     float worst = 0.0f;
+    if (horizontal != nullptr) *horizontal = 0.0f;
+    if (vertical != nullptr) *vertical = 0.0f;
     Vec3f prev = h.mm.limits().last();
     uint64_t prev_us = h.in.time_us;
     for (int i = 0; i < 300; ++i) {
@@ -391,11 +395,14 @@ float largestSetpointAccel(const Params& p, bool& clamp_reported) {
         clamp_reported = clamp_reported || h.hasEvent(EventKind::kLimitClamp);
         if (!h.last.stream) continue;
         const float dt_s = static_cast<float>(t_us - prev_us) * 1e-6f;
-        worst = std::fmax(worst, (h.last.sp.v_ned_mps - prev).norm() / dt_s);
+        const Vec3f dv = h.last.sp.v_ned_mps - prev;
+        worst = std::fmax(worst, dv.norm() / dt_s);
+        if (horizontal != nullptr) *horizontal = std::fmax(*horizontal, dv.head<2>().norm() / dt_s);
+        if (vertical != nullptr) *vertical = std::fmax(*vertical, std::fabs(dv.z()) / dt_s);
         prev = h.last.sp.v_ned_mps;
         prev_us = t_us;
     }
-    CHECK((prev - Vec3f(4.0f, 0.0f, 0.0f)).norm() < 1e-3f);  // it gets there
+    CHECK((prev - to).norm() < 1e-3f);  // it gets there
     return worst;
 }
 
@@ -425,6 +432,28 @@ TEST(ModeManager, TrackingChangesItsSetpointGentlyAvoidingAtTheSafetyLimit) {
     // AND track_acc_mps2 0 leaves tracking to the safety limit
     track.mode.track_accel_mps2 = 0.0f;
     CHECK(largestSetpointAccel(track, clamp) > 4.9f);
+}
+
+TEST(ModeManager, TrackingRampsOnlyWhatTiltsTheVehicle) {
+    // GIVEN tracking with the defaults (2 m/s2 ramp, 5 m/s2 safety limit)
+    Params track;
+    track.has_net = true;
+    bool clamp = false;
+    float horizontal = 0.0f;
+    float vertical = 0.0f;
+    // WHEN the law asks for a 1.5 m/s climb at once (thrust alone: nothing tilts)
+    const float a_climb = largestSetpointAccel(track, clamp, Vec3f(0.0f, 0.0f, -1.5f), &horizontal, &vertical);
+    // THEN the climb moves at the safety limit, not the ramp
+    CHECK(vertical > 4.9f);
+    CHECK(a_climb <= 5.0f + 1e-3f);
+    // WHEN it asks for 4 m/s north and a 1.5 m/s climb together (braking beside a correction)
+    const float a_both = largestSetpointAccel(track, clamp, Vec3f(4.0f, 0.0f, -1.5f), &horizontal, &vertical);
+    // THEN the horizontal part still ramps at 2 m/s2, the vertical part does not wait for it
+    CHECK(horizontal <= 2.0f + 1e-3f);
+    CHECK(horizontal > 1.9f);
+    CHECK(vertical > 4.0f);
+    // AND the safety limit holds over the whole velocity
+    CHECK(a_both <= 5.0f + 1e-3f);
 }
 
 TEST(ModeManager, NetReleaseSwitchesTrackToAvoidAtOnce) {
