@@ -12,6 +12,7 @@
 #include "hal/linux/MonotonicClock.hpp"
 #include "hal/linux/UdpLink.hpp"
 #include "hal/sim/RingFile.hpp"
+#include "sim/scenario/NetZone.hpp"
 #include "sim/scenario/TrajectoryPlot.hpp"
 #include "sim/scenario/WorldBuilder.hpp"
 
@@ -19,12 +20,7 @@ namespace sim::scenario {
 namespace {
 
 constexpr uint64_t kCameraPeriodUs = 33333;  // 30 Hz
-constexpr double kCaptureHoldS = 0.2;
 constexpr double kFrameS = 0.01;
-
-bool inNetZone(const Eigen::Vector3d& rel_body) {
-    return rel_body.x() >= 0.0 && rel_body.x() <= 1.5 && std::abs(rel_body.y()) <= 1.0 && std::abs(rel_body.z()) <= 0.5;
-}
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 #include "sim/scenario/Folders.hpp"
 #include "sim/scenario/FrameRecipe.hpp"
 #include "sim/scenario/GroundTruth.hpp"
+#include "sim/scenario/NetZone.hpp"
 #include "sim/scenario/Oracle.hpp"
 #include "sim/scenario/Recorder.hpp"
 #include "sim/scenario/TrajectoryPlot.hpp"
@@ -30,18 +31,12 @@ namespace {
 
 constexpr uint64_t kFrameUs = 10000;        // the firmware's minor frame
 constexpr uint64_t kCameraPeriodUs = 33333;  // 30 Hz
-constexpr double kCaptureHoldS = 0.2;
 
 double percentile(std::vector<double> v, double p) {
     if (v.empty()) return -1;
     std::sort(v.begin(), v.end());
     const size_t i = std::min(v.size() - 1, static_cast<size_t>(p / 100.0 * static_cast<double>(v.size() - 1) + 0.5));
     return v[i];
-}
-
-// Enemy inside the net zone: up to 1.5 m ahead, 2 m wide, 1 m tall, in the ally's body frame.
-bool inNetZone(const Eigen::Vector3d& rel_body) {
-    return rel_body.x() >= 0.0 && rel_body.x() <= 1.5 && std::abs(rel_body.y()) <= 1.0 && std::abs(rel_body.z()) <= 0.5;
 }
 
 }  // namespace
