@@ -132,14 +132,27 @@ def recall_at(preds, gts, threshold, iou_thr):
     return np.array(hit)
 
 
+def wilson_interval(hits, n, z=1.96):
+    """The 95 % (Wilson) interval of a recall of hits in n frames: at 82 frames a bin's 0.88 is
+    0.79-0.93, which cannot tell a 0.9 target met from missed (docs/detector.md)."""
+    if n == 0:
+        return None, None
+    p = hits / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return round(float(max(0.0, centre - half)), 4), round(float(min(1.0, centre + half)), 4)
+
+
 def sweep_bins(hit, ranges, sweep, key):
-    """Recall per 2 m bin, to 20 m, and the farthest range every bin out to still reaches 0.9."""
+    """Recall per 2 m bin (with its 95 % interval), to 20 m, and the farthest range every bin out
+    to still reaches 0.9."""
     edges = np.arange(0, 42, 2.0)
     per = []
     for lo, hi in zip(edges[:-1], edges[1:]):
         m = (ranges >= lo) & (ranges < hi)
         if m.any():
-            per.append([float(lo), float(hi), int(m.sum()), float(hit[m].mean())])
+            n = int(m.sum())
+            per.append([float(lo), float(hi), n, float(hit[m].mean()), *wilson_interval(int(hit[m].sum()), n)])
     sweep[key] = per
     far = hit[ranges <= 20.0]
     sweep[f"{key}_recall_to_20m"] = float(far.mean()) if len(far) else None
@@ -147,7 +160,7 @@ def sweep_bins(hit, ranges, sweep, key):
     first = hit[(ranges >= 20.0) & (ranges <= 40.0)]
     sweep[f"{key}_recall_20_to_40m"] = float(first.mean()) if len(first) else None
     reach = 0.0
-    for lo, hi, n, r in per:
+    for lo, hi, n, r, _, _ in per:
         if r < 0.9:
             break
         reach = hi
@@ -327,7 +340,10 @@ def plot_sweep(plt, sw, threshold, path):
                        ("int8_window_iou0.5", "-^")):
         if key in sw:
             per = sw[key]
-            ax.plot([(lo + hi) / 2 for lo, hi, _, _ in per], [r for *_, r in per], style, ms=3, label=key.replace("_", " "))
+            mid = [(b[0] + b[1]) / 2 for b in per]
+            line, = ax.plot(mid, [b[3] for b in per], style, ms=3, label=key.replace("_", " "))
+            if all(len(b) >= 6 for b in per):  # the 95 % interval of each bin's recall
+                ax.fill_between(mid, [b[4] for b in per], [b[5] for b in per], color=line.get_color(), alpha=0.12, lw=0)
     ax.axhline(0.9, color="grey", lw=0.8, ls=":")
     ax.set_xlabel("range to a 0.35 m quadcopter (m)")
     ax.set_ylabel(f"detection probability (score >= {threshold})")
@@ -371,6 +387,9 @@ def print_summary(r):
             print(f"eval: sweep {eng}: recall (score >= {r['threshold']}, IoU >= 0.5) 1-20 m {near[0]:.3f}, "
                   f">= 0.9 out to {sw[f'{eng}_iou0.5_reach_0.9_m']:.0f} m; "
                   f"IoU >= 0.3: {near[1]:.3f}, out to {sw[f'{eng}_iou0.3_reach_0.9_m']:.0f} m")
+            print(f"eval: sweep {eng}: per 2 m bin to 20 m, IoU >= 0.5, recall (95 % interval, frames): " + ", ".join(
+                f"{b[0]:.0f}-{b[1]:.0f}: {b[3]:.3f} ({b[4]:.2f}-{b[5]:.2f}, {b[2]})"
+                for b in sw[f"{eng}_iou0.5"] if b[1] <= 20.0 and len(b) >= 6))
             bins = sw.get(f"{eng}_iou0.5_by_contrast")
             if bins:
                 print(f"eval: sweep {eng}: recall at {CONTRAST_RANGE_M[0]:.0f}-{CONTRAST_RANGE_M[1]:.0f} m by the drone's "

@@ -30,10 +30,14 @@ MODEL_DEPLOY_CROPS ?= 0.5
 MODEL_EXPORT_INPUT ?= 336x448
 EVAL_MODEL ?= models/$(MODEL_NAME).kmodel
 EVAL_OUT ?= build/eval
-EVAL_SWEEP ?= build/data/sweep
+# 8,000 frames over 1-40 m: 410 to a 2 m bin, so a bin's recall near 0.9 is known to +-3 points
+# (95 %). At 1,600 (82 a bin) it was +-7, too wide to tell a 0.9 target met from missed.
+EVAL_SWEEP_FRAMES ?= 8000
+EVAL_SWEEP ?= build/data/sweep-$(EVAL_SWEEP_FRAMES)
 # The drone as a collision course first shows it (level with a cruising camera, 10-40 m): the
 # first detection, which EVAL_SWEEP's random looks do not measure (docs/detector.md).
-EVAL_ENCOUNTER ?= build/data/sweep-encounter
+EVAL_ENCOUNTER_FRAMES ?= 3000
+EVAL_ENCOUNTER ?= build/data/sweep-encounter-$(EVAL_ENCOUNTER_FRAMES)
 # The score a box needs to count; guidance tracks boxes over CONF_MIN (0.7), leads from 0.5.
 EVAL_THRESHOLD ?= 0.5
 TRAIN_ENV := OMP_WAIT_POLICY=PASSIVE
@@ -48,11 +52,11 @@ $(MODEL_DATA)/test.txt:
 
 $(EVAL_SWEEP)/sweep.csv:
 	@$(MAKE) --no-print-directory build/host/kestrel-range-sweep
-	build/host/kestrel-range-sweep --out $(EVAL_SWEEP) --count 1600
+	build/host/kestrel-range-sweep --out $(EVAL_SWEEP) --count $(EVAL_SWEEP_FRAMES)
 
 $(EVAL_ENCOUNTER)/sweep.csv:
 	@$(MAKE) --no-print-directory build/host/kestrel-range-sweep
-	build/host/kestrel-range-sweep --out $(EVAL_ENCOUNTER) --count 1000 --min-m 10 --max-m 40 --look encounter
+	build/host/kestrel-range-sweep --out $(EVAL_ENCOUNTER) --count $(EVAL_ENCOUNTER_FRAMES) --min-m 10 --max-m 40 --look encounter
 
 $(MINED_DATA)/train.txt: $(MODEL_MINED)
 	@$(MAKE) --no-print-directory build/host/kestrel-sim

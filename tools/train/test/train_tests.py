@@ -277,6 +277,29 @@ class SweepBins(unittest.TestCase):
         ev.sweep_bins(np.array([True]), np.array([5.0]), none, "k")
         self.assertIsNone(none["k_recall_20_to_40m"])
 
+    def test_each_bin_carries_the_95_percent_interval_of_its_recall(self):
+        import eval as ev
+        lo, hi = ev.wilson_interval(50, 100)  # the textbook case: 0.404-0.596
+        self.assertAlmostEqual(lo, 0.4038, places=4)
+        self.assertAlmostEqual(hi, 0.5962, places=4)
+        self.assertEqual(ev.wilson_interval(0, 0), (None, None))
+        self.assertEqual(ev.wilson_interval(0, 5)[0], 0.0)
+        self.assertEqual(ev.wilson_interval(5, 5)[1], 1.0)
+        # Bins of 82 and 410 frames at the same recall: the larger is the narrower, both hold it.
+        sweep = {}
+        ranges = np.concatenate([np.full(82, 11.0), np.full(410, 15.0)])
+        hit = np.concatenate([np.arange(82) < 72, np.arange(410) < 360])
+        ev.sweep_bins(hit, ranges, sweep, "k")
+        small, large = sweep["k"]
+        self.assertEqual(small[:3], [10.0, 12.0, 82])
+        self.assertAlmostEqual(small[3], 72 / 82)
+        for b in (small, large):
+            self.assertLess(b[4], b[3])
+            self.assertGreater(b[5], b[3])
+        self.assertLess(large[5] - large[4], small[5] - small[4])
+        self.assertLess(small[4], 0.9)  # 0.878 of 82 frames does not rule out 0.9
+        self.assertGreater(small[5], 0.9)
+
 
 class FlightSummary(unittest.TestCase):
     @staticmethod
