@@ -15,6 +15,8 @@ const ParamInfo kParams[] = {
      [](Params& p, float v) { p.has_net = v >= 0.5f; }},
     {"det_windows", 0.0f, 2.0f, true, [](const Params& p) { return static_cast<float>(p.detect_windows); },
      [](Params& p, float v) { p.detect_windows = static_cast<uint8_t>(v); }},
+    {"det_win_zoom", 0.7f, 1.0f, false, [](const Params& p) { return p.detect_window_zoom; },
+     [](Params& p, float v) { p.detect_window_zoom = v; }},
     {"t_r_s", 0.1f, 60.0f, false, [](const Params& p) { return p.t_r_s; },
      [](Params& p, float v) { p.t_r_s = v; }},
     {"cam_width_px", 16.0f, 8192.0f, false, [](const Params& p) { return p.camera.width_px; },

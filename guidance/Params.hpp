@@ -152,6 +152,9 @@ struct Params {
     // guidance's target two frames in three, 2 also searching windows while nothing is tracked
     // (finds distant drones sooner, and distant birds: the model cannot tell them apart).
     uint8_t detect_windows = 1;
+    // The scale those windows show the camera's pixels at: 1 its own, under 1 a larger window
+    // shrunk to the model's input (firmware/detect/WindowHint, docs/detector.md).
+    float detect_window_zoom = 1.0f;
     // Paper t_R, one value for both users: the tracker coasts a track this long without an
     // update before deleting it, and the mode manager returns to the mission after this long
     // without a fresh detection of a confirmed target.

@@ -6,6 +6,7 @@ namespace guidance {
 Pipeline::Pipeline(const Params& p) noexcept
     : m_profile(p.profile),
       m_windows(p.detect_windows),
+      m_windowZoom(p.detect_window_zoom),
       m_latency_us(static_cast<uint64_t>(p.tracker.latency_s * 1e6f)),
       m_timeSigma_s(p.tracker.time_sigma_s),
       m_positioning(p.positioning),

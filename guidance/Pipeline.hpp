@@ -47,6 +47,7 @@ public:
     LookPoint lookPoint(const VehicleState& veh) const noexcept;
     bool windowsEnabled() const noexcept { return m_windows >= 1; }
     bool searchWindowsEnabled() const noexcept { return m_windows >= 2; }
+    float windowZoom() const noexcept { return m_windowZoom; }
 
     // One guidance tick: what the autopilot shows, the vehicle state now, and the ack of the
     // outstanding mode request if one arrived since the last tick.
@@ -87,6 +88,7 @@ private:
 
     Profile m_profile;
     uint8_t m_windows;  // DET_WINDOWS
+    float m_windowZoom;  // DET_WIN_ZOOM
     uint64_t m_latency_us;
     float m_timeSigma_s;
     VehicleState m_history[kHistory];

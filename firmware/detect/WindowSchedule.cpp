@@ -21,6 +21,8 @@ void WindowSchedule::configure(uint32_t frame_w_px, uint32_t frame_h_px, uint32_
                                uint32_t model_h_px) noexcept {
     m_frameW = frame_w_px;
     m_frameH = frame_h_px;
+    m_modelW = model_w_px;
+    m_modelH = model_h_px;
     m_winW = model_w_px;
     m_winH = model_h_px;
     // 1.4 times: the default 448x336 model on the 640x480 camera (1.43) still zooms in.
@@ -32,6 +34,17 @@ vision::Roi WindowSchedule::whole() noexcept {
     m_lastWindowed = false;
     ++m_wholeFrames;
     return vision::Roi{};
+}
+
+void WindowSchedule::sizeWindow(float zoom) noexcept {
+    // Out of (0, 1] (NaN too) means the camera's own pixels; never larger than the frame, and
+    // an even width, as the origin, keeps a YUYV window on whole macropixels.
+    const float z = zoom > 0.0f && zoom < 1.0f ? zoom : 1.0f;
+    const float w = static_cast<float>(m_modelW) / z, h = static_cast<float>(m_modelH) / z;
+    m_winW = static_cast<uint32_t>(w + 0.5f) & ~1u;
+    m_winH = static_cast<uint32_t>(h + 0.5f);
+    if (m_winW > m_frameW) m_winW = m_frameW & ~1u;
+    if (m_winH > m_frameH) m_winH = m_frameH;
 }
 
 vision::Roi WindowSchedule::windowAt(float u, float v) const noexcept {
@@ -61,6 +74,7 @@ vision::Roi WindowSchedule::searchWindow() noexcept {
 vision::Roi WindowSchedule::next(const WindowHint* hint, uint64_t now_us) noexcept {
     const uint32_t k = m_count++;
     if (!m_usable || hint == nullptr || !hint->enabled) return whole();
+    sizeWindow(hint->zoom);
     const bool fresh = hint->valid && now_us >= hint->time_us && now_us - hint->time_us <= kHintMaxAgeUs;
     if (fresh) {
         const float side_px = hint->side * static_cast<float>(m_frameW);

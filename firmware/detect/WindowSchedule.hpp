@@ -16,6 +16,10 @@ struct WindowHint {
     float v = 0.0f;
     float side = 0.0f;        // its expected box width, a fraction of the frame width
     uint64_t time_us = 0;     // when guidance predicted it
+    // DET_WIN_ZOOM: the scale a window shows the camera's pixels at. 1: its own (a window of the
+    // model's input size); under 1, a larger window shrunk to the input (0.85: 528x396 for
+    // 448x336), between the whole frame's 0.7 and the camera's own.
+    float zoom = 1.0f;
 };
 
 // The region of each frame the detector runs on. The model sees 448x336; a 640x480 frame
@@ -48,11 +52,13 @@ public:
 
 private:
     static constexpr uint32_t kGrid = 3;  // search windows per side, overlapping by half
+    void sizeWindow(float zoom) noexcept;
     vision::Roi windowAt(float u, float v) const noexcept;
     vision::Roi searchWindow() noexcept;
     vision::Roi whole() noexcept;
 
-    uint32_t m_frameW = 0, m_frameH = 0, m_winW = 0, m_winH = 0;
+    uint32_t m_frameW = 0, m_frameH = 0, m_modelW = 0, m_modelH = 0;
+    uint32_t m_winW = 0, m_winH = 0;  // the window for the current zoom
     bool m_usable = false;
     uint32_t m_count = 0;
     uint32_t m_searchNext = 0;

@@ -94,7 +94,7 @@ void GncTask::run(const Tick&) noexcept {
     }
     const guidance::Pipeline::LookPoint look = m_pipeline.lookPoint(veh);
     m_links.window = WindowHint{m_pipeline.windowsEnabled(), m_pipeline.searchWindowsEnabled(), look.valid, look.u,
-                                look.v, look.side, now};
+                                look.v, look.side, now, m_pipeline.windowZoom()};
     const guidance::AutopilotState ap = autopilotNow(veh);
     const guidance::ModeOutput out = m_pipeline.onTick(ap, veh, takeModeResult());
     if (out.stream) {

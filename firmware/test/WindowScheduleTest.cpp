@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Where the detector looks: search windows that cover the frame centre first, a window on the
 // tracked target two frames in three, whole frames for near targets and small cameras.
+#include <cmath>
 #include <set>
 #include <utility>
 
@@ -135,5 +136,28 @@ TEST(WindowSchedule, NearTargetsSmallCamerasAndTheSwitchKeepTheWholeFrame) {
         CHECK(isWhole(small.next(&none, 0)));
         CHECK(isWhole(vga.next(&off, 0)));
         CHECK(isWhole(vga.next(nullptr, 0)));
+    }
+}
+
+TEST(WindowSchedule, AZoomUnderOneCutsALargerWindowForTheModelToShrink) {
+    // GIVEN the default model's 448x336 input on the 640x480 camera and a far target near the
+    // bottom-left corner, with DET_WIN_ZOOM 0.85
+    fw::WindowSchedule s;
+    s.configure(640, 480, 448, 336);
+    fw::WindowHint h = farTargetAt(0.05f, 0.95f);
+    h.zoom = 0.85f;
+    // THEN its windows are 448 / 0.85 by 336 / 0.85 (an even width), clamped inside the frame
+    CHECK_EQUAL(6, windowsOver9Frames(s, h, vision::Roi{0, 85, 526, 395}));
+    // AND a zoom that would need more than the frame gets the frame's size
+    fw::WindowSchedule wide;
+    wide.configure(640, 480, 448, 336);
+    h.zoom = 0.5f;
+    CHECK_EQUAL(6, windowsOver9Frames(wide, h, vision::Roi{0, 0, 640, 480}));
+    // AND a zoom out of (0, 1] or not a number shows the camera's own pixels, as the default does
+    for (const float bad : {0.0f, -1.0f, 1.5f, std::nanf("")}) {
+        fw::WindowSchedule own;
+        own.configure(640, 480, 448, 336);
+        h.zoom = bad;
+        CHECK_EQUAL(6, windowsOver9Frames(own, h, vision::Roi{0, 144, 448, 336}));
     }
 }

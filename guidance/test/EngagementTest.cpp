@@ -11,6 +11,7 @@
 
 #include "guidance/CameraModel.hpp"
 #include "guidance/GuidanceLaw.hpp"
+#include "guidance/ParamTable.hpp"
 #include "guidance/Pipeline.hpp"
 #include "guidance/TargetPositioning.hpp"
 #include "guidance/Tracker.hpp"
@@ -637,9 +638,16 @@ TEST(Engagement, TheDetectorIsToldWhereTheTargetWillBeInTheImage) {
     DOUBLES_EQUAL(0.35f * cam.fx() / target.head<2>().norm() / cam.width(), look.side, 0.003);
     CHECK(pipe.windowsEnabled());
     CHECK_FALSE(pipe.searchWindowsEnabled());  // DET_WINDOWS 1 by default
+    DOUBLES_EQUAL(1.0, pipe.windowZoom(), 0.0);   // DET_WIN_ZOOM 1: the camera's own pixels
     // AND with nothing tracked there is nowhere to look
     Pipeline empty(p);
     CHECK_FALSE(empty.lookPoint(veh).valid);
+    // AND DET_WIN_ZOOM reaches the detector's hint through the pipeline, in its range only
+    Params zoomed = p;
+    CHECK(paramSet(zoomed, paramIndex("det_win_zoom"), 0.85f));
+    DOUBLES_EQUAL(0.85, Pipeline(zoomed).windowZoom(), 1e-6);
+    CHECK_FALSE(paramSet(zoomed, paramIndex("det_win_zoom"), 0.5f));
+    DOUBLES_EQUAL(0.85, zoomed.detect_window_zoom, 1e-6);
 }
 
 namespace {

@@ -202,8 +202,12 @@ def window_sweep(a, images, ranges, gts, sweep, prefix):
     """The sweep as the firmware sees a tracked target: a window of the model's input size cut
     from the full-resolution frame around where guidance predicts it, off by up to 48 x 36 px
     (the prediction's error), so the drone shows at the camera's own pixels (twice those of a
-    320x240 whole-frame view, 1.43 times those of 448x336)."""
-    win_w, win_h = model_input(a.model)
+    320x240 whole-frame view, 1.43 times those of 448x336). With --window-zoom under 1 the
+    window is larger by 1 / zoom and the detector shrinks it to its input, as the firmware does
+    under DET_WIN_ZOOM (firmware/detect/WindowSchedule.cpp, the same rounding)."""
+    model_w, model_h = model_input(a.model)
+    zoom = a.window_zoom if 0.0 < a.window_zoom < 1.0 else 1.0
+    win_w, win_h = int(model_w / zoom + 0.5) & ~1, int(model_h / zoom + 0.5)
     rng = np.random.default_rng(7)
     out_dir = os.path.join(a.out, f"{prefix}-window")
     os.makedirs(out_dir, exist_ok=True)
@@ -211,16 +215,17 @@ def window_sweep(a, images, ranges, gts, sweep, prefix):
     for i, (f, g) in enumerate(zip(images, gts)):
         im = Image.open(f).convert("RGB")
         w, h = im.size
-        if w < win_w or h < win_h or len(g) == 0:
+        if w < model_w or h < model_h or len(g) == 0:
             continue
+        ww, wh = min(win_w, w & ~1), min(win_h, h)  # never past the frame, as in the firmware
         px = g[0] * np.array([w, h, w, h])
         cx = 0.5 * (px[0] + px[2]) + rng.uniform(-48, 48)
         cy = 0.5 * (px[1] + px[3]) + rng.uniform(-36, 36)
-        x0 = int(np.clip(round(cx - win_w / 2), 0, w - win_w)) & ~1
-        y0 = int(np.clip(round(cy - win_h / 2), 0, h - win_h))
-        box = (px - np.array([x0, y0, x0, y0])) / np.array([win_w, win_h, win_w, win_h])
+        x0 = int(np.clip(round(cx - ww / 2), 0, w - ww)) & ~1
+        y0 = int(np.clip(round(cy - wh / 2), 0, h - wh))
+        box = (px - np.array([x0, y0, x0, y0])) / np.array([ww, wh, ww, wh])
         path = os.path.join(out_dir, f"{i:06d}.png")
-        im.crop((x0, y0, x0 + win_w, y0 + win_h)).save(path)
+        im.crop((x0, y0, x0 + ww, y0 + wh)).save(path)
         crops.append((i, path))
         crop_gts.append(np.clip(box, 0.0, 1.0).reshape(1, 4))
     if not crops:
@@ -269,6 +274,8 @@ def main(argv):
     p.add_argument("--limit", type=int, default=0)
     p.add_argument("--threshold", type=float, default=0.5)
     p.add_argument("--engines", default="int8,opencv")
+    p.add_argument("--window-zoom", type=float, default=1.0,
+                   help="the scale the target window shows the camera's pixels at (DET_WIN_ZOOM)")
     p.add_argument("--update-manifest", action="store_true")
     a = p.parse_args(argv)
     os.makedirs(a.out, exist_ok=True)

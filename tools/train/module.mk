@@ -40,6 +40,8 @@ EVAL_ENCOUNTER_FRAMES ?= 3000
 EVAL_ENCOUNTER ?= build/data/sweep-encounter-$(EVAL_ENCOUNTER_FRAMES)
 # The score a box needs to count; guidance tracks boxes over CONF_MIN (0.7), leads from 0.5.
 EVAL_THRESHOLD ?= 0.5
+# The target window's scale (DET_WIN_ZOOM): 1, the camera's own pixels, as the firmware's default.
+EVAL_WINDOW_ZOOM ?= 1
 TRAIN_ENV := OMP_WAIT_POLICY=PASSIVE
 # The pipeline's own logic (labels, matching, augmentation, false-alarm counts), run by make test.
 PY_TEST_SCRIPTS += tools/train/test/train_tests.py
@@ -82,5 +84,5 @@ eval: deps $(MODEL_DATA)/test.txt $(EVAL_SWEEP)/sweep.csv $(EVAL_ENCOUNTER)/swee
 	@$(MAKE) --no-print-directory build/host/kestrel-detect
 	/usr/bin/python3 tools/eval/eval.py --model $(EVAL_MODEL) --detect build/host/kestrel-detect \
 	  --out $(EVAL_OUT) --synthetic $(MODEL_DATA) --real $(REAL_DATA) --sweep $(EVAL_SWEEP) \
-	  --encounter-sweep $(EVAL_ENCOUNTER) --threshold $(EVAL_THRESHOLD) \
+	  --encounter-sweep $(EVAL_ENCOUNTER) --threshold $(EVAL_THRESHOLD) --window-zoom $(EVAL_WINDOW_ZOOM) \
 	  $(if $(EVAL_UPDATE),--update-manifest)
