@@ -32,6 +32,11 @@ bool multiplierOk(int32_t mult, int32_t shift) noexcept {
     return mult >= 0 && shift >= kMinShift && shift <= kMaxShift;
 }
 
+// Only the arithmetic ops carry data: no weights, no bias, exactly quantWords of quantisation.
+bool carriesOnly(const LayerInfo& l, uint32_t quantWords) noexcept {
+    return l.weightsCount == 0 && l.biasCount == 0 && l.quantCount == quantWords;
+}
+
 bool sameQuantisation(const TensorInfo& a, const TensorInfo& b) noexcept {
     return a.zeroPoint == b.zeroPoint && std::memcmp(&a.scale, &b.scale, sizeof a.scale) == 0;
 }
@@ -72,8 +77,7 @@ bool checkAdd(const Model& m, const LayerInfo& l, size_t i, ErrorText& e) noexce
     const Shape out = m.tensors[l.output].shape;
     if (!(m.tensors[l.inputs[0]].shape == out) || !(m.tensors[l.inputs[1]].shape == out))
         return bad(e, i, "add inputs and output differ in shape");
-    if (l.weightsCount != 0 || l.biasCount != 0 || l.quantCount != 7)
-        return bad(e, i, "add needs exactly 7 quantisation words");
+    if (!carriesOnly(l, 7)) return bad(e, i, "add needs exactly 7 quantisation words");
     return true;
 }
 
@@ -88,8 +92,7 @@ bool checkAddValues(const LayerInfo& l, size_t i, ErrorText& e) noexcept {
 
 bool checkConcat(const Model& m, const LayerInfo& l, size_t i, ErrorText& e) noexcept {
     if (l.numInputs < 1 || l.axis > 2) return bad(e, i, "concat needs inputs and axis 0..2");
-    if (l.weightsCount != 0 || l.biasCount != 0 || l.quantCount != 2u * l.numInputs)
-        return bad(e, i, "concat needs a multiplier and shift per input");
+    if (!carriesOnly(l, 2u * l.numInputs)) return bad(e, i, "concat needs a multiplier and shift per input");
     const Shape out = m.tensors[l.output].shape;
     uint32_t sum = 0;
     for (size_t k = 0; k < l.numInputs; ++k) {
@@ -117,8 +120,7 @@ bool checkReshape(const Model& m, const LayerInfo& l, size_t i, ErrorText& e) no
     if (in.shape.elements() != out.shape.elements())
         return bad(e, i, "reshape changes the element count");
     if (!sameQuantisation(in, out)) return bad(e, i, "reshape changes the quantisation");
-    if (l.weightsCount != 0 || l.biasCount != 0 || l.quantCount != 0)
-        return bad(e, i, "reshape carries no data");
+    if (!carriesOnly(l, 0)) return bad(e, i, "reshape carries no data");
     return true;
 }
 
@@ -133,8 +135,7 @@ bool checkUpsample(const Model& m, const LayerInfo& l, size_t i, ErrorText& e) n
     if (out.shape.c != in.shape.c || !doubles(in.shape.h, out.shape.h) || !doubles(in.shape.w, out.shape.w))
         return bad(e, i, "upsample output is not twice the input's rows and columns");
     if (!sameQuantisation(in, out)) return bad(e, i, "upsample changes the quantisation");
-    if (l.weightsCount != 0 || l.biasCount != 0 || l.quantCount != 0)
-        return bad(e, i, "upsample carries no data");
+    if (!carriesOnly(l, 0)) return bad(e, i, "upsample carries no data");
     return true;
 }
 
