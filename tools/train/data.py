@@ -24,6 +24,10 @@ REAL_FRACTION = 0.25
 # DEPLOY_W) instead of the whole frame at the training size: the blob sees every drone 1.4 times
 # as large as the whole 320x240 frame shows it, and only crops train it on those pixels.
 DEPLOY_CROP_FRACTION = 0.5
+# The share that is a crop of the frame as the camera took it, no resize at all: what the
+# firmware's target window (firmware/detect/WindowSchedule.cpp) hands the blob at DET_WIN_ZOOM 1,
+# twice as large as the whole 320x240 frame shows a drone. Off by default; see train.py.
+NATIVE_CROP_FRACTION = 0.0
 
 
 def synthetic_split(root, split):
@@ -72,6 +76,12 @@ def decode_as_engine(path, h, w):
     top = rgb[y0][:, x0] * (256 - fx) + rgb[y0][:, x1] * fx
     bottom = rgb[y1][:, x0] * (256 - fx) + rgb[y1][:, x1] * fx
     return ((top * (256 - fy) + bottom * fy + 32768) >> 16).astype(np.uint8)
+
+
+def decode_native(path):
+    """One picture at the size it was stored, as the camera's window sees it. Decoded when it is
+    drawn (about 3 ms for 640x480): a cache at full size would be 12 GB for 20,000 frames."""
+    return np.asarray(Image.open(path).convert("RGB"), dtype=np.uint8)
 
 
 def _crop_start(rng, big, size, centre=None):

@@ -5,7 +5,12 @@ Matching: an anchor is positive for the box it overlaps best when IoU >= 0.45; e
 takes its best three anchors when they overlap it at all (IoU >= 0.1), because a drone 4 px
 wide overlaps even the smallest anchor by little and must not go unmatched. Anchors between
 0.3 and the positive threshold are neither positive nor negative. Negatives: the hardest by
-loss, three per positive (at least 16 per image, so empty frames teach too)."""
+loss, three per positive (at least 16 per image, so empty frames teach too).
+
+With shape_min > 0 the extra three must also have the box's shape: centred on each other, anchor
+and box overlap by at least shape_min. Without it a 12 x 6 px drone takes an 18 x 12 anchor of the
+nearest cell (IoU 0.33), which then scores highest on such drones and regresses its box too large
+(docs/detector.md, "Anchors that do not fit the drone")."""
 import torch
 import torch.nn.functional as F
 from torchvision.ops import box_iou
@@ -21,10 +26,16 @@ def yolo_corners(b):
                         b[:, 0] + b[:, 2] / 2, b[:, 1] + b[:, 3] / 2], 1)
 
 
-def match(gt, anchors, anchor_corners):
+def shape_iou(a_wh, b_wh):
+    """IoU of boxes of widths and heights a_wh and b_wh (..., 2; broadcast) centred on each other."""
+    inter = torch.min(a_wh[..., 0], b_wh[..., 0]) * torch.min(a_wh[..., 1], b_wh[..., 1])
+    return inter / (a_wh[..., 0] * a_wh[..., 1] + b_wh[..., 0] * b_wh[..., 1] - inter)
+
+
+def match(gt, anchors, anchor_corners, shape_min=0.0):
     """gt: (G, 5) YOLO boxes with the class id in column 4. Returns labels (A,) long: -1 ignore,
     0 background, class id + 1 (the model's class index) for a positive; and (A, 4) regression
-    targets (valid where positive)."""
+    targets (valid where positive). shape_min: see above; 0 matches as before."""
     a = anchors.shape[0]
     labels = torch.zeros(a, dtype=torch.long)
     targets = torch.zeros(a, 4)
@@ -37,9 +48,12 @@ def match(gt, anchors, anchor_corners):
     labels[best_iou >= IGNORE_IOU] = -1
     pos = best_iou >= POS_IOU
     topv, topi = iou.topk(TOPK, dim=1)
+    fits = None
+    if shape_min > 0.0:  # anchors are (cy, cx, h, w); YOLO boxes (cx, cy, w, h)
+        fits = shape_iou(gt[:, None, 2:4], anchors[topi][..., [3, 2]]) >= shape_min
     for g in range(gt.shape[0]):
         for j in range(TOPK):
-            if j == 0 or topv[g, j] >= TOPK_MIN_IOU:
+            if j == 0 or (topv[g, j] >= TOPK_MIN_IOU and (fits is None or bool(fits[g, j]))):
                 pos[topi[g, j]] = True
                 best_gt[topi[g, j]] = g
     idx = pos.nonzero().squeeze(1)

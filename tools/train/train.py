@@ -81,13 +81,30 @@ def load_sources(a, progress, crop_hw=None):
     return syn, real, mined, deploy
 
 
-def training_frame(src, i, deploy, fraction, rng):
-    """Frame i of src and its objects: with probability fraction a crop of the same frame at the
-    blob's input size (data.deploy_crop), else the whole frame at the training size."""
+def training_frame(src, i, deploy, fraction, rng, native=0.0):
+    """Frame i of src and its objects: with probability native a crop of the frame at its stored
+    (the camera's) size, with probability fraction a crop of it at the blob's input size (both
+    data.deploy_crop), else the whole frame at the training size. A stored frame smaller than the
+    training input has nothing to crop and trains whole."""
     big = deploy.get(id(src))
-    if big is not None and rng.random() < fraction:
+    if big is None and native <= 0.0:
+        return src.pixels[i], src.objects[i]
+    draw = rng.random()  # one draw either way, so native 0 draws the batches it always drew
+    if draw < native:
+        full = data.decode_native(src.paths[i])
+        if full.shape[0] >= netmod.INPUT_H and full.shape[1] >= netmod.INPUT_W:
+            return data.deploy_crop(full, src.objects[i], rng)
+    elif big is not None and draw < native + fraction:
         return data.deploy_crop(big.pixels[i], src.objects[i], rng)
     return src.pixels[i], src.objects[i]
+
+
+def native_scale(cached):
+    """How much larger the stored frames show a box than the training input (2 for the
+    simulator's 640x480), from the first frame."""
+    from PIL import Image
+    w, _ = Image.open(cached.paths[0]).size
+    return w / netmod.INPUT_W
 
 
 def box_sizes_px(cached):
@@ -185,11 +202,18 @@ def main(argv):
     p.add_argument("--real-fraction", type=float, default=data.REAL_FRACTION)
     p.add_argument("--deploy-crops", type=float, default=data.DEPLOY_CROP_FRACTION,
                    help="share of training frames cropped from the frame at the export input (default %(default)s)")
+    p.add_argument("--native-crops", type=float, default=data.NATIVE_CROP_FRACTION,
+                   help="share of training frames cropped from the frame at its own size, as the target "
+                        "window shows it (default %(default)s)")
+    p.add_argument("--topk-shape", type=float, default=0.0,
+                   help="the IoU of shapes an anchor needs to join a box's best three (loss.match; 0: any)")
     a = p.parse_args(argv)
     if not 0.0 <= a.real_fraction < 1.0:
         p.error("--real-fraction must lie in [0, 1)")
     if not 0.0 <= a.deploy_crops <= 1.0:
         p.error("--deploy-crops must lie in [0, 1]")
+    if not 0.0 <= a.native_crops <= 1.0 - a.deploy_crops:
+        p.error("--native-crops must lie in [0, 1 - deploy-crops]")
     import export
     try:
         export_hw = export.parse_input(a.export_input)
@@ -220,8 +244,12 @@ def main(argv):
         if mined is not None:
             sizes = np.concatenate([sizes, box_sizes_px(mined)])
         if crop_hw is not None:  # the crops show the same boxes at the export input's scale
-            sizes = np.concatenate([sizes, sizes * np.array([crop_hw[1] / netmod.INPUT_W,
-                                                             crop_hw[0] / netmod.INPUT_H], np.float32)])
+            scaled = [sizes * np.array([crop_hw[1] / netmod.INPUT_W, crop_hw[0] / netmod.INPUT_H], np.float32)]
+        else:
+            scaled = []
+        if a.native_crops > 0:  # and the native crops at the stored size, twice the training size's
+            scaled.append(sizes * np.float32(native_scale(syn["train"])))
+        sizes = np.concatenate([sizes] + scaled)
         shapes = anc.fit_shapes(sizes, seed=a.seed, maps=len(model.box_heads))
     anchors_np = anc.build(model, shapes)
     anchors_t = torch.from_numpy(anchors_np)
@@ -250,12 +278,12 @@ def main(argv):
     while step < a.steps:
         pick = next(gen)
         items = [pick_source(syn["train"], mined, i) if s == "syn" else (real["train"], i) for s, i in pick]
-        frames = [training_frame(src, i, deploy, a.deploy_crops, rng) for src, i in items]
+        frames = [training_frame(src, i, deploy, a.deploy_crops, rng, a.native_crops) for src, i in items]
         pixels = np.stack([f for f, _ in frames])
         boxes = [b for _, b in frames]
         x, boxes = data.augment(pixels, boxes, rng)
         x = torch.from_numpy(x).contiguous(memory_format=torch.channels_last)
-        lab, tgt = zip(*(lossmod.match(torch.from_numpy(b), anchors_t, anchor_corners) for b in boxes))
+        lab, tgt = zip(*(lossmod.match(torch.from_numpy(b), anchors_t, anchor_corners, a.topk_shape) for b in boxes))
         for g in opt.param_groups:
             g["lr"] = lr_at(step, a.steps, a.lr)
         pb, pl = model(x)
@@ -290,6 +318,10 @@ def main(argv):
                          "synthetic_images": len(syn["train"]), "real_images": len(real["train"]) if real else 0})
     if crop_hw is not None:  # absent without them, as mined frames are
         summary["deploy_crops"] = dict(fraction=a.deploy_crops, input_hw=list(crop_hw))
+    if a.native_crops > 0:
+        summary["native_crops"] = dict(fraction=a.native_crops)
+    if a.topk_shape > 0:  # absent at 0, so the committed model's manifest reads as it did
+        summary["topk_shape"] = a.topk_shape
     if mined is not None:  # absent otherwise, so a model without them has the manifest it had
         summary["data"].update(mined_train_sha256=mined.digest(), mined_images=len(mined))
     if init:  # what it was fine-tuned from, and how that one was made

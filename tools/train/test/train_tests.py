@@ -98,6 +98,29 @@ class Matching(unittest.TestCase):
         lab, _ = loss.match(torch.zeros((0, 5)), a, anc.corners(a))
         self.assertEqual(lab.tolist(), [0, 0])
 
+    def test_with_a_shape_floor_an_anchor_of_another_shape_stays_out_of_the_best_three(self):
+        import torch
+        import anchors as anc
+        import loss
+        # A 12 x 6 px drone on a 320 x 240 input and, on its centre, an 18.2 x 12 px anchor
+        # (IoU 0.33), an 11.9 x 8.1 px one (0.74), a 7.8 x 5.2 px one (0.56); one far away.
+        px = torch.tensor([320.0, 240.0])
+        def anchor(w, h, cx=160.0, cy=120.0):  # (cy, cx, h, w) normalised
+            return [cy / 240, cx / 320, h / 240, w / 320]
+        a = torch.tensor([anchor(18.2, 12), anchor(11.9, 8.1), anchor(7.8, 5.2), anchor(8, 8, 20, 20)])
+        gt = torch.tensor([[0.5, 0.5, 12 / 320, 6 / 240, labels.DRONE]])
+        shapes = loss.shape_iou(gt[:, None, 2:4] * px, a[:, [3, 2]] * px)
+        # (centred, so where an anchor sits plays no part: the far 8 x 8 one fits at 48 / 88)
+        np.testing.assert_allclose(shapes[0].numpy(), [72 / 218.4, 71.4 / 96.99, 40.56 / 72, 48 / 88], atol=1e-3)
+        lab, _ = loss.match(gt, a, anc.corners(a))
+        self.assertEqual(lab.tolist(), [1, 1, 1, 0])       # any overlap of 0.1 joins the best three
+        lab, _ = loss.match(gt, a, anc.corners(a), shape_min=0.5)
+        self.assertEqual(lab.tolist(), [-1, 1, 1, 0])      # the tall anchor is left out, not background
+        # the best anchor stays positive whatever its shape: no box goes unmatched
+        lone = torch.tensor([anchor(18.2, 12), anchor(8, 8, 20, 20), anchor(8, 8, 300, 220)])
+        lab, _ = loss.match(gt, lone, anc.corners(lone), shape_min=0.9)
+        self.assertEqual(lab.tolist(), [1, 0, 0])
+
 
 class Augment(unittest.TestCase):
     def test_a_mirror_moves_the_box_and_keeps_its_class(self):
@@ -115,9 +138,9 @@ class Augment(unittest.TestCase):
 
 class DeployCrop(unittest.TestCase):
     @staticmethod
-    def frame():
-        """336 x 448 whose pixels spell their own row and column, so a crop says where it came from."""
-        y, x = np.mgrid[0:336, 0:448]
+    def frame(h=336, w=448):
+        """h x w whose pixels spell their own row and column, so a crop says where it came from."""
+        y, x = np.mgrid[0:h, 0:w]
         return np.stack([y % 256, x % 256, (y // 256) * 16 + x // 256], -1).astype(np.uint8)
 
     @staticmethod
@@ -185,6 +208,51 @@ class DeployCrop(unittest.TestCase):
         half = sum(is_whole(train.training_frame(small, 0, deploy, 0.5, rng)[0]) for _ in range(400))
         self.assertTrue(150 < half < 250, half)
         self.assertTrue(is_whole(train.training_frame(small, 0, {}, 1.0, rng)[0]))  # no larger frame: whole
+
+    def test_native_crops_come_from_the_stored_frame_at_its_own_size(self):
+        import train
+        from PIL import Image
+        with tempfile.TemporaryDirectory() as d:
+            stored = self.frame(480, 640)
+            Image.fromarray(stored).save(os.path.join(d, "big.png"))  # lossless: the crop spells where it was
+            Image.fromarray(self.frame(200, 300)).save(os.path.join(d, "small.png"))
+
+            class Source:
+                def __init__(self, pixels, name):
+                    self.pixels = pixels
+                    self.paths = [os.path.join(d, name)]
+                    self.objects = [np.array([[0.5, 0.5, 0.1, 0.1, 0]], np.float32)]
+            small = Source(np.zeros((1, 240, 320, 3), np.uint8), "big.png")
+            # the crops at the blob's input come from a frame spelled inverted, so no crop of it
+            # reads as one of the stored frame
+            deploy = {id(small): Source((255 - self.frame())[None], "big.png")}
+            rng = np.random.default_rng(11)
+            for _ in range(10):
+                crop, out = train.training_frame(small, 0, deploy, 0.0, rng, native=1.0)
+                y0, x0 = self.origin(crop)
+                self.assertEqual(crop.shape, (240, 320, 3))
+                self.assertTrue(np.array_equal(crop, stored[y0:y0 + 240, x0:x0 + 320]))
+                # the drone, 64 x 48 px at (320, 240) in the stored frame, keeps those pixels in the
+                # crop (no resize), clipped where the crop's edge cuts it
+                left, right = max(288 - x0, 0), min(352 - x0, 320)
+                top, bottom = max(216 - y0, 0), min(264 - y0, 240)
+                np.testing.assert_allclose(out[0, :4] * [320, 240, 320, 240],
+                                           [(left + right) / 2, (top + bottom) / 2, right - left, bottom - top], atol=1e-3)
+            # native 0.25 and crops at the blob's input 0.5: a quarter whole, a quarter native
+            kinds = {"whole": 0, "native": 0, "deploy": 0}
+            for _ in range(800):
+                crop, _ = train.training_frame(small, 0, deploy, 0.5, rng, native=0.25)
+                if not crop.any():
+                    kinds["whole"] += 1
+                else:
+                    y0, x0 = self.origin(crop)
+                    native = np.array_equal(crop, stored[y0:y0 + 240, x0:x0 + 320])
+                    kinds["native" if native else "deploy"] += 1
+            self.assertTrue(150 < kinds["whole"] < 250 and 150 < kinds["native"] < 250, kinds)
+            self.assertTrue(320 < kinds["deploy"] < 480, kinds)
+            # a stored frame smaller than the training input trains whole
+            tiny = Source(np.zeros((1, 240, 320, 3), np.uint8), "small.png")
+            self.assertFalse(train.training_frame(tiny, 0, {}, 0.0, rng, native=1.0)[0].any())
 
 
 class FalseAlarms(unittest.TestCase):
