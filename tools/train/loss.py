@@ -9,8 +9,9 @@ loss, three per positive (at least 16 per image, so empty frames teach too).
 
 With shape_min > 0 the extra three must also have the box's shape: centred on each other, anchor
 and box overlap by at least shape_min. Without it a 12 x 6 px drone takes an 18 x 12 anchor of the
-nearest cell (IoU 0.33), which then scores highest on such drones and regresses its box too large
-(docs/detector.md, "Anchors that do not fit the drone")."""
+nearest cell (IoU 0.33), the anchor whose too-large boxes the target window misses such drones
+with. Tried at 0.5, it did not stop those boxes and cost the smallest drones their extra
+positives, so it is off (docs/detector.md, "Anchors that do not fit the drone")."""
 import torch
 import torch.nn.functional as F
 from torchvision.ops import box_iou

@@ -214,6 +214,8 @@ def main(argv):
         p.error("--deploy-crops must lie in [0, 1]")
     if not 0.0 <= a.native_crops <= 1.0 - a.deploy_crops:
         p.error("--native-crops must lie in [0, 1 - deploy-crops]")
+    if not 0.0 <= a.topk_shape <= 1.0:
+        p.error("--topk-shape must lie in [0, 1]")
     import export
     try:
         export_hw = export.parse_input(a.export_input)
