@@ -98,14 +98,16 @@ def encode(gt_cxcywh, anchors):
                         torch.log(gt_cxcywh[:, 2] / anchors[:, 3]) / v[3]], 1)
 
 
-def decode(t, anchors):
-    """(.., 4) offsets -> (.., 4) boxes x0, y0, x1, y1 normalised (the engine's SsdDecoder)."""
+def decode(t, anchors, clip=True):
+    """(.., 4) offsets -> (.., 4) boxes x0, y0, x1, y1 normalised (the engine's SsdDecoder).
+    clip=False leaves them unclamped to the frame, so a loss on them keeps its gradient."""
     v = VARIANCES
     cy = t[..., 0] * v[0] * anchors[..., 2] + anchors[..., 0]
     cx = t[..., 1] * v[1] * anchors[..., 3] + anchors[..., 1]
     hh = torch.exp(torch.clamp(t[..., 2] * v[2], max=4.0)) * anchors[..., 2]
     ww = torch.exp(torch.clamp(t[..., 3] * v[3], max=4.0)) * anchors[..., 3]
-    return torch.stack([cx - ww / 2, cy - hh / 2, cx + ww / 2, cy + hh / 2], -1).clamp(0, 1)
+    box = torch.stack([cx - ww / 2, cy - hh / 2, cx + ww / 2, cy + hh / 2], -1)
+    return box.clamp(0, 1) if clip else box
 
 
 def corners(anchors):

@@ -207,6 +207,8 @@ def main(argv):
                         "window shows it (default %(default)s)")
     p.add_argument("--topk-shape", type=float, default=0.0,
                    help="the IoU of shapes an anchor needs to join a box's best three (loss.match; 0: any)")
+    p.add_argument("--iou-loss", type=float, default=0.0,
+                   help="weight of the GIoU loss of the decoded boxes, added to the offsets' (loss.multibox; 0: none)")
     a = p.parse_args(argv)
     if not 0.0 <= a.real_fraction < 1.0:
         p.error("--real-fraction must lie in [0, 1)")
@@ -216,6 +218,8 @@ def main(argv):
         p.error("--native-crops must lie in [0, 1 - deploy-crops]")
     if not 0.0 <= a.topk_shape <= 1.0:
         p.error("--topk-shape must lie in [0, 1]")
+    if not 0.0 <= a.iou_loss <= 10.0:
+        p.error("--iou-loss must lie in [0, 10]")
     import export
     try:
         export_hw = export.parse_input(a.export_input)
@@ -289,7 +293,7 @@ def main(argv):
         for g in opt.param_groups:
             g["lr"] = lr_at(step, a.steps, a.lr)
         pb, pl = model(x)
-        total, lb, lc = lossmod.multibox(pb, pl, torch.stack(lab), torch.stack(tgt))
+        total, lb, lc = lossmod.multibox(pb, pl, torch.stack(lab), torch.stack(tgt), anchors_t, a.iou_loss)
         opt.zero_grad()
         total.backward()
         torch.nn.utils.clip_grad_norm_(model.parameters(), 10.0)
@@ -324,6 +328,8 @@ def main(argv):
         summary["native_crops"] = dict(fraction=a.native_crops)
     if a.topk_shape > 0:  # absent at 0, so the committed model's manifest reads as it did
         summary["topk_shape"] = a.topk_shape
+    if a.iou_loss > 0:
+        summary["iou_loss"] = a.iou_loss
     if mined is not None:  # absent otherwise, so a model without them has the manifest it had
         summary["data"].update(mined_train_sha256=mined.digest(), mined_images=len(mined))
     if init:  # what it was fine-tuned from, and how that one was made

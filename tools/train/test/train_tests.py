@@ -121,6 +121,38 @@ class Matching(unittest.TestCase):
         lab, _ = loss.match(gt, lone, anc.corners(lone), shape_min=0.9)
         self.assertEqual(lab.tolist(), [1, 0, 0])
 
+    def test_the_iou_loss_adds_each_positives_giou_loss_and_nothing_at_weight_0(self):
+        import torch
+        import loss
+        # Two 10 x 10 px anchors on a 100 x 100 input, the first positive, the second background.
+        a = torch.tensor([[0.5, 0.5, 0.1, 0.1], [0.2, 0.2, 0.1, 0.1]])
+        lab = torch.tensor([[1, 0]])
+        tgt = torch.zeros(1, 2, 4)                        # the box is the anchor itself
+        logits = torch.zeros(1, 2, 2)
+        pred = torch.zeros(1, 2, 4)
+        pred[0, 0, 1] = 5.0       # x offset 5 * 0.1 variance * 10 px: half a box to the right
+        pred[0, 1] = 3.0          # the background anchor's box plays no part
+        _, plain, cls_plain = loss.multibox(pred, logits, lab, tgt)
+        self.assertAlmostEqual(float(plain), 4.5, places=5)  # smooth L1 of 5: 5 - 0.5
+        total, box, cls = loss.multibox(pred, logits, lab, tgt, a, 2.0)
+        # IoU 5 x 10 / (15 x 10) = 1/3, the enclosing box is the union: GIoU loss 2/3, weighed twice
+        self.assertAlmostEqual(float(box - plain), 4.0 / 3.0, places=4)
+        self.assertAlmostEqual(float(cls), float(cls_plain), places=6)
+        self.assertAlmostEqual(float(total), float(box + cls), places=5)
+        _, box0, _ = loss.multibox(pred, logits, lab, tgt, a, 0.0)
+        self.assertEqual(float(box0), float(plain))
+        # a box past the frame's edge is scored as predicted, not clamped into the frame first:
+        # anchor and box at x 0.94-1.04, the prediction 0.04 to the right (0.98-1.08) overlap by
+        # 3/7 (clamped to the frame, 0.94-1.00 and 0.98-1.00, they would by 1/3)
+        edge = torch.tensor([[0.5, 0.99, 0.1, 0.1], [0.2, 0.2, 0.1, 0.1]])
+        off = torch.zeros(1, 2, 4)
+        off[0, 0, 1] = 4.0
+        off.requires_grad_(True)
+        _, b, _ = loss.multibox(off, logits, lab, tgt, edge, 1.0)
+        self.assertAlmostEqual(float(b) - 3.5, 4.0 / 7.0, places=4)  # smooth L1 of 4 is 3.5
+        b.backward()
+        self.assertGreater(float(off.grad[0, 0, 1]), 0.0)  # pulled back although past the edge
+
 
 class Augment(unittest.TestCase):
     def test_a_mirror_moves_the_box_and_keeps_its_class(self):
