@@ -68,14 +68,16 @@ def multibox(pred_boxes, pred_logits, labels, targets, anchors=None, iou_weight=
     iou_weight > 0 (needs anchors, (A, 4) cy, cx, h, w) adds that many times the GIoU loss of each
     positive's decoded box to the box part. The offsets' smooth L1 weighs a pixel of error on a
     6 px box as it weighs one on a 30 px box, while a match is judged by IoU, where the pixel on
-    the small box costs five times more."""
+    the small box costs five times more. The predicted box is clamped to the frame first, as the
+    engine clamps it (the target lies in the frame already): scored unclamped, the large drones
+    the frame edge cuts lost their scores (docs/detector.md, "Boxes trained on their overlap")."""
     pos = labels > 0
     num_pos = pos.sum().clamp(min=1).float()
     box_loss = F.smooth_l1_loss(pred_boxes[pos], targets[pos], reduction="sum", beta=1.0)
     if iou_weight > 0.0:
         a = anchors.expand(labels.shape + (4,))[pos]
         box_loss = box_loss + iou_weight * generalized_box_iou_loss(
-            anc.decode(pred_boxes[pos], a, clip=False), anc.decode(targets[pos], a, clip=False),
+            anc.decode(pred_boxes[pos], a), anc.decode(targets[pos], a, clip=False),
             reduction="sum")
     ce = F.cross_entropy(pred_logits.reshape(-1, pred_logits.shape[-1]),
                          labels.clamp(min=0).reshape(-1), reduction="none").view(labels.shape)

@@ -141,17 +141,17 @@ class Matching(unittest.TestCase):
         self.assertAlmostEqual(float(total), float(box + cls), places=5)
         _, box0, _ = loss.multibox(pred, logits, lab, tgt, a, 0.0)
         self.assertEqual(float(box0), float(plain))
-        # a box past the frame's edge is scored as predicted, not clamped into the frame first:
-        # anchor and box at x 0.94-1.04, the prediction 0.04 to the right (0.98-1.08) overlap by
-        # 3/7 (clamped to the frame, 0.94-1.00 and 0.98-1.00, they would by 1/3)
-        edge = torch.tensor([[0.5, 0.99, 0.1, 0.1], [0.2, 0.2, 0.1, 0.1]])
+        # a box past the frame's edge is scored as the engine reports it, clamped to the frame:
+        # anchor and drone at x 0.90-1.00, the prediction 0.04 to the right (0.94-1.04) is
+        # 0.94-1.00 in the frame and overlaps by 0.6 (unclamped it would by 3/7)
+        edge = torch.tensor([[0.5, 0.95, 0.1, 0.1], [0.2, 0.2, 0.1, 0.1]])
         off = torch.zeros(1, 2, 4)
         off[0, 0, 1] = 4.0
         off.requires_grad_(True)
         _, b, _ = loss.multibox(off, logits, lab, tgt, edge, 1.0)
-        self.assertAlmostEqual(float(b) - 3.5, 4.0 / 7.0, places=4)  # smooth L1 of 4 is 3.5
+        self.assertAlmostEqual(float(b) - 3.5, 0.4, places=4)  # smooth L1 of 4 is 3.5
         b.backward()
-        self.assertGreater(float(off.grad[0, 0, 1]), 0.0)  # pulled back although past the edge
+        self.assertGreater(float(off.grad[0, 0, 1]), 0.0)  # still pulled back by the edge it keeps in view
 
 
 class Augment(unittest.TestCase):
