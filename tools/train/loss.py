@@ -70,7 +70,9 @@ def multibox(pred_boxes, pred_logits, labels, targets, anchors=None, iou_weight=
     6 px box as it weighs one on a 30 px box, while a match is judged by IoU, where the pixel on
     the small box costs five times more. The predicted box is clamped to the frame first, as the
     engine clamps it (the target lies in the frame already): scored unclamped, the large drones
-    the frame edge cuts lost their scores (docs/detector.md, "Boxes trained on their overlap")."""
+    the frame edge cuts lost their scores (docs/detector.md, "Boxes trained on their overlap").
+    Tried at 1 it halved the near misses at 14-20 m, and took more birds for drones in flight,
+    so train.py leaves it at 0."""
     pos = labels > 0
     num_pos = pos.sum().clamp(min=1).float()
     box_loss = F.smooth_l1_loss(pred_boxes[pos], targets[pos], reduction="sum", beta=1.0)
