@@ -249,10 +249,9 @@ def main(argv):
             sizes = np.concatenate([sizes, box_sizes_px(real["train"])])
         if mined is not None:
             sizes = np.concatenate([sizes, box_sizes_px(mined)])
+        scaled = []
         if crop_hw is not None:  # the crops show the same boxes at the export input's scale
-            scaled = [sizes * np.array([crop_hw[1] / netmod.INPUT_W, crop_hw[0] / netmod.INPUT_H], np.float32)]
-        else:
-            scaled = []
+            scaled.append(sizes * np.array([crop_hw[1] / netmod.INPUT_W, crop_hw[0] / netmod.INPUT_H], np.float32))
         if a.native_crops > 0:  # and the native crops at the stored size, twice the training size's
             scaled.append(sizes * np.float32(native_scale(syn["train"])))
         sizes = np.concatenate([sizes] + scaled)
