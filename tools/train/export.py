@@ -14,7 +14,7 @@ of the camera's pixels than they trained on, with the anchors laid on that input
 pixel sizes they were fitted at, and calibration frames resized as the engine resizes them.
 
   export.py --checkpoint final.pt --calibration DIR (a simulator dump) [--real DIR] --out DIR
-            [--name N] [--input 336x448]
+            [--name N] [--input 336x448] [--calibration-tail 1e-5]
 """
 import argparse
 import hashlib
@@ -66,20 +66,31 @@ def linear_quant(lo, hi):
 
 
 class Calibration:
-    """Per recorded tensor id: the (min, max) over the calibration frames."""
+    """Per recorded tensor id: the (lo, hi) range over the calibration frames. With tail > 0,
+    each tensor inside the network gives up that share of its values at each end: lo and hi are
+    the order statistics there, so one outlying activation does not coarsen the int8 step of
+    every other. The heads keep their whole range; a clipped box offset moves a box."""
 
-    def __init__(self, model, pixels):
+    def __init__(self, model, pixels, tail=0.0):
+        if not 0.0 <= tail < 0.01:
+            raise ValueError(f"calibration tail {tail}: 0 <= tail < 0.01")
         self.lo, self.hi = {}, {}
+        low, high = {}, {}  # per tensor id: its k smallest / largest values so far
         model.eval()
         with torch.no_grad():
             for i in range(0, len(pixels), 16):
                 x = torch.from_numpy(data.to_input(np.asarray(pixels[i:i + 16])))
                 with netmod.Recorder() as rec:
                     model(x)
+                heads = {t for pair in rec.heads for t in pair}
                 for t, v in enumerate(rec.values):
-                    lo, hi = float(v.min()), float(v.max())
-                    self.lo[t] = min(lo, self.lo.get(t, lo))
-                    self.hi[t] = max(hi, self.hi.get(t, hi))
+                    flat = v.flatten()
+                    k = 1 if t in heads else max(1, int(tail * len(pixels) * v[0].numel()))
+                    k = min(k, flat.numel())
+                    high[t] = torch.topk(torch.cat([high.get(t, flat[:0]), torch.topk(flat, k).values]), k).values
+                    low[t] = -torch.topk(torch.cat([-low.get(t, flat[:0]), torch.topk(-flat, k).values]), k).values
+        for t in high:
+            self.lo[t], self.hi[t] = float(low[t][-1]), float(high[t][-1])
         self.rec = rec  # the graph (the same every pass)
 
 
@@ -203,14 +214,14 @@ def parse_input(text):
 
 
 def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone", real_cached=None,
-                input_hw=(netmod.DEPLOY_H, netmod.DEPLOY_W)):
+                input_hw=(netmod.DEPLOY_H, netmod.DEPLOY_W), tail=0.0):
     ck = torch.load(checkpoint)
     model = netmod.Detector(**netmod.layout_of(ck))
     model.load_state_dict(ck["model"])
     model.eval()
     pixels, n_real = calibration_pixels(calibration_cached, real_cached, input_hw)
     n = len(pixels)
-    cal = Calibration(model, pixels)
+    cal = Calibration(model, pixels, tail)
     g, inp, box, score = build_graph(model, cal)
     import anchors as anc
     # The anchors keep the pixel sizes they were fitted at: a convolution sees a drone by its
@@ -245,6 +256,8 @@ def export_from(checkpoint, calibration_cached, out_dir, name="kestrel-drone", r
         "training": summary,
         "metrics": {},
     }
+    if tail > 0:  # absent at the default, so the committed blob's manifest reads as before
+        manifest["calibration_tail"] = tail
     with open(os.path.join(out_dir, f"{name}.manifest.json"), "w") as f:
         json.dump(manifest, f, indent=2)
     print(f"export: {paths['kmodel']} ({len(blob)} B, {g.macs / 1e6:.1f} MMAC, {len(g.layers)} layers), {paths['onnx']}")
@@ -261,13 +274,18 @@ def main(argv):
     p.add_argument("--name", default="kestrel-drone")
     p.add_argument("--input", default=f"{netmod.DEPLOY_H}x{netmod.DEPLOY_W}",
                    help="height x width the blob runs at (default %(default)s)")
+    p.add_argument("--calibration-tail", type=float, default=0.0,
+                   help="share of each inner tensor's calibration values left out of its int8 "
+                        "range at each end (default %(default)s: the whole range)")
     a = p.parse_args(argv)
+    if not 0.0 <= a.calibration_tail < 0.01:
+        p.error("--calibration-tail must lie in [0, 0.01)")
     input_hw = parse_input(a.input)
     cached = data.Cached(*data.synthetic_split(a.calibration, "train"), a.cache or os.path.join(a.out, "cache"), "syn-train")
     real = None
     if a.real and os.path.isdir(os.path.join(a.real, "images")):
         real = data.Cached(*data.real_split(a.real, "train"), a.cache or os.path.join(a.out, "cache"), "real-train")
-    export_from(a.checkpoint, cached, a.out, a.name, real, input_hw)
+    export_from(a.checkpoint, cached, a.out, a.name, real, input_hw, a.calibration_tail)
     return 0
 
 

@@ -30,6 +30,9 @@ MODEL_NATIVE_CROPS ?= 0
 MODEL_TOPK_SHAPE ?= 0
 # The weight of the GIoU loss of the decoded boxes, added to the offsets' smooth L1 (loss.multibox); 0: none.
 MODEL_IOU_LOSS ?= 0
+# The share of each inner tensor's calibration values left out of its int8 range at each end
+# (export.Calibration); 0: the whole range, min to max.
+MODEL_CALIBRATION_TAIL ?= 0
 # The input the exported blob runs at (height x width); it trains at 240x320 either way. 336x448
 # finds distant drones the 320x240 export misses, and distant birds too (docs/detector.md,
 # "Input size").
@@ -77,7 +80,7 @@ model: deps $(MODEL_DATA)/test.txt $(if $(MODEL_MINED),$(MINED_DATA)/train.txt)
 	$(TRAIN_ENV) /usr/bin/python3 tools/train/train.py --synthetic $(MODEL_DATA) --real $(REAL_DATA) \
 	  $(if $(MODEL_MINED),--mined $(MINED_DATA)) $(if $(MODEL_INIT),--init $(MODEL_INIT)) \
 	  --real-fraction $(MODEL_REAL_FRACTION) --deploy-crops $(MODEL_DEPLOY_CROPS) --native-crops $(MODEL_NATIVE_CROPS) \
-	  --topk-shape $(MODEL_TOPK_SHAPE) --iou-loss $(MODEL_IOU_LOSS) \
+	  --topk-shape $(MODEL_TOPK_SHAPE) --iou-loss $(MODEL_IOU_LOSS) --calibration-tail $(MODEL_CALIBRATION_TAIL) \
 	  --lr $(MODEL_LR) --fine-blocks $(MODEL_FINE_BLOCKS) --top-down $(MODEL_TOP_DOWN) \
 	  --export-input $(MODEL_EXPORT_INPUT) --out $(MODEL_OUT) --steps $(MODEL_STEPS) --seed $(MODEL_SEED) --resume
 

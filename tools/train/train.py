@@ -209,9 +209,14 @@ def main(argv):
                    help="the IoU of shapes an anchor needs to join a box's best three (loss.match; 0: any)")
     p.add_argument("--iou-loss", type=float, default=0.0,
                    help="weight of the GIoU loss of the decoded boxes, added to the offsets' (loss.multibox; 0: none)")
+    p.add_argument("--calibration-tail", type=float, default=0.0,
+                   help="share of each inner tensor's calibration values left out of its int8 range at "
+                        "each end (export.Calibration; default %(default)s: the whole range)")
     a = p.parse_args(argv)
     if not 0.0 <= a.real_fraction < 1.0:
         p.error("--real-fraction must lie in [0, 1)")
+    if not 0.0 <= a.calibration_tail < 0.01:  # checked before the training, not after it
+        p.error("--calibration-tail must lie in [0, 0.01)")
     if not 0.0 <= a.deploy_crops <= 1.0:
         p.error("--deploy-crops must lie in [0, 1]")
     if not 0.0 <= a.native_crops <= 1.0 - a.deploy_crops:
@@ -341,7 +346,8 @@ def main(argv):
     print("val (float):", json.dumps(val))
     if not a.no_export:
         export.export_from(os.path.join(a.out, "final.pt"), syn["train"], a.out,
-                           real_cached=real["train"] if real else None, input_hw=export_hw)
+                           real_cached=real["train"] if real else None, input_hw=export_hw,
+                           tail=a.calibration_tail)
     return 0
 
 

@@ -753,6 +753,35 @@ class Network(unittest.TestCase):
         self.assertIn(b"Resize", onnx_even)
         self.assertNotIn(b"Slice", onnx_even)
 
+    def test_the_calibration_tail_leaves_out_each_inner_tensors_extremes_and_keeps_the_heads_whole(self):
+        import torch
+        import data
+        import export
+        import net
+        torch.manual_seed(3)
+        model = net.Detector(fine_head=True, top_down=True).eval()
+        # 20 frames: two calibration batches, so the order statistics must carry across them
+        pixels = np.random.default_rng(1).integers(0, 256, (20, 84, 112, 3), dtype=np.uint8)
+        tail = 1e-3
+        whole, cut = export.Calibration(model, pixels), export.Calibration(model, pixels, tail)
+        with torch.no_grad(), net.Recorder() as rec:
+            model(torch.from_numpy(data.to_input(pixels)))
+        heads = {t for pair in rec.heads for t in pair}
+        clipped = 0
+        for t, v in enumerate(rec.values):
+            ordered = np.sort(v.flatten().numpy())
+            k = 1 if t in heads else max(1, int(tail * ordered.size))
+            with self.subTest(tensor=t, k=k):
+                self.assertAlmostEqual(whole.lo[t], ordered[0], places=4)
+                self.assertAlmostEqual(whole.hi[t], ordered[-1], places=4)
+                self.assertAlmostEqual(cut.lo[t], ordered[k - 1], places=4)
+                self.assertAlmostEqual(cut.hi[t], ordered[-k], places=4)
+            clipped += cut.hi[t] < whole.hi[t] - 1e-6
+        self.assertGreater(clipped, len(rec.values) // 2)
+        for bad in (-1e-6, 0.01, 0.5):
+            with self.assertRaises(ValueError):
+                export.Calibration(model, pixels, bad)
+
     def test_the_deployed_input_is_resized_as_the_engine_resizes_it(self):
         """vision/Preprocess.cpp: half-pixel centres, 8-bit weights, the last column and row
         clamped. At 2:1 that is the mean of each 2x2 block, which the training cache also gives."""
