@@ -86,9 +86,10 @@ class Calibration:
                 for t, v in enumerate(rec.values):
                     flat = v.flatten()
                     k = 1 if t in heads else max(1, int(tail * len(pixels) * v[0].numel()))
-                    k = min(k, flat.numel())
-                    high[t] = torch.topk(torch.cat([high.get(t, flat[:0]), torch.topk(flat, k).values]), k).values
-                    low[t] = -torch.topk(torch.cat([-low.get(t, flat[:0]), torch.topk(-flat, k).values]), k).values
+                    top = torch.cat([high.get(t, flat[:0]), torch.topk(flat, min(k, flat.numel())).values])
+                    bottom = torch.cat([low.get(t, flat[:0]), -torch.topk(-flat, min(k, flat.numel())).values])
+                    high[t] = torch.topk(top, min(k, top.numel())).values
+                    low[t] = -torch.topk(-bottom, min(k, bottom.numel())).values
         for t in high:
             self.lo[t], self.hi[t] = float(low[t][-1]), float(high[t][-1])
         self.rec = rec  # the graph (the same every pass)
