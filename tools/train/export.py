@@ -34,6 +34,8 @@ import net as netmod  # noqa: E402
 import onnx_export  # noqa: E402
 
 CALIBRATION_FRAMES = 96
+# A calibration tail is for a few outliers: at 1e-3 it clips the values that matter (docs/detector.md).
+MAX_CALIBRATION_TAIL = 0.01
 INPUT_SCALE, INPUT_ZP = 1.0 / 128.0, 0
 
 
@@ -65,6 +67,19 @@ def linear_quant(lo, hi):
     return scale, zp
 
 
+def check_tail(tail):
+    """The calibration tail, or ValueError when it is no share Calibration takes."""
+    if not 0.0 <= tail < MAX_CALIBRATION_TAIL:
+        raise ValueError(f"calibration tail {tail}: it must lie in [0, {MAX_CALIBRATION_TAIL})")
+    return tail
+
+
+def largest(kept, values, k):
+    """The k largest of the values kept so far and of the new ones, largest first."""
+    both = torch.cat([kept, torch.topk(values, min(k, values.numel())).values])
+    return torch.topk(both, min(k, both.numel())).values
+
+
 class Calibration:
     """Per recorded tensor id: the (lo, hi) range over the calibration frames. With tail > 0,
     each tensor inside the network gives up that share of its values at each end: lo and hi are
@@ -72,8 +87,7 @@ class Calibration:
     every other. The heads keep their whole range; a clipped box offset moves a box."""
 
     def __init__(self, model, pixels, tail=0.0):
-        if not 0.0 <= tail < 0.01:
-            raise ValueError(f"calibration tail {tail}: 0 <= tail < 0.01")
+        check_tail(tail)
         self.lo, self.hi = {}, {}
         low, high = {}, {}  # per tensor id: its k smallest / largest values so far
         model.eval()
@@ -86,10 +100,8 @@ class Calibration:
                 for t, v in enumerate(rec.values):
                     flat = v.flatten()
                     k = 1 if t in heads else max(1, int(tail * len(pixels) * v[0].numel()))
-                    top = torch.cat([high.get(t, flat[:0]), torch.topk(flat, min(k, flat.numel())).values])
-                    bottom = torch.cat([low.get(t, flat[:0]), -torch.topk(-flat, min(k, flat.numel())).values])
-                    high[t] = torch.topk(top, min(k, top.numel())).values
-                    low[t] = -torch.topk(-bottom, min(k, bottom.numel())).values
+                    high[t] = largest(high.get(t, flat[:0]), flat, k)
+                    low[t] = -largest(-low.get(t, flat[:0]), -flat, k)
         for t in high:
             self.lo[t], self.hi[t] = float(low[t][-1]), float(high[t][-1])
         self.rec = rec  # the graph (the same every pass)
@@ -279,8 +291,10 @@ def main(argv):
                    help="share of each inner tensor's calibration values left out of its int8 "
                         "range at each end (default %(default)s: the whole range)")
     a = p.parse_args(argv)
-    if not 0.0 <= a.calibration_tail < 0.01:
-        p.error("--calibration-tail must lie in [0, 0.01)")
+    try:
+        check_tail(a.calibration_tail)
+    except ValueError as e:
+        p.error(str(e))
     input_hw = parse_input(a.input)
     cached = data.Cached(*data.synthetic_split(a.calibration, "train"), a.cache or os.path.join(a.out, "cache"), "syn-train")
     real = None

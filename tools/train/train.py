@@ -215,8 +215,6 @@ def main(argv):
     a = p.parse_args(argv)
     if not 0.0 <= a.real_fraction < 1.0:
         p.error("--real-fraction must lie in [0, 1)")
-    if not 0.0 <= a.calibration_tail < 0.01:  # checked before the training, not after it
-        p.error("--calibration-tail must lie in [0, 0.01)")
     if not 0.0 <= a.deploy_crops <= 1.0:
         p.error("--deploy-crops must lie in [0, 1]")
     if not 0.0 <= a.native_crops <= 1.0 - a.deploy_crops:
@@ -228,6 +226,7 @@ def main(argv):
     import export
     try:
         export_hw = export.parse_input(a.export_input)
+        export.check_tail(a.calibration_tail)  # before the training, not after it
     except ValueError as e:
         p.error(str(e))
     a.cache = a.cache or os.path.join(a.out, "cache")
