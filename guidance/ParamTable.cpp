@@ -46,6 +46,8 @@ const ParamInfo kParams[] = {
      [](Params& p, float v) { p.camera.mount_z_m = v; }},
     {"conf_min", 0.0f, 1.0f, false, [](const Params& p) { return p.positioning.confidence_min; },
      [](Params& p, float v) { p.positioning.confidence_min = v; }},
+    {"conf_confirm", 0.0f, 1.0f, false, [](const Params& p) { return p.positioning.confidence_confirm; },
+     [](Params& p, float v) { p.positioning.confidence_confirm = v; }},
     {"conf_look", 0.0f, 1.0f, false, [](const Params& p) { return p.positioning.confidence_look; },
      [](Params& p, float v) { p.positioning.confidence_look = v; }},
     {"conf_gnd", 0.0f, 1.0f, false, [](const Params& p) { return p.positioning.confidence_ground; },

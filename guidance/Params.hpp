@@ -47,6 +47,13 @@ struct PaperDepthLaw {
 
 struct PositioningParams {
     float confidence_min = 0.7f;  // the paper's 70 % boundary
+    // Corrected, above the horizon: a track starts, and is confirmed, only on boxes scored over
+    // this; once confirmed, boxes over confidence_min keep it. Distant birds took the vehicle
+    // over in fewer runs for it, and a drone closing from above, which scores 0.5-0.8 at
+    // 30-40 m, kept its separation; 0.8 cut the birds more but confirmed that drone too late
+    // (docs/detector.md, "Two thresholds above the horizon"). At or under confidence_min there
+    // is one threshold.
+    float confidence_confirm = 0.75f;
     // A box scored above this but not above confidence_min starts no track, but with nothing
     // tracked and below the horizon it points the detector's next full-resolution window at
     // itself (Pipeline::lookPoint): a drone against the ground scores low at half resolution

@@ -118,15 +118,20 @@ void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetect
     size_t n = 0;
     for (const BoxDetection& b : boxes) {
         if (n == kMaxMeasurementsPerScan) break;
-        // The paper has one threshold; corrected, a box below the horizon has conf_gnd's. The
-        // leads steer the detector's windows, which both profiles share.
+        // The paper has one threshold; corrected, a box below the horizon has conf_gnd's, and
+        // one above it must pass conf_confirm to start or confirm a track. The leads steer the
+        // detector's windows, which both profiles share.
         const bool below = boxWellFormed(b) && belowHorizon(b, veh);
         const CameraMeasurement m =
             m_profile == Profile::kPaper
                 ? positionPaper(b, m_cameraParams, m_positioning)
                 : positionCorrected(b, m_camera, below ? m_groundPositioning : m_positioning);
         if (m.valid) {
-            meas[n++] = m;
+            meas[n] = m;
+            if (m_profile == Profile::kCorrected && !below) {
+                meas[n].confirms = b.confidence > m_positioning.confidence_confirm;
+            }
+            ++n;
         } else {
             considerLead(b, below, veh_now.time_us);
         }

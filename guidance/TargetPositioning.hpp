@@ -34,6 +34,9 @@ struct CameraMeasurement {
     bool valid = false;        // passed the confidence threshold and gave a position
     bool range_valid = false;  // p_cam_m has a range; false: bearing only (clipped box)
     bool clipped = false;      // the box touches the frame edge: its size is not the target's
+    // Scored high enough to start a track and count toward confirming it; a box that is not
+    // only updates, and keeps, a track the tracker already has (Pipeline: conf_confirm).
+    bool confirms = true;
     uint8_t class_id = 0;
     float centre_x = 0.0f;  // Algorithm 1 centre_modified, [-1, 1], x right, y up
     float centre_y = 0.0f;

@@ -17,6 +17,13 @@ uint8_t popcount16(uint16_t v) noexcept {
     return n;
 }
 
+// A box under conf_confirm updates a candidate without counting toward its M of N: a weak
+// box that happens to fall in the gate must not confirm what only strong ones started. Once
+// confirmed, every box is a hit, so a drone whose score dips at range keeps its track.
+void markHit(Track& t, const CameraMeasurement& m) noexcept {
+    if (m.confirms || t.status == TrackStatus::kConfirmed) t.history = static_cast<uint16_t>(t.history | 1u);
+}
+
 }  // namespace
 
 void closestApproach(const Vec3f& r_m, const Vec3f& v_mps, float& tca_s, float& miss_m) noexcept {
@@ -180,7 +187,7 @@ void Tracker::associate(const VehicleState& veh, common::Span<const CameraMeasur
         update(t, z[bj], r[bj]);
         t.last_update_us = veh.time_us;
         t.updated_last_scan = true;
-        t.history = static_cast<uint16_t>(t.history | 1u);
+        markHit(t, meas[bj]);
         t.last_meas = meas[bj];
         track_done[bi] = true;
         used[bj] = true;
@@ -215,7 +222,7 @@ void Tracker::associateByBearing(const VehicleState& veh, common::Span<const Cam
             update(t, z, r);
             t.last_update_us = veh.time_us;
             t.updated_last_scan = true;
-            t.history = static_cast<uint16_t>(t.history | 1u);
+            markHit(t, meas[j]);
             t.last_meas = meas[j];
             used[j] = true;
             break;
@@ -297,6 +304,7 @@ void Tracker::step(const VehicleState& veh, common::Span<const CameraMeasurement
     for (size_t j = 0; j < n; ++j) {
         if (used[j] || !meas[j].valid) continue;
         if (!meas[j].range_valid) continue;  // a bearing alone cannot start a track
+        if (!meas[j].confirms) continue;     // nor can a box scored under conf_confirm
         bool gated = false;
         for (const Track& t : m_tracks) gated = gated || t.status != TrackStatus::kFree;
         if (gated) ++m_gatedOut;

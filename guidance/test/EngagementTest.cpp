@@ -785,9 +785,11 @@ TEST(Engagement, BelowTheHorizonABoxIsTrackedOverTheGroundThreshold) {
     // WHEN the same score is against the sky THEN it starts nothing
     CHECK_FALSE(oneBox(p, sky, 0.65f).tracked);
     // WHEN CONF_GND is above CONF_MIN (0.8) THEN a 0.75 box below the horizon starts no track
-    // but leads the window, and above the horizon the same box is tracked
+    // but leads the window, and above the horizon (one threshold there: CONF_CONFIRM at
+    // CONF_MIN) the same box is tracked
     Params strict = p;
     strict.positioning.confidence_ground = 0.8f;
+    strict.positioning.confidence_confirm = strict.positioning.confidence_min;
     const OneBox strict_low = oneBox(strict, ground, 0.75f);
     CHECK_FALSE(strict_low.tracked);
     CHECK_EQUAL(1u, strict_low.leads);
@@ -799,4 +801,53 @@ TEST(Engagement, BelowTheHorizonABoxIsTrackedOverTheGroundThreshold) {
     const OneBox paper_low = oneBox(paper, ground, 0.65f);
     CHECK_FALSE(paper_low.tracked);
     CHECK_EQUAL(1u, paper_low.leads);
+}
+
+namespace {
+
+// A quad 15 m ahead and 4 m above the vehicle (on the sky), one box a scan from t = 1 s, the
+// first `strong` of them scored 0.85 and the rest `later_score`: is the track confirmed after
+// `scans` scans, and was the latest scan's box on it.
+struct SkyTrack {
+    bool confirmed;
+    bool fresh;
+};
+
+SkyTrack skyTrack(const Params& p, int strong, float later_score, int scans) {
+    Pipeline pipe(p);
+    const Vec3f sky(15.0f, 2.0f, -24.0f);
+    VehicleState veh;
+    for (int k = 0; k < scans; ++k) {
+        veh = vehicleAt(static_cast<uint64_t>(20 + k) * kScanUs);
+        const BoxDetection b = scoredBox(p, sky, veh, k < strong ? 0.85f : later_score);
+        pipe.onFrame(veh, common::Span<const BoxDetection>(&b, 1));
+    }
+    const TargetState t = pipe.tracker().primary(veh);
+    return SkyTrack{t.valid && pipe.tracker().confirmedCount() == 1, t.valid && t.fresh};
+}
+
+}  // namespace
+
+TEST(Engagement, OnTheSkyATrackStartsOverTheConfirmThresholdAndIsKeptOverTheTrackThreshold) {
+    // GIVEN the defaults: CONF_MIN 0.7, CONF_CONFIRM 0.75, T_R_S 2 (the box is on the sky)
+    Params p;
+    // WHEN every box scores 0.72 THEN none starts a track, however many come
+    CHECK_FALSE(skyTrack(p, 0, 0.72f, 40).confirmed);
+    // WHEN one 0.85 box starts a candidate and 0.72 boxes follow THEN they do not confirm it
+    CHECK_FALSE(skyTrack(p, 1, 0.72f, 5).confirmed);
+    // WHEN three 0.85 boxes confirm it THEN 0.72 boxes keep it, fresh, for 4.5 s (20 Hz
+    // scans), over twice T_R_S
+    const SkyTrack kept = skyTrack(p, 3, 0.72f, 93);
+    CHECK_TRUE(kept.confirmed);
+    CHECK_TRUE(kept.fresh);
+    // AND boxes under CONF_MIN (0.65) do not: the track coasts out after T_R_S
+    CHECK_FALSE(skyTrack(p, 3, 0.65f, 93).confirmed);
+    // WHEN CONF_CONFIRM is at CONF_MIN THEN 0.72 boxes alone start and confirm a track
+    Params one = p;
+    one.positioning.confidence_confirm = 0.7f;
+    CHECK_TRUE(skyTrack(one, 0, 0.72f, 5).confirmed);
+    // AND the paper's profile has its one threshold too
+    Params paper = p;
+    paper.profile = Profile::kPaper;
+    CHECK_TRUE(skyTrack(paper, 0, 0.72f, 5).confirmed);
 }

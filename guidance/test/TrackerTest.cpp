@@ -178,6 +178,43 @@ TEST(Tracker, MOfNConfirmsAndFailedCandidatesDie) {
     CHECK(trk2.track(0).status == TrackStatus::kFree);
 }
 
+TEST(Tracker, ABoxThatDoesNotConfirmNeitherStartsNorConfirmsButKeepsAConfirmedTrack) {
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    const Vec3f pt(10.0f, 1.0f, -20.0f);
+    auto box = [&](uint64_t k, bool confirms) {
+        CameraMeasurement m = measure(cam, cp, pt, vehicleAt(k * kScanUs), 0.0f, nullptr);
+        m.confirms = confirms;
+        return m;
+    };
+    // GIVEN M = 3 of N = 5, t_R = 2 s
+    // WHEN only boxes that do not confirm come THEN no track starts
+    Tracker weak(TrackerParams{}, cp, 2.0f);
+    for (uint64_t k = 0; k < 10; ++k) {
+        const CameraMeasurement m = box(k, false);
+        scan(weak, vehicleAt(k * kScanUs), &m, 1);
+    }
+    CHECK(weak.track(0).status == TrackStatus::kFree);
+    // WHEN one confirming box starts a candidate and four that do not follow THEN it is not
+    // confirmed, and is deleted once 3 of 5 is out of reach
+    Tracker cand(TrackerParams{}, cp, 2.0f);
+    for (uint64_t k = 0; k < 5; ++k) {
+        const CameraMeasurement m = box(k, k == 0);
+        scan(cand, vehicleAt(k * kScanUs), &m, 1);
+        LONGS_EQUAL(0, cand.confirmedCount());
+    }
+    LONGS_EQUAL(1, cand.deleted());
+    // WHEN three confirming boxes confirm a track THEN 30 that do not keep it past t_R
+    Tracker kept(TrackerParams{}, cp, 2.0f);
+    for (uint64_t k = 0; k < 33; ++k) {
+        const CameraMeasurement m = box(k, k < 3);
+        scan(kept, vehicleAt(k * kScanUs), &m, 1);
+    }
+    LONGS_EQUAL(1, kept.confirmedCount());
+    CHECK_TRUE(kept.primary(vehicleAt(32 * kScanUs)).fresh);
+    LONGS_EQUAL(0, kept.deleted());
+}
+
 TEST(Tracker, CoastsUpToTrAndThenDeletes) {
     // GIVEN a confirmed track and t_R = 2 s
     const CameraParams cp;
