@@ -17,11 +17,15 @@ uint8_t popcount16(uint16_t v) noexcept {
     return n;
 }
 
-// A box under conf_confirm updates a candidate without counting toward its M of N: a weak
-// box that happens to fall in the gate must not confirm what only strong ones started. Once
-// confirmed, every box is a hit, so a drone whose score dips at range keeps its track.
-void markHit(Track& t, const CameraMeasurement& m) noexcept {
+// What a box that updated a track's filter leaves on it. A box under conf_confirm updates a
+// candidate without counting toward its M of N: a weak box that happens to fall in the gate
+// must not confirm what only strong ones started. Once confirmed, every box is a hit, so a
+// drone whose score dips at range keeps its track.
+void recordUpdate(Track& t, const CameraMeasurement& m, uint64_t time_us) noexcept {
+    t.last_update_us = time_us;
+    t.updated_last_scan = true;
     if (m.confirms || t.status == TrackStatus::kConfirmed) t.history = static_cast<uint16_t>(t.history | 1u);
+    t.last_meas = m;
 }
 
 }  // namespace
@@ -185,10 +189,7 @@ void Tracker::associate(const VehicleState& veh, common::Span<const CameraMeasur
         if (bi == kTrackCapacity) break;
         Track& t = m_tracks[bi];
         update(t, z[bj], r[bj]);
-        t.last_update_us = veh.time_us;
-        t.updated_last_scan = true;
-        markHit(t, meas[bj]);
-        t.last_meas = meas[bj];
+        recordUpdate(t, meas[bj], veh.time_us);
         track_done[bi] = true;
         used[bj] = true;
     }
@@ -220,10 +221,7 @@ void Tracker::associateByBearing(const VehicleState& veh, common::Span<const Cam
             if (!mahalanobis(t, z, r, d2)) continue;
             if (d2 > m_p.gate_chi2) r *= d2 / m_p.gate_chi2;
             update(t, z, r);
-            t.last_update_us = veh.time_us;
-            t.updated_last_scan = true;
-            markHit(t, meas[j]);
-            t.last_meas = meas[j];
+            recordUpdate(t, meas[j], veh.time_us);
             used[j] = true;
             break;
         }
