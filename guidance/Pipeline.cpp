@@ -17,7 +17,9 @@ Pipeline::Pipeline(const Params& p) noexcept
       m_camera(p.camera),
       m_tracker(p.tracker, p.camera, p.t_r_s),
       m_modes(p) {
+    // Below the horizon a box that passes conf_gnd may also start and confirm a track.
     m_groundPositioning.confidence_min = p.positioning.confidence_ground;
+    m_groundPositioning.confidence_confirm = p.positioning.confidence_ground;
 }
 
 void Pipeline::remember(const VehicleState& veh) noexcept {
@@ -127,11 +129,7 @@ void Pipeline::onFrame(const VehicleState& veh_now, common::Span<const BoxDetect
                 ? positionPaper(b, m_cameraParams, m_positioning)
                 : positionCorrected(b, m_camera, below ? m_groundPositioning : m_positioning);
         if (m.valid) {
-            meas[n] = m;
-            if (m_profile == Profile::kCorrected && !below) {
-                meas[n].confirms = b.confidence > m_positioning.confidence_confirm;
-            }
-            ++n;
+            meas[n++] = m;
         } else {
             considerLead(b, below, veh_now.time_us);
         }

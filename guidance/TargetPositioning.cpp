@@ -90,6 +90,7 @@ CameraMeasurement positionCorrected(const BoxDetection& box, const CameraModel& 
     CameraMeasurement m;
     if (!boxUsable(box, p.confidence_min) || box.class_id >= kClassCount) return m;
     fillCentre(box, cam.width(), cam.height(), m);
+    m.confirms = box.confidence > p.confidence_confirm;
     const float u0 = box.x_min * cam.width();
     const float u1 = box.x_max * cam.width();
     const float v0 = box.y_min * cam.height();

@@ -104,6 +104,31 @@ TEST(Positioning, LowConfidenceOrUnknownClassGivesNothing) {
     CHECK_FALSE(positionCorrected(b, cam, test::squareTable()).valid);
 }
 
+TEST(Positioning, OnlyABoxOverConfConfirmMayConfirmATrack) {
+    const CameraModel cam(CameraParams{});
+    PositioningParams pp = test::squareTable();
+    pp.confidence_min = 0.7f;
+    pp.confidence_confirm = 0.75f;
+    BoxDetection b = test::renderBox(cam, Vec3f(0.0f, 0.0f, 5.0f), 0.35f, 0.35f);
+    // GIVEN a box between the two thresholds: it updates a track but starts none
+    b.confidence = 0.72f;
+    CameraMeasurement m = positionCorrected(b, cam, pp);
+    CHECK_TRUE(m.valid);
+    CHECK_FALSE(m.confirms);
+    // AND one at conf_confirm itself is still under it ("more than", as conf_min)
+    b.confidence = 0.75f;
+    CHECK_FALSE(positionCorrected(b, cam, pp).confirms);
+    b.confidence = 0.76f;
+    m = positionCorrected(b, cam, pp);
+    CHECK_TRUE(m.valid);
+    CHECK_TRUE(m.confirms);
+    // AND the paper's one threshold confirms whatever it keeps
+    b.confidence = 0.72f;
+    m = positionPaper(b, CameraParams{}, pp);
+    CHECK_TRUE(m.valid);
+    CHECK_TRUE(m.confirms);
+}
+
 TEST(Positioning, PaperFollowsAlgorithm1) {
     // GIVEN a 10 % box centred at (0.75, 0.25) of the frame
     const float side = std::sqrt(0.1f);
