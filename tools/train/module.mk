@@ -3,7 +3,11 @@
 # drone-real-a is used when ../shared/datasets/drone-real-a exists.
 MODEL_DATA ?= build/data/synth
 MODEL_COUNT ?= 20000
-MODEL_SEED ?= 1
+# The synthetic dump's seed, and training's (data order, augmentation, initialisation). Training
+# seeds draw models that lie a point apart in mAP and more in flight; the committed model is
+# seed 3's draw on seed 1's dump (docs/detector.md, "Three draws of the recipe").
+MODEL_DATA_SEED ?= 1
+MODEL_SEED ?= 3
 MODEL_STEPS ?= 4000
 MODEL_OUT ?= build/model
 MODEL_NAME := kestrel-drone
@@ -59,7 +63,7 @@ PY_TEST_SCRIPTS += tools/train/test/train_tests.py
 
 $(MODEL_DATA)/test.txt:
 	@$(MAKE) --no-print-directory build/host/kestrel-sim
-	build/host/kestrel-sim --dump-dataset $(MODEL_COUNT) --out $(MODEL_DATA) --seed $(MODEL_SEED)
+	build/host/kestrel-sim --dump-dataset $(MODEL_COUNT) --out $(MODEL_DATA) --seed $(MODEL_DATA_SEED)
 
 $(EVAL_SWEEP)/sweep.csv:
 	@$(MAKE) --no-print-directory build/host/kestrel-range-sweep
