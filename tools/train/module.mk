@@ -91,7 +91,7 @@ model: deps $(MODEL_DATA)/test.txt $(if $(MODEL_MINED),$(MINED_DATA)/train.txt)
 model-install:
 	@test -f $(MODEL_OUT)/$(MODEL_NAME).kmodel || { echo "model-install: run make model first"; exit 1; }
 	cp $(MODEL_OUT)/$(MODEL_NAME).kmodel $(MODEL_OUT)/$(MODEL_NAME).onnx $(MODEL_OUT)/$(MODEL_NAME).manifest.json models/
-	@echo "model-install: now run make eval EVAL_UPDATE=1 and make golden, then commit models/"
+	@echo "model-install: now run make eval EVAL_UPDATE=1 and make golden, re-pin kGoldenOutputCrc in vision/test/DefaultModelTest.cpp (make test prints the new value), then commit models/"
 
 EVAL_UPDATE ?=
 eval: deps $(MODEL_DATA)/test.txt $(EVAL_SWEEP)/sweep.csv $(EVAL_ENCOUNTER)/sweep.csv

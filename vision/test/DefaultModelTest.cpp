@@ -19,7 +19,7 @@ alignas(16) uint8_t g_arenaRef[kArenaBytes];
 alignas(16) uint8_t g_arenaOpt[kArenaBytes];
 Engine g_ref;
 Engine g_opt;
-constexpr uint32_t kGoldenOutputCrc = 0x8BB1B28Cu;  // models/kestrel-drone.kmodel (re-pin with the model)
+constexpr uint32_t kGoldenOutputCrc = 0x9A0C2B2Eu;  // models/kestrel-drone.kmodel (re-pin with the model)
 
 void loadDefault() {
     ErrorText e;
