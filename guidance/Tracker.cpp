@@ -10,6 +10,18 @@ constexpr float kUsToS = 1e-6f;
 constexpr float kSameBearingCos = 0.99939f;  // cos(2 deg): one target's bearing, frame to frame
 constexpr uint64_t kLiveUs = 300000;  // updated this recently: the detector still sees it
 constexpr float kBearingOnlyRangeFrac = 0.5f;  // range spread of a clipped-box pseudo-measurement
+// A box on its track's bearing (within 2 degrees) but ranged off it, either way, by this factor
+// and by kRangeOffSigma of the box's and the track's range spreads together, is held to that
+// bearing; this many in a row to the same side and the track is born again at the last one's
+// range. A first box on a drone at the horizon can take in the horizon band (2-3 times too
+// large, so ranged 2-3 times short); a track born on a run of them reached the drone's range
+// only as the fitting boxes pulled it out, and the filter read that climb as the drone receding
+// at 10-14 m/s while it closed head-on. The factor alone is not enough: a 3 px box at 40 m is
+// ranged to 50 %, and on the factor alone the simulator's noisy boxes reseeded a head-on track
+// twice and its range error rose from 7 % to 10 %.
+constexpr float kRangeOffFactor = 1.5f;
+constexpr float kRangeOffSigma = 2.0f;
+constexpr uint8_t kReseedBoxes = 3;
 
 uint8_t popcount16(uint16_t v) noexcept {
     uint8_t n = 0;
@@ -187,9 +199,7 @@ void Tracker::associate(const VehicleState& veh, common::Span<const CameraMeasur
             }
         }
         if (bi == kTrackCapacity) break;
-        Track& t = m_tracks[bi];
-        update(t, z[bj], r[bj]);
-        recordUpdate(t, meas[bj], veh.time_us);
+        updateWithBox(m_tracks[bi], veh, meas[bj], z[bj], r[bj]);
         track_done[bi] = true;
         used[bj] = true;
     }
@@ -220,28 +230,86 @@ void Tracker::associateByBearing(const VehicleState& veh, common::Span<const Cam
             float d2 = 0.0f;
             if (!mahalanobis(t, z, r, d2)) continue;
             if (d2 > m_p.gate_chi2) r *= d2 / m_p.gate_chi2;
-            update(t, z, r);
-            recordUpdate(t, meas[j], veh.time_us);
+            updateWithBox(t, veh, meas[j], z, r);
             used[j] = true;
             break;
         }
     }
 }
 
+void Tracker::seed(Track& t, const VehicleState& veh, const CameraMeasurement& m) const noexcept {
+    // Position from the box alone, velocity unknown: what a birth knows, and what a reseed
+    // knows once the range the velocity was learnt on is found wrong.
+    Vec3f z;
+    Mat3f r;
+    measurementToNed(m, veh, z, r);
+    t.x = Vec6f::Zero();
+    t.x.head<3>() = z;
+    t.p = Mat6f::Identity();
+    t.p.block<3, 3>(0, 0) = r;
+    t.p.block<3, 3>(3, 3) = Mat3f::Identity() * (m_p.init_speed_sigma_mps * m_p.init_speed_sigma_mps);
+    t.time_us = veh.time_us;
+    t.range_disagreements = 0;
+}
+
+Tracker::RangeSide Tracker::rangeSide(const Track& t, const VehicleState& veh, const CameraMeasurement& m) const noexcept {
+    Vec3f z_ned;
+    Mat3f r_ned;
+    measurementToNed(m, veh, z_ned, r_ned);
+    const Vec3f cam_ned = veh.p_ned_m + veh.q_body_to_ned.toRotationMatrix() * m_camOffsetBody;
+    const Vec3f to_box = z_ned - cam_ned;
+    const Vec3f to_track = t.x.head<3>() - cam_ned;
+    const float z_meas = to_box.norm();
+    const float z_pred = to_track.norm();
+    if (!(z_meas > 0.1f) || !(z_pred > 0.1f)) return RangeSide::kOffBearing;
+    // Only a box on the track's bearing: one a few degrees off it, placed at the track's range
+    // with a bearing-only update, drags the track along its old ray by about its whole range
+    // (a 13 m track went to 1.7 m at 47 m/s on one such box). Off the bearing it is weighed as
+    // it always was.
+    if (to_box.dot(to_track) < kSameBearingCos * z_meas * z_pred) return RangeSide::kOffBearing;
+    const float ratio = z_meas / z_pred;
+    if (ratio < kRangeOffFactor && ratio * kRangeOffFactor > 1.0f) return RangeSide::kAgrees;
+    // Relative spreads: along the ray, a box's noise over its range, the track's over its own.
+    const Vec3f u = to_box / z_meas;
+    const float rel_box2 = u.dot(r_ned * u) / (z_meas * z_meas);
+    const float rel_trk2 = u.dot(t.p.block<3, 3>(0, 0) * u) / (z_pred * z_pred);
+    const float log_ratio = std::log(ratio);
+    if (log_ratio * log_ratio < kRangeOffSigma * kRangeOffSigma * (rel_box2 + rel_trk2)) return RangeSide::kAgrees;
+    return log_ratio > 0.0f ? RangeSide::kFar : RangeSide::kNear;
+}
+
+void Tracker::updateWithBox(Track& t, const VehicleState& veh, const CameraMeasurement& m,
+                            const Vec3f& z, const Mat3f& r) noexcept {
+    const RangeSide side = m.range_valid ? rangeSide(t, veh, m) : RangeSide::kOffBearing;
+    if (side == RangeSide::kAgrees) {
+        t.range_disagreements = 0;
+    } else if (side != RangeSide::kOffBearing) {
+        // A run is of boxes off to the same side: one far and one near is noise, not a range.
+        const bool same_side = t.range_disagreements == 0 || t.range_off_far == (side == RangeSide::kFar);
+        t.range_disagreements = same_side ? static_cast<uint8_t>(t.range_disagreements + 1u) : uint8_t{1};
+        t.range_off_far = side == RangeSide::kFar;
+        if (t.range_disagreements >= kReseedBoxes) {
+            seed(t, veh, m);
+            ++m_reseeded;
+        } else {
+            Vec3f z_b;
+            Mat3f r_b;
+            if (bearingOnlyToNed(t, m, veh, z_b, r_b)) update(t, z_b, r_b);
+        }
+        recordUpdate(t, m, veh.time_us);
+        return;
+    }
+    update(t, z, r);
+    recordUpdate(t, m, veh.time_us);
+}
+
 void Tracker::spawn(const VehicleState& veh, const CameraMeasurement& m) noexcept {
     for (Track& t : m_tracks) {
         if (t.status != TrackStatus::kFree) continue;
-        Vec3f z;
-        Mat3f r;
-        measurementToNed(m, veh, z, r);
         t = Track{};
         t.status = TrackStatus::kTentative;
         t.id = m_nextId++;
-        t.x.head<3>() = z;
-        t.p.block<3, 3>(0, 0) = r;
-        t.p.block<3, 3>(3, 3) =
-            Mat3f::Identity() * (m_p.init_speed_sigma_mps * m_p.init_speed_sigma_mps);
-        t.time_us = veh.time_us;
+        seed(t, veh, m);
         t.last_update_us = veh.time_us;
         t.history = 1u;
         t.scans = 1;

@@ -34,7 +34,9 @@ struct Track {
     uint16_t history = 0;         // hit bits of the last scans, newest in bit 0
     uint8_t scans = 0;            // scans seen since birth (saturating)
     bool updated_last_scan = false;
-    CameraMeasurement last_meas;  // for the image-plane parts of the laws
+    uint8_t range_disagreements = 0;  // boxes in a row ranged a factor off the track ...
+    bool range_off_far = false;       // ... and to which side
+    CameraMeasurement last_meas;      // for the image-plane parts of the laws
 };
 
 // Relative state of a track seen from the vehicle, and its closest approach.
@@ -83,6 +85,8 @@ public:
     uint32_t gatedOut() const noexcept { return m_gatedOut; }
     uint32_t rejectedFull() const noexcept { return m_rejectedFull; }
     uint32_t deleted() const noexcept { return m_deleted; }
+    // Tracks born again at a range their boxes agreed on, away from the one they held.
+    uint32_t reseeded() const noexcept { return m_reseeded; }
 
     // Camera frame -> NED rotation at veh's attitude, through the mount.
     Mat3f cameraToNed(const VehicleState& veh) const noexcept {
@@ -93,6 +97,9 @@ public:
                           Mat3f& r_ned) const noexcept;
 
 private:
+    // What a box says of its track's range.
+    enum class RangeSide : uint8_t { kOffBearing, kAgrees, kFar, kNear };
+
     void predict(Track& t, uint64_t time_us) const noexcept;
     void update(Track& t, const Vec3f& z, const Mat3f& r) const noexcept;
     bool mahalanobis(const Track& t, const Vec3f& z, const Mat3f& r, float& d2) const noexcept;
@@ -101,6 +108,10 @@ private:
     void associate(const VehicleState& veh, common::Span<const CameraMeasurement> meas,
                    bool (&used)[kMaxMeasurementsPerScan]) noexcept;
     void spawn(const VehicleState& veh, const CameraMeasurement& m) noexcept;
+    void seed(Track& t, const VehicleState& veh, const CameraMeasurement& m) const noexcept;
+    void updateWithBox(Track& t, const VehicleState& veh, const CameraMeasurement& m,
+                       const Vec3f& z, const Mat3f& r) noexcept;
+    RangeSide rangeSide(const Track& t, const VehicleState& veh, const CameraMeasurement& m) const noexcept;
     void manage(uint64_t time_us) noexcept;
     bool noiseAtPredictedRange(const Track& t, const VehicleState& veh, const Vec3f& z_ned,
                                Mat3f& r_ned) const noexcept;
@@ -117,6 +128,7 @@ private:
     uint32_t m_gatedOut = 0;
     uint32_t m_rejectedFull = 0;
     uint32_t m_deleted = 0;
+    uint32_t m_reseeded = 0;
 };
 
 }  // namespace guidance

@@ -215,6 +215,137 @@ TEST(Tracker, ABoxThatDoesNotConfirmNeitherStartsNorConfirmsButKeepsAConfirmedTr
     LONGS_EQUAL(0, kept.deleted());
 }
 
+// A box ranged `factor` times the target's true range on the same bearing (a box that took in
+// the horizon band reads the drone 2-3 times too near).
+CameraMeasurement rangedOff(const CameraModel& cam, const CameraParams& cp, const Vec3f& pt,
+                            const VehicleState& veh, float factor) {
+    return measure(cam, cp, veh.p_ned_m + (pt - veh.p_ned_m) * factor, veh, 0.0f, nullptr);
+}
+
+TEST(Tracker, ARangeOutlierIsHeldToItsBearingUnlessThreeInARowAgree) {
+    // GIVEN a confirmed track on a hovering target 10 m ahead
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f pt(10.0f, 0.0f, -20.0f);
+    uint64_t k = 0;
+    auto box = [&](float factor) {
+        const CameraMeasurement m = rangedOff(cam, cp, pt, vehicleAt(k * kScanUs), factor);
+        scan(trk, vehicleAt(k * kScanUs), &m, 1);
+        ++k;
+        return trk.primary(vehicleAt((k - 1) * kScanUs));
+    };
+    for (int i = 0; i < 10; ++i) box(1.0f);
+    // WHEN boxes read it at half its range two at a time, broken by a fitting box, by one
+    // that reads it at twice its range, and by a near one after that
+    const float runs[] = {0.5f, 0.5f, 1.0f, 0.5f, 0.5f, 2.0f, 0.5f, 0.5f};
+    for (float f : runs) {
+        const TargetState s = box(f);
+        // THEN each updates the track (fresh) but leaves its range where it was
+        CHECK(s.fresh);
+        DOUBLES_EQUAL(10.0, s.range_m, 0.3);
+    }
+    LONGS_EQUAL(0, trk.reseeded());
+    // WHEN a third near one comes in a row THEN the track is born again at its range, same id
+    const uint16_t id = trk.primary(vehicleAt(k * kScanUs)).id;
+    const TargetState s = box(0.5f);
+    LONGS_EQUAL(1, trk.reseeded());
+    LONGS_EQUAL(id, s.id);
+    DOUBLES_EQUAL(5.0, s.range_m, 0.2);
+    LONGS_EQUAL(1, trk.confirmedCount());
+}
+
+TEST(Tracker, ARangeWithinTheBoxsOwnNoiseIsNotHeldEvenPastTheFactor) {
+    // GIVEN a confirmed track on a hovering target 30 m ahead, its boxes about 6 px wide
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f pt(30.0f, 0.0f, -20.0f);
+    uint64_t k = 0;
+    for (; k < 10; ++k) {
+        const CameraMeasurement m = measure(cam, cp, pt, vehicleAt(k * kScanUs), 0.0f, nullptr);
+        scan(trk, vehicleAt(k * kScanUs), &m, 1);
+    }
+    // WHEN three boxes in a row read it 1.6 times as far (a pixel's error on a 4 px box)
+    for (int i = 0; i < 3; ++i, ++k) {
+        const CameraMeasurement m = rangedOff(cam, cp, pt, vehicleAt(k * kScanUs), 1.6f);
+        scan(trk, vehicleAt(k * kScanUs), &m, 1);
+    }
+    // THEN they are weighed as boxes (the track moves out) and nothing is reseeded
+    const TargetState s = trk.primary(vehicleAt((k - 1) * kScanUs));
+    CHECK_TEXT(s.range_m > 31.0f && s.range_m < 45.0f, std::to_string(s.range_m).c_str());
+    LONGS_EQUAL(0, trk.reseeded());
+}
+
+TEST(Tracker, ARangeOffBoxOffTheTracksBearingIsNotHeldToIt) {
+    // GIVEN a young track (three boxes) on a hovering target 13 m ahead
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f pt(13.0f, 0.0f, -20.0f);
+    uint64_t k = 0;
+    for (; k < 3; ++k) {
+        const CameraMeasurement m = measure(cam, cp, pt, vehicleAt(k * kScanUs), 0.0f, nullptr);
+        scan(trk, vehicleAt(k * kScanUs), &m, 1);
+    }
+    // WHEN a box 3 degrees off its bearing reads 2.2 times its range, with the across-ray noise
+    // of a vehicle pitching into an escape (so it falls inside the track's gate)
+    const VehicleState veh = vehicleAt(k * kScanUs);
+    const float off_rad = degToRad(3.0f);
+    const Vec3f far_off = veh.p_ned_m + Vec3f(std::cos(off_rad), std::sin(off_rad), 0.0f) * (2.2f * 13.0f);
+    CameraMeasurement m = measure(cam, cp, far_off, veh, 0.0f, nullptr);
+    m.cov_cam_m2(0, 0) += 0.36f;
+    m.cov_cam_m2(1, 1) += 0.36f;
+    scan(trk, veh, &m, 1);
+    CHECK(trk.track(1).status == TrackStatus::kFree);  // it was taken as this track's
+    // THEN it is weighed as a whole box, as before (the track moves out toward it), not held to
+    // a bearing it is not on: a bearing-only update a few degrees off drags a young track along
+    // its old ray toward the camera (in flight, a 13 m track to 1.7 m at 47 m/s)
+    const TargetState s = trk.primary(veh);
+    CHECK(s.valid);
+    CHECK_TEXT(s.range_m > 15.0f, std::to_string(s.range_m).c_str());
+    LONGS_EQUAL(0, trk.track(0).range_disagreements);
+    LONGS_EQUAL(0, trk.reseeded());
+}
+
+TEST(Tracker, AHeadOnTrackBornOnShortBoxesIsNotReadAsReceding) {
+    // GIVEN the vehicle flying north at 4 m/s at a drone 38 m ahead flying south at 8 m/s,
+    // whose first nine boxes take in the horizon and range it 2.5 times too near
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f v_own(4.0f, 0.0f, 0.0f);
+    const Vec3f v_target(-8.0f, 0.0f, 0.0f);
+    const Vec3f p0(38.0f, 0.0f, -20.0f);
+    auto vehAt = [&](uint64_t k) {
+        VehicleState v = vehicleAt(k * kScanUs);
+        v.v_ned_mps = v_own;
+        v.p_ned_m += v_own * (0.1f * static_cast<float>(k));
+        return v;
+    };
+    auto targetAt = [&](uint64_t k) { return p0 + v_target * (0.1f * static_cast<float>(k)); };
+    uint64_t k = 0;
+    for (; k < 9; ++k) {
+        const CameraMeasurement m = rangedOff(cam, cp, targetAt(k), vehAt(k), 0.4f);
+        scan(trk, vehAt(k), &m, 1);
+    }
+    LONGS_EQUAL(1, trk.confirmedCount());
+    // WHEN fitting boxes follow
+    for (; k < 14; ++k) {
+        const CameraMeasurement m = measure(cam, cp, targetAt(k), vehAt(k), 0.0f, nullptr);
+        scan(trk, vehAt(k), &m, 1);
+    }
+    // THEN the track holds the drone's true range and reads it closing, not receding
+    const VehicleState veh = vehAt(k - 1);
+    const TargetState s = trk.primary(veh);
+    const float true_range = (targetAt(k - 1) - veh.p_ned_m).norm();
+    LONGS_EQUAL(1, trk.reseeded());
+    DOUBLES_EQUAL(true_range, s.range_m, 0.1f * true_range);
+    const float closing_mps = -s.v_rel_ned_mps.dot(s.r_ned_m / s.range_m);
+    CHECK_TEXT(closing_mps > 2.0f, std::to_string(closing_mps).c_str());
+    LONGS_EQUAL(1, trk.confirmedCount());
+}
+
 TEST(Tracker, CoastsUpToTrAndThenDeletes) {
     // GIVEN a confirmed track and t_R = 2 s
     const CameraParams cp;

@@ -19,6 +19,7 @@ struct FirmwareView {
     double target_range_m = 0;
     double max_commanded_speed_mps = -1;  // -1: not visible
     uint32_t setpoints_sent = 0;
+    int64_t tracks_reseeded = -1;      // tracks born again at their boxes' range; -1: not visible
     // Where guidance's detections came from, and the App's camera.
     uint32_t guidance_frames = 0;      // detector frames the guidance pipeline took in
     uint32_t external_detections = 0; // KDET1 datagrams the App accepted

@@ -140,6 +140,7 @@ public:
         v.target_range_m = t.range_m;
         v.max_commanded_speed_mps = m_app->gnc().maxCommandedSpeedMps();
         v.setpoints_sent = m_app->gnc().setpointsSent();
+        v.tracks_reseeded = m_app->gnc().pipeline().tracker().reseeded();
         v.guidance_frames = m_app->gnc().pipeline().framesSeen();
         v.external_detections = m_app->detectionsIn().accepted();
         v.onboard_inferences = m_app->detect().inferences();

@@ -56,6 +56,7 @@ std::string Metrics::toJson() const {
     j << "  \"range_error_p95_m\": " << (range_samples ? num(range_error_p95_m) : "null") << ",\n";
     j << "  \"range_error_median_pct\": " << (range_samples ? num(range_error_median_pct) : "null") << ",\n";
     j << "  \"range_samples\": " << range_samples << ",\n";
+    if (tracks_reseeded >= 0) j << "  \"tracks_reseeded\": " << tracks_reseeded << ",\n";
     j << "  \"detection_recall\": " << (detection_recall < 0 ? "null" : num(detection_recall)) << ",\n";
     j << "  \"detection_precision\": " << (detection_precision < 0 ? "null" : num(detection_precision)) << ",\n";
     // Only in process does the simulator see the App's camera and detector.

@@ -61,6 +61,7 @@ struct Metrics {
     double range_error_p95_m = -1;
     double range_error_median_pct = -1;
     uint32_t range_samples = 0;
+    int64_t tracks_reseeded = -1;      // the tracker's reseeds (in process only; -1: not visible)
     // Detection: of visible enemies within the detector's range, how many were reported.
     double detection_recall = -1;
     double detection_precision = -1;

@@ -318,6 +318,7 @@ RunResult runScenario(const Scenario& sc, const RunOptions& opt) {
     m.setpoints = fv_end.max_commanded_speed_mps >= 0 ? fv_end.setpoints_sent : vehicle.setpointsAccepted();
     m.setpoint_rate_hz = m.time_in_offboard_s > 0 ? sp_in_offboard / m.time_in_offboard_s : 0;
     m.range_samples = static_cast<uint32_t>(range_err.size());
+    m.tracks_reseeded = fv_end.tracks_reseeded;
     m.range_error_median_m = percentile(range_err, 50);
     m.range_error_p95_m = percentile(range_err, 95);
     m.range_error_median_pct = percentile(range_err_pct, 50);

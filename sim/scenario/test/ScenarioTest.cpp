@@ -258,6 +258,9 @@ TEST(Params, AnEmptyFileFliesExactlyTheSimulatorsTableAndIsRecorded) {
     CHECK(measured("none") == measured("empty"));
     CHECK(slurp(dir + "/none/telemetry.tlog") == slurp(dir + "/empty/telemetry.tlog"));
     STRCMP_CONTAINS("\"params_file\": null,", slurp(dir + "/none/metrics.json").c_str());
+    // AND in process the tracker's reseeds are seen and written
+    CHECK(a.metrics.tracks_reseeded >= 0);
+    STRCMP_CONTAINS("\"tracks_reseeded\": ", slurp(dir + "/none/metrics.json").c_str());
     STRCMP_CONTAINS(("\"params_file\": \"" + empty + "\",").c_str(), slurp(dir + "/empty/metrics.json").c_str());
     CHECK(a.params_report.lines.empty());
     STRCMP_CONTAINS("0 values from", b.params_report.lines.back().c_str());
