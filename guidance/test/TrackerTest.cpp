@@ -222,6 +222,15 @@ CameraMeasurement rangedOff(const CameraModel& cam, const CameraParams& cp, cons
     return measure(cam, cp, veh.p_ned_m + (pt - veh.p_ned_m) * factor, veh, 0.0f, nullptr);
 }
 
+// Scans k0 .. k1-1 of a hovering vehicle, each with one noise-free box on pt.
+void hoverScans(Tracker& trk, const CameraModel& cam, const CameraParams& cp, const Vec3f& pt,
+                uint64_t k0, uint64_t k1) {
+    for (uint64_t k = k0; k < k1; ++k) {
+        const CameraMeasurement m = measure(cam, cp, pt, vehicleAt(k * kScanUs), 0.0f, nullptr);
+        scan(trk, vehicleAt(k * kScanUs), &m, 1);
+    }
+}
+
 TEST(Tracker, ARangeOutlierIsHeldToItsBearingUnlessThreeInARowAgree) {
     // GIVEN a confirmed track on a hovering target 10 m ahead
     const CameraParams cp;
@@ -261,12 +270,9 @@ TEST(Tracker, ARangeWithinTheBoxsOwnNoiseIsNotHeldEvenPastTheFactor) {
     const CameraModel cam(cp);
     Tracker trk(TrackerParams{}, cp, 2.0f);
     const Vec3f pt(30.0f, 0.0f, -20.0f);
-    uint64_t k = 0;
-    for (; k < 10; ++k) {
-        const CameraMeasurement m = measure(cam, cp, pt, vehicleAt(k * kScanUs), 0.0f, nullptr);
-        scan(trk, vehicleAt(k * kScanUs), &m, 1);
-    }
-    // WHEN three boxes in a row read it 1.6 times as far (a pixel's error on a 4 px box)
+    hoverScans(trk, cam, cp, pt, 0, 10);
+    uint64_t k = 10;
+    // WHEN three boxes in a row read it 1.6 times as far (4 px wide instead of 6: two pixels off)
     for (int i = 0; i < 3; ++i, ++k) {
         const CameraMeasurement m = rangedOff(cam, cp, pt, vehicleAt(k * kScanUs), 1.6f);
         scan(trk, vehicleAt(k * kScanUs), &m, 1);
@@ -283,11 +289,8 @@ TEST(Tracker, ARangeOffBoxOffTheTracksBearingIsNotHeldToIt) {
     const CameraModel cam(cp);
     Tracker trk(TrackerParams{}, cp, 2.0f);
     const Vec3f pt(13.0f, 0.0f, -20.0f);
-    uint64_t k = 0;
-    for (; k < 3; ++k) {
-        const CameraMeasurement m = measure(cam, cp, pt, vehicleAt(k * kScanUs), 0.0f, nullptr);
-        scan(trk, vehicleAt(k * kScanUs), &m, 1);
-    }
+    hoverScans(trk, cam, cp, pt, 0, 3);
+    const uint64_t k = 3;
     // WHEN a box 3 degrees off its bearing reads 2.2 times its range, with the across-ray noise
     // of a vehicle pitching into an escape (so it falls inside the track's gate)
     const VehicleState veh = vehicleAt(k * kScanUs);
