@@ -88,7 +88,7 @@ bool Tracker::noiseAtPredictedRange(const Track& t, const VehicleState& veh, con
     // computed at the measured range makes every short (noise-shrunk) box count more than
     // every long one, and the filter drifts short (at 35 m it sat at 15 m). Evaluated at the
     // track's predicted range, the weight no longer depends on the noise it weighs.
-    const Vec3f cam_ned = veh.p_ned_m + veh.q_body_to_ned.toRotationMatrix() * m_camOffsetBody;
+    const Vec3f cam_ned = cameraPositionNed(veh);
     const float z_meas = (z_ned - cam_ned).norm();
     const float z_pred = (t.x.head<3>() - cam_ned).norm();
     if (!(z_meas > 0.1f) || !(z_pred > 0.1f)) return false;
@@ -109,7 +109,7 @@ bool Tracker::bearingOnlyToNed(const Track& t, const CameraMeasurement& m, const
     // A clipped box keeps its bearing: place it at the track's predicted range along the ray,
     // with a wide spread along the ray so only the bearing really informs the filter.
     const Mat3f r_nc = cameraToNed(veh);
-    const Vec3f cam_ned = veh.p_ned_m + veh.q_body_to_ned.toRotationMatrix() * m_camOffsetBody;
+    const Vec3f cam_ned = cameraPositionNed(veh);
     const float range = (t.x.head<3>() - cam_ned).norm();
     if (!(range > 0.1f)) return false;
     const Vec3f u = (r_nc * m.p_cam_m).normalized();
@@ -212,8 +212,7 @@ void Tracker::associateByBearing(const VehicleState& veh, common::Span<const Cam
     // targets within a degree or two are rare, a duplicate track from range noise is not. It
     // updates the track with its noise inflated to the gate's edge (a robust update), instead
     // of starting a rival track that takes over as the primary and splits the encounter.
-    const Mat3f r_nb = veh.q_body_to_ned.toRotationMatrix();
-    const Vec3f cam_ned = veh.p_ned_m + r_nb * m_camOffsetBody;
+    const Vec3f cam_ned = cameraPositionNed(veh);
     const size_t n = meas.size() < kMaxMeasurementsPerScan ? meas.size() : kMaxMeasurementsPerScan;
     for (size_t j = 0; j < n; ++j) {
         if (used[j] || !meas[j].valid || !meas[j].range_valid) continue;
@@ -256,7 +255,7 @@ Tracker::RangeSide Tracker::rangeSide(const Track& t, const VehicleState& veh, c
     Vec3f z_ned;
     Mat3f r_ned;
     measurementToNed(m, veh, z_ned, r_ned);
-    const Vec3f cam_ned = veh.p_ned_m + veh.q_body_to_ned.toRotationMatrix() * m_camOffsetBody;
+    const Vec3f cam_ned = cameraPositionNed(veh);
     const Vec3f to_box = z_ned - cam_ned;
     const Vec3f to_track = t.x.head<3>() - cam_ned;
     const float z_meas = to_box.norm();

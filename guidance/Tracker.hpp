@@ -92,6 +92,10 @@ public:
     Mat3f cameraToNed(const VehicleState& veh) const noexcept {
         return veh.q_body_to_ned.toRotationMatrix() * m_rCamToBody;
     }
+    // Where the camera is at veh's pose: the vehicle's position plus the mount's lever arm.
+    Vec3f cameraPositionNed(const VehicleState& veh) const noexcept {
+        return veh.p_ned_m + veh.q_body_to_ned.toRotationMatrix() * m_camOffsetBody;
+    }
     // Camera measurement -> NED position and covariance through attitude, mount and offset.
     void measurementToNed(const CameraMeasurement& m, const VehicleState& veh, Vec3f& z_ned,
                           Mat3f& r_ned) const noexcept;

@@ -222,93 +222,92 @@ CameraMeasurement rangedOff(const CameraModel& cam, const CameraParams& cp, cons
     return measure(cam, cp, veh.p_ned_m + (pt - veh.p_ned_m) * factor, veh, 0.0f, nullptr);
 }
 
-// Scans k0 .. k1-1 of a hovering vehicle, each with one noise-free box on pt.
-void hoverScans(Tracker& trk, const CameraModel& cam, const CameraParams& cp, const Vec3f& pt,
-                uint64_t k0, uint64_t k1) {
-    for (uint64_t k = k0; k < k1; ++k) {
-        const CameraMeasurement m = measure(cam, cp, pt, vehicleAt(k * kScanUs), 0.0f, nullptr);
-        scan(trk, vehicleAt(k * kScanUs), &m, 1);
+// A hovering vehicle with the default camera and a fresh tracker, one scan at a time (the
+// stack holds it: the tracker's fixed-size Eigen members keep their alignment there).
+struct HoverScene {
+    const CameraParams cp;
+    const CameraModel cam{cp};
+    Tracker trk{TrackerParams{}, cp, 2.0f};
+    uint64_t k = 0;  // the next scan
+
+    VehicleState veh() const { return vehicleAt(k * kScanUs); }
+    // n scans, each with one noise-free box on pt.
+    void hover(const Vec3f& pt, int n) {
+        for (int i = 0; i < n; ++i, ++k) {
+            const CameraMeasurement m = measure(cam, cp, pt, veh(), 0.0f, nullptr);
+            scan(trk, veh(), &m, 1);
+        }
     }
-}
+    // One scan with a box ranged `factor` times pt's range; the primary track after it.
+    TargetState box(const Vec3f& pt, float factor) {
+        const CameraMeasurement m = rangedOff(cam, cp, pt, veh(), factor);
+        scan(trk, veh(), &m, 1);
+        const TargetState s = trk.primary(veh());
+        ++k;
+        return s;
+    }
+};
 
 TEST(Tracker, ARangeOutlierIsHeldToItsBearingUnlessThreeInARowAgree) {
     // GIVEN a confirmed track on a hovering target 10 m ahead
-    const CameraParams cp;
-    const CameraModel cam(cp);
-    Tracker trk(TrackerParams{}, cp, 2.0f);
+    HoverScene sc;
     const Vec3f pt(10.0f, 0.0f, -20.0f);
-    uint64_t k = 0;
-    auto box = [&](float factor) {
-        const CameraMeasurement m = rangedOff(cam, cp, pt, vehicleAt(k * kScanUs), factor);
-        scan(trk, vehicleAt(k * kScanUs), &m, 1);
-        ++k;
-        return trk.primary(vehicleAt((k - 1) * kScanUs));
-    };
-    for (int i = 0; i < 10; ++i) box(1.0f);
+    for (int i = 0; i < 10; ++i) sc.box(pt, 1.0f);
     // WHEN boxes read it at half its range two at a time, broken by a fitting box, by one
     // that reads it at twice its range, and by a near one after that
     const float runs[] = {0.5f, 0.5f, 1.0f, 0.5f, 0.5f, 2.0f, 0.5f, 0.5f};
     for (float f : runs) {
-        const TargetState s = box(f);
+        const TargetState s = sc.box(pt, f);
         // THEN each updates the track (fresh) but leaves its range where it was
         CHECK(s.fresh);
         DOUBLES_EQUAL(10.0, s.range_m, 0.3);
     }
-    LONGS_EQUAL(0, trk.reseeded());
+    LONGS_EQUAL(0, sc.trk.reseeded());
     // WHEN a third near one comes in a row THEN the track is born again at its range, same id
-    const uint16_t id = trk.primary(vehicleAt(k * kScanUs)).id;
-    const TargetState s = box(0.5f);
-    LONGS_EQUAL(1, trk.reseeded());
+    const uint16_t id = sc.trk.primary(sc.veh()).id;
+    const TargetState s = sc.box(pt, 0.5f);
+    LONGS_EQUAL(1, sc.trk.reseeded());
     LONGS_EQUAL(id, s.id);
     DOUBLES_EQUAL(5.0, s.range_m, 0.2);
-    LONGS_EQUAL(1, trk.confirmedCount());
+    LONGS_EQUAL(1, sc.trk.confirmedCount());
 }
 
 TEST(Tracker, ARangeWithinTheBoxsOwnNoiseIsNotHeldEvenPastTheFactor) {
     // GIVEN a confirmed track on a hovering target 30 m ahead, its boxes about 6 px wide
-    const CameraParams cp;
-    const CameraModel cam(cp);
-    Tracker trk(TrackerParams{}, cp, 2.0f);
+    HoverScene sc;
     const Vec3f pt(30.0f, 0.0f, -20.0f);
-    hoverScans(trk, cam, cp, pt, 0, 10);
-    uint64_t k = 10;
+    sc.hover(pt, 10);
     // WHEN three boxes in a row read it 1.6 times as far (4 px wide instead of 6: two pixels off)
-    for (int i = 0; i < 3; ++i, ++k) {
-        const CameraMeasurement m = rangedOff(cam, cp, pt, vehicleAt(k * kScanUs), 1.6f);
-        scan(trk, vehicleAt(k * kScanUs), &m, 1);
-    }
+    TargetState s;
+    for (int i = 0; i < 3; ++i) s = sc.box(pt, 1.6f);
     // THEN they are weighed as boxes (the track moves out) and nothing is reseeded
-    const TargetState s = trk.primary(vehicleAt((k - 1) * kScanUs));
     CHECK_TEXT(s.range_m > 31.0f && s.range_m < 45.0f, std::to_string(s.range_m).c_str());
-    LONGS_EQUAL(0, trk.reseeded());
+    LONGS_EQUAL(0, sc.trk.reseeded());
 }
 
 TEST(Tracker, ARangeOffBoxOffTheTracksBearingIsNotHeldToIt) {
     // GIVEN a young track (three boxes) on a hovering target 13 m ahead
-    const CameraParams cp;
-    const CameraModel cam(cp);
-    Tracker trk(TrackerParams{}, cp, 2.0f);
+    HoverScene sc;
     const Vec3f pt(13.0f, 0.0f, -20.0f);
-    hoverScans(trk, cam, cp, pt, 0, 3);
-    const uint64_t k = 3;
+    sc.hover(pt, 3);
     // WHEN a box 3 degrees off its bearing reads 2.2 times its range, with the across-ray noise
     // of a vehicle pitching into an escape (so it falls inside the track's gate)
-    const VehicleState veh = vehicleAt(k * kScanUs);
+    const VehicleState veh = sc.veh();
     const float off_rad = degToRad(3.0f);
     const Vec3f far_off = veh.p_ned_m + Vec3f(std::cos(off_rad), std::sin(off_rad), 0.0f) * (2.2f * 13.0f);
-    CameraMeasurement m = measure(cam, cp, far_off, veh, 0.0f, nullptr);
+    CameraMeasurement m = measure(sc.cam, sc.cp, far_off, veh, 0.0f, nullptr);
     m.cov_cam_m2(0, 0) += 0.36f;
     m.cov_cam_m2(1, 1) += 0.36f;
-    scan(trk, veh, &m, 1);
-    CHECK(trk.track(1).status == TrackStatus::kFree);  // it was taken as this track's
+    scan(sc.trk, veh, &m, 1);
+    CHECK(sc.trk.track(1).status == TrackStatus::kFree);  // it was taken as this track's
     // THEN it is weighed as a whole box, as before (the track moves out toward it), not held to
     // a bearing it is not on: a bearing-only update a few degrees off drags a young track along
     // its old ray toward the camera (in flight, a 13 m track to 1.7 m at 47 m/s)
-    const TargetState s = trk.primary(veh);
+    const TargetState s = sc.trk.primary(veh);
     CHECK(s.valid);
     CHECK_TEXT(s.range_m > 15.0f, std::to_string(s.range_m).c_str());
-    LONGS_EQUAL(0, trk.track(0).range_disagreements);
-    LONGS_EQUAL(0, trk.reseeded());
+    LONGS_EQUAL(0, sc.trk.track(0).range_disagreements);
+    LONGS_EQUAL(0, sc.trk.reseeded());
 }
 
 TEST(Tracker, AHeadOnTrackBornOnShortBoxesIsNotReadAsReceding) {
