@@ -22,6 +22,17 @@ constexpr float kBearingOnlyRangeFrac = 0.5f;  // range spread of a clipped-box 
 constexpr float kRangeOffFactor = 1.5f;
 constexpr float kRangeOffSigma = 2.0f;
 constexpr uint8_t kReseedBoxes = 3;
+// For this long after its velocity was last unknown, a track's boxes cannot read it as opening
+// along the camera's ray: its range rate may come back from closing to zero, not past it. One
+// box ranged 1.6 times the one a track was born on is within a stadiametric range's noise, and
+// in one update it set a head-on drone's young track opening at 13 m/s; no box came for 0.9 s
+// and the avoid law read the drone opening while it closed (512x384 model, headon_12mps seed
+// 22, docs/detector.md). A drone's first boxes at the horizon take in the horizon band and
+// range it short, so a young track's range climbs whether the drone opens or not. The hold
+// is on the range rate, which is what boxes measure, not on the target's own velocity: held
+// on that, a target flying away ahead of a faster vehicle was read as hovering, and the
+// suite's range errors and capture times grew.
+constexpr uint64_t kYoungUs = 1000000;
 
 uint8_t popcount16(uint16_t v) noexcept {
     uint8_t n = 0;
@@ -147,12 +158,26 @@ bool Tracker::mahalanobis(const Track& t, const Vec3f& z, const Mat3f& r,
     return std::isfinite(d2);
 }
 
-void Tracker::update(Track& t, const Vec3f& z, const Mat3f& r) const noexcept {
+void Tracker::update(Track& t, const Vec3f& z, const Mat3f& r, const OpeningHold& hold) const noexcept {
     const Mat3f s = t.p.block<3, 3>(0, 0) + r;
     const Eigen::Matrix<float, 6, 3> pht = t.p.block<6, 3>(0, 0);
-    const Eigen::Matrix<float, 6, 3> k = pht * s.inverse();
-    t.x += k * (z - t.x.head<3>());
-    // Joseph form keeps P symmetric positive definite in float.
+    Eigen::Matrix<float, 6, 3> k = pht * s.inverse();
+    const Vec3f y = z - t.x.head<3>();
+    if (hold.active) {
+        // What is held comes out of the gain, not the state, so the Joseph form below keeps
+        // the velocity's spread along the ray as wide as it was, and the avoid law, which
+        // judges the closing speed at its worst case, still sees that closing as unknown.
+        const Vec3f& u = hold.ray_u;
+        const float dv_along = u.dot(k.bottomRows<3>() * y);
+        const float opening = u.dot(t.x.tail<3>() - hold.v_own_ned_mps);
+        const float room = opening < 0.0f ? -opening : 0.0f;
+        if (dv_along > room) {
+            const float held = 1.0f - room / dv_along;
+            k.bottomRows<3>() = (Mat3f::Identity() - held * u * u.transpose()) * k.bottomRows<3>();
+        }
+    }
+    t.x += k * y;
+    // Joseph form keeps P symmetric positive definite in float, for any gain.
     Eigen::Matrix<float, 3, 6> h = Eigen::Matrix<float, 3, 6>::Zero();
     h.block<3, 3>(0, 0) = Mat3f::Identity();
     const Mat6f ikh = Mat6f::Identity() - k * h;
@@ -248,6 +273,7 @@ void Tracker::seed(Track& t, const VehicleState& veh, const CameraMeasurement& m
     t.p.block<3, 3>(0, 0) = r;
     t.p.block<3, 3>(3, 3) = Mat3f::Identity() * (m_p.init_speed_sigma_mps * m_p.init_speed_sigma_mps);
     t.time_us = veh.time_us;
+    t.seeded_us = veh.time_us;
     t.range_disagreements = 0;
 }
 
@@ -279,6 +305,10 @@ Tracker::RangeSide Tracker::rangeSide(const Track& t, const VehicleState& veh, c
 
 void Tracker::updateWithBox(Track& t, const VehicleState& veh, const CameraMeasurement& m,
                             const Vec3f& z, const Mat3f& r) noexcept {
+    OpeningHold hold;
+    hold.active = veh.time_us < t.seeded_us + kYoungUs;
+    hold.ray_u = (t.x.head<3>() - cameraPositionNed(veh)).normalized();
+    hold.v_own_ned_mps = veh.v_ned_mps;
     const RangeSide side = m.range_valid ? rangeSide(t, veh, m) : RangeSide::kOffBearing;
     if (side == RangeSide::kAgrees) {
         t.range_disagreements = 0;
@@ -293,12 +323,12 @@ void Tracker::updateWithBox(Track& t, const VehicleState& veh, const CameraMeasu
         } else {
             Vec3f z_b;
             Mat3f r_b;
-            if (bearingOnlyToNed(t, m, veh, z_b, r_b)) update(t, z_b, r_b);
+            if (bearingOnlyToNed(t, m, veh, z_b, r_b)) update(t, z_b, r_b, hold);
         }
         recordUpdate(t, m, veh.time_us);
         return;
     }
-    update(t, z, r);
+    update(t, z, r, hold);
     recordUpdate(t, m, veh.time_us);
 }
 

@@ -31,6 +31,7 @@ struct Track {
     Mat6f p = Mat6f::Identity();
     uint64_t time_us = 0;         // time x refers to
     uint64_t last_update_us = 0;  // last measurement that updated it
+    uint64_t seeded_us = 0;       // when its velocity was last unknown: birth or reseed
     uint16_t history = 0;         // hit bits of the last scans, newest in bit 0
     uint8_t scans = 0;            // scans seen since birth (saturating)
     bool updated_last_scan = false;
@@ -105,7 +106,13 @@ private:
     enum class RangeSide : uint8_t { kOffBearing, kAgrees, kFar, kNear };
 
     void predict(Track& t, uint64_t time_us) const noexcept;
-    void update(Track& t, const Vec3f& z, const Mat3f& r) const noexcept;
+    // What keeps a young track's boxes from reading it as opening (Tracker.cpp, kYoungUs).
+    struct OpeningHold {
+        bool active = false;
+        Vec3f ray_u = Vec3f::Zero();          // camera -> track, NED
+        Vec3f v_own_ned_mps = Vec3f::Zero();  // the vehicle's velocity at the box
+    };
+    void update(Track& t, const Vec3f& z, const Mat3f& r, const OpeningHold& hold) const noexcept;
     bool mahalanobis(const Track& t, const Vec3f& z, const Mat3f& r, float& d2) const noexcept;
     void associateByBearing(const VehicleState& veh, common::Span<const CameraMeasurement> meas,
                             bool (&used)[kMaxMeasurementsPerScan]) noexcept;

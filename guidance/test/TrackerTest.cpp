@@ -348,6 +348,96 @@ TEST(Tracker, AHeadOnTrackBornOnShortBoxesIsNotReadAsReceding) {
     LONGS_EQUAL(1, trk.confirmedCount());
 }
 
+namespace {
+float closingOf(const TargetState& s) { return -s.v_rel_ned_mps.dot(s.r_ned_m / s.range_m); }
+}  // namespace
+
+TEST(Tracker, AYoungTrackTakesNoRecessionFromABoxRangedFartherThanItsFirst) {
+    // GIVEN a track born on a box that ranges a hovering target 30 m ahead at 19.5 m (one that
+    // takes in the horizon)
+    HoverScene sc;
+    const Vec3f pt(30.0f, 0.0f, -20.0f);
+    sc.box(pt, 0.65f);
+    // WHEN the next box ranges it where it is, 1.5 times as far: within the noise of the two
+    sc.box(pt, 1.0f);
+    CHECK(sc.trk.track(1).status == TrackStatus::kFree);  // it was taken as this track's
+    // THEN the track moves out toward the box but does not read the climb as the target
+    // receding, and keeps its closing speed as unknown as it was at birth
+    const TargetState s = sc.trk.stateOf(sc.trk.track(0), sc.veh());
+    CHECK_TEXT(s.range_m > 21.0f, std::to_string(s.range_m).c_str());
+    CHECK_TEXT(closingOf(s) > -0.5f, std::to_string(closingOf(s)).c_str());
+    CHECK_TEXT(s.closing_sigma_mps > 0.9f * TrackerParams{}.init_speed_sigma_mps,
+               std::to_string(s.closing_sigma_mps).c_str());
+}
+
+TEST(Tracker, AYoungTrackLearnsClosingAtOnceAndRecessionAfterASecond) {
+    // GIVEN targets flying straight at the hovering vehicle, and straight away from it, at 6 m/s
+    const Vec3f v_in(-6.0f, 0.0f, 0.0f);
+    HoverScene in;
+    HoverScene out;
+    float closing_in_young = 0.0f;
+    float closing_out_young = 0.0f;
+    for (int i = 0; i < 20; ++i) {
+        const float t_s = 0.1f * static_cast<float>(i);
+        const TargetState s_in = in.box(Vec3f(30.0f, 0.0f, -20.0f) + v_in * t_s, 1.0f);
+        const TargetState s_out = out.box(Vec3f(12.0f, 0.0f, -20.0f) - v_in * t_s, 1.0f);
+        if (i == 9) {  // the last box of the first second
+            closing_in_young = closingOf(s_in);
+            closing_out_young = closingOf(s_out);
+        }
+    }
+    // THEN within its first second the closing one reads as closing (the filter's own pace)
+    // and the receding one not at all; a second later the receding one reads as receding
+    CHECK_TEXT(closing_in_young > 2.5f, std::to_string(closing_in_young).c_str());
+    CHECK_TEXT(closing_out_young > -0.5f, std::to_string(closing_out_young).c_str());
+    const float closing_out = closingOf(out.trk.stateOf(out.trk.track(0), out.veh()));
+    CHECK_TEXT(closing_out < -4.5f, std::to_string(closing_out).c_str());
+}
+
+TEST(Tracker, AYoungTrackReadAsClosingComesBackTowardHovering) {
+    // GIVEN a young track born on a box that ranges a hovering target 20 m ahead at 28 m, so
+    // that the fitting boxes after it read as the target closing
+    HoverScene sc;
+    const Vec3f pt(20.0f, 0.0f, -20.0f);
+    sc.box(pt, 1.4f);
+    float closing_max = 0.0f;
+    for (int i = 0; i < 9; ++i) {
+        (void)sc.box(pt, 1.0f);
+        const float c = closingOf(sc.trk.stateOf(sc.trk.track(0), sc.veh()));
+        closing_max = c > closing_max ? c : closing_max;
+    }
+    // THEN it reads closing at first and, within its first second, comes back toward hovering,
+    // not past it: its boxes may take back a closing they set, not set it receding
+    const float closing_end = closingOf(sc.trk.stateOf(sc.trk.track(0), sc.veh()));
+    CHECK_TEXT(closing_max > 2.0f, std::to_string(closing_max).c_str());
+    CHECK_TEXT(closing_end < 0.8f * closing_max, std::to_string(closing_end).c_str());
+    CHECK_TEXT(closing_end > -0.5f, std::to_string(closing_end).c_str());
+}
+
+TEST(Tracker, AYoungTrackIsHeldOnItsRangeRateNotOnTheTargetsOwnSpeed) {
+    // GIVEN the vehicle flying north at 6 m/s after a target 20 m ahead flying north at 4 m/s:
+    // closing at 2 m/s, the target itself flying away from the camera
+    const CameraParams cp;
+    const CameraModel cam(cp);
+    Tracker trk(TrackerParams{}, cp, 2.0f);
+    const Vec3f v_own(6.0f, 0.0f, 0.0f);
+    const Vec3f v_target(4.0f, 0.0f, 0.0f);
+    VehicleState veh;
+    for (uint64_t k = 0; k < 10; ++k) {
+        const float t_s = 0.1f * static_cast<float>(k);
+        veh = vehicleAt(k * kScanUs);
+        veh.v_ned_mps = v_own;
+        veh.p_ned_m += v_own * t_s;
+        const CameraMeasurement m = measure(cam, cp, Vec3f(20.0f, 0.0f, -20.0f) + v_target * t_s, veh, 0.0f, nullptr);
+        scan(trk, veh, &m, 1);
+    }
+    // THEN within its first second its boxes set the target flying away, not hovering: what
+    // they may not do is read the track as opening
+    const TargetState s = trk.stateOf(trk.track(0), veh);
+    CHECK_TEXT(s.v_target_ned_mps.x() > 2.0f, std::to_string(s.v_target_ned_mps.x()).c_str());
+    CHECK_TEXT(closingOf(s) > 1.0f && closingOf(s) < 4.0f, std::to_string(closingOf(s)).c_str());
+}
+
 TEST(Tracker, CoastsUpToTrAndThenDeletes) {
     // GIVEN a confirmed track and t_R = 2 s
     const CameraParams cp;
