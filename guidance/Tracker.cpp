@@ -31,7 +31,7 @@ constexpr uint8_t kReseedBoxes = 3;
 // range it short, so a young track's range climbs whether the drone opens or not. The hold
 // is on the range rate, which is what boxes measure, not on the target's own velocity: held
 // on that, a target flying away ahead of a faster vehicle was read as hovering, and the
-// suite's range errors and capture times grew.
+// median of the suite's range errors rose from 11.8 % to 12.8 % (make compare).
 constexpr uint64_t kYoungUs = 1000000;
 
 uint8_t popcount16(uint16_t v) noexcept {
