@@ -310,9 +310,10 @@ void Tracker::updateWithBox(Track& t, const VehicleState& veh, const CameraMeasu
     hold.ray_u = (t.x.head<3>() - cameraPositionNed(veh)).normalized();
     hold.v_own_ned_mps = veh.v_ned_mps;
     const RangeSide side = m.range_valid ? rangeSide(t, veh, m) : RangeSide::kOffBearing;
-    if (side == RangeSide::kAgrees) {
-        t.range_disagreements = 0;
-    } else if (side != RangeSide::kOffBearing) {
+    if (side == RangeSide::kAgrees || side == RangeSide::kOffBearing) {
+        if (side == RangeSide::kAgrees) t.range_disagreements = 0;
+        update(t, z, r, hold);
+    } else {
         // A run is of boxes off to the same side: one far and one near is noise, not a range.
         const bool same_side = t.range_disagreements == 0 || t.range_off_far == (side == RangeSide::kFar);
         t.range_disagreements = same_side ? static_cast<uint8_t>(t.range_disagreements + 1u) : uint8_t{1};
@@ -325,10 +326,7 @@ void Tracker::updateWithBox(Track& t, const VehicleState& veh, const CameraMeasu
             Mat3f r_b;
             if (bearingOnlyToNed(t, m, veh, z_b, r_b)) update(t, z_b, r_b, hold);
         }
-        recordUpdate(t, m, veh.time_us);
-        return;
     }
-    update(t, z, r, hold);
     recordUpdate(t, m, veh.time_us);
 }
 

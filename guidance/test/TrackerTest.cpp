@@ -30,6 +30,17 @@ VehicleState vehicleAt(uint64_t t_us) {
     return v;
 }
 
+// The vehicle at scan k, flying at v_own from vehicleAt(0)'s position.
+VehicleState flyingAt(uint64_t k, const Vec3f& v_own) {
+    VehicleState v = vehicleAt(k * kScanUs);
+    v.v_ned_mps = v_own;
+    v.p_ned_m += v_own * (0.1f * static_cast<float>(k));
+    return v;
+}
+
+// Closing speed along the line of sight (negative: opening).
+float closingOf(const TargetState& s) { return -s.v_rel_ned_mps.dot(s.r_ned_m / s.range_m); }
+
 void scan(Tracker& trk, const VehicleState& veh, const CameraMeasurement* m, size_t n) {
     trk.step(veh, common::Span<const CameraMeasurement>(m, n));
 }
@@ -319,12 +330,7 @@ TEST(Tracker, AHeadOnTrackBornOnShortBoxesIsNotReadAsReceding) {
     const Vec3f v_own(4.0f, 0.0f, 0.0f);
     const Vec3f v_target(-8.0f, 0.0f, 0.0f);
     const Vec3f p0(38.0f, 0.0f, -20.0f);
-    auto vehAt = [&](uint64_t k) {
-        VehicleState v = vehicleAt(k * kScanUs);
-        v.v_ned_mps = v_own;
-        v.p_ned_m += v_own * (0.1f * static_cast<float>(k));
-        return v;
-    };
+    auto vehAt = [&](uint64_t k) { return flyingAt(k, v_own); };
     auto targetAt = [&](uint64_t k) { return p0 + v_target * (0.1f * static_cast<float>(k)); };
     uint64_t k = 0;
     for (; k < 9; ++k) {
@@ -343,14 +349,9 @@ TEST(Tracker, AHeadOnTrackBornOnShortBoxesIsNotReadAsReceding) {
     const float true_range = (targetAt(k - 1) - veh.p_ned_m).norm();
     LONGS_EQUAL(1, trk.reseeded());
     DOUBLES_EQUAL(true_range, s.range_m, 0.1f * true_range);
-    const float closing_mps = -s.v_rel_ned_mps.dot(s.r_ned_m / s.range_m);
-    CHECK_TEXT(closing_mps > 2.0f, std::to_string(closing_mps).c_str());
+    CHECK_TEXT(closingOf(s) > 2.0f, std::to_string(closingOf(s)).c_str());
     LONGS_EQUAL(1, trk.confirmedCount());
 }
-
-namespace {
-float closingOf(const TargetState& s) { return -s.v_rel_ned_mps.dot(s.r_ned_m / s.range_m); }
-}  // namespace
 
 TEST(Tracker, AYoungTrackTakesNoRecessionFromABoxRangedFartherThanItsFirst) {
     // GIVEN a track born on a box that ranges a hovering target 30 m ahead at 19.5 m (one that
@@ -424,11 +425,9 @@ TEST(Tracker, AYoungTrackIsHeldOnItsRangeRateNotOnTheTargetsOwnSpeed) {
     const Vec3f v_target(4.0f, 0.0f, 0.0f);
     VehicleState veh;
     for (uint64_t k = 0; k < 10; ++k) {
-        const float t_s = 0.1f * static_cast<float>(k);
-        veh = vehicleAt(k * kScanUs);
-        veh.v_ned_mps = v_own;
-        veh.p_ned_m += v_own * t_s;
-        const CameraMeasurement m = measure(cam, cp, Vec3f(20.0f, 0.0f, -20.0f) + v_target * t_s, veh, 0.0f, nullptr);
+        veh = flyingAt(k, v_own);
+        const Vec3f pt = Vec3f(20.0f, 0.0f, -20.0f) + v_target * (0.1f * static_cast<float>(k));
+        const CameraMeasurement m = measure(cam, cp, pt, veh, 0.0f, nullptr);
         scan(trk, veh, &m, 1);
     }
     // THEN within its first second its boxes set the target flying away, not hovering: what
